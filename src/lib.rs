@@ -1,0 +1,12 @@
+//! sphwave: wave impacts on structures by Smoothed Particle Hydrodynamics.
+//!
+//! Layers, bottom to top (an arrow only points down): `math`, `units` → `scenario` (text to
+//! syntax tree and diagnostics) → `scene` (checked, typed scene) → `particles` (filling) →
+//! `cli`. See `docs/ARCHITECTURE.md`.
+
+pub mod cli;
+pub mod math;
+pub mod particles;
+pub mod scenario;
+pub mod scene;
+pub mod units;

@@ -1,0 +1,1 @@
+//! Particle storage and the filling of a scene with particles.

@@ -1,0 +1,11 @@
+//! Scenario text → syntax tree with spans → diagnostics. Knows nothing of scenes or particles.
+
+mod diagnostic;
+mod parser;
+mod rule_names;
+mod source;
+pub mod syntax;
+
+pub use diagnostic::{did_you_mean, Diagnostic, DiagnosticKind, Label, Origin, Severity, Span};
+pub use parser::{parse, parse_value, TOP_LEVEL_KEYWORDS};
+pub use source::SourceFile;

@@ -1,0 +1,299 @@
+//! The checked, typed scene: what the solver consumes. Every quantity is in SI units; every
+//! reference between entities is an index, never a name looked up later.
+
+use crate::math::{Aabb, Real, Vec3};
+
+/// Index of a solid body (tank, obstacle or gate) in [`Scene::bodies`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BodyId(pub usize);
+
+/// A whole checked scenario.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// The scenario's name (its file stem unless a `scenario` title is given).
+    pub name: String,
+    /// Every declared parameter with the value in force (after `--set` / variant overrides).
+    pub params: Vec<ResolvedParam>,
+    pub fluid: Fluid,
+    pub tank: Tank,
+    /// Solids in order: the tank is body 0, then obstacles, then gates, as declared.
+    pub bodies: Vec<Body>,
+    pub water: Vec<WaterVolume>,
+    pub boundary: PluginChoice,
+    pub solver: SolverSettings,
+    pub probes: Vec<Probe>,
+    pub output: OutputSettings,
+    /// Named parameter sets (`variant A { ... }`) for studies; not applied unless chosen.
+    pub variants: Vec<Variant>,
+}
+
+/// A parameter and the value in force, with where that value came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResolvedParam {
+    pub name: String,
+    pub value: ParamValue,
+    pub source: ParamSource,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamValue {
+    /// A number in SI units with its dimension.
+    Quantity(crate::units::Quantity),
+    /// A bare word, e.g. a plugin name.
+    Word(String),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParamSource {
+    Scenario,
+    Variant,
+    CommandLine,
+}
+
+#[derive(Debug, Clone)]
+pub struct Variant {
+    pub name: String,
+    /// (parameter name, value) pairs, already checked against the declared parameters.
+    pub assignments: Vec<(String, ParamValue)>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Fluid {
+    pub name: String,
+    /// Reference density ρ0 [kg/m^3].
+    pub density: Real,
+    /// Dynamic viscosity μ [Pa s].
+    pub viscosity: Real,
+    /// Numerical sound speed c_s [m/s], resolved.
+    pub sound_speed: Real,
+    /// How `sound_speed` was set, for the record.
+    pub sound_speed_rule: SoundSpeedRule,
+    /// Expected maximum flow speed [m/s]: given, or sqrt(2 g H) of the tallest water column.
+    pub max_speed: Real,
+    pub eos: PluginChoice,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SoundSpeedRule {
+    Given,
+    /// `factor x max_speed`, as the seed's 10x.
+    FactorOfMaxSpeed(Real),
+}
+
+/// A plugin picked by name, with the settings the scenario gave it (`plugin NAME { ... }`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PluginChoice {
+    pub name: String,
+    pub settings: Vec<PluginSetting>,
+}
+
+/// One plugin setting; numbers are in SI units. The plugin validates its own settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PluginSetting {
+    pub key: String,
+    pub value: PluginValue,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum PluginValue {
+    Number(Real),
+    Word(String),
+}
+
+impl PluginChoice {
+    /// The numeric setting `key`, if given.
+    pub fn number(&self, key: &str) -> Option<Real> {
+        self.settings.iter().find(|s| s.key == key).and_then(|s| match s.value {
+            PluginValue::Number(v) => Some(v),
+            PluginValue::Word(_) => None,
+        })
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Tank {
+    pub body: BodyId,
+    pub shape: Aabb,
+    pub open_top: bool,
+}
+
+/// A rigid solid that carries boundary particles and may be the target of a force probe.
+#[derive(Debug, Clone)]
+pub struct Body {
+    pub name: String,
+    pub kind: BodyKind,
+}
+
+#[derive(Debug, Clone)]
+pub enum BodyKind {
+    /// The tank: fluid inside, boundary layers outside its faces.
+    Tank,
+    /// A box obstacle such as the column: fluid outside, boundary layers inside its faces.
+    Obstacle { shape: Aabb },
+    Gate(Gate),
+}
+
+/// A gate: a plate normal to x (or y), spanning the tank across, from the floor up to `top`.
+#[derive(Debug, Clone)]
+pub struct Gate {
+    /// 0 for a plate normal to x, 1 for y.
+    pub axis: usize,
+    /// Position of the plate along `axis` [m].
+    pub position: Real,
+    /// Height of the plate's top edge [m].
+    pub top: Real,
+    /// +1 when the layers lie on the side of larger coordinate (the water is on the smaller side).
+    pub layer_side: Real,
+    pub motion: GateMotion,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum GateMotion {
+    /// Gone at t = 0: the gate has no particles at all.
+    Instant,
+    /// Lifted vertically at a constant speed [m/s] from `start` [s]. An opening time T maps to
+    /// speed = H / T, H the height of the water the gate holds back.
+    Lift { speed: Real, start: Real },
+    /// Lift height [m] against time [s], linear in between, constant after the last row.
+    Table(Vec<(Real, Real)>),
+}
+
+/// A volume filled with fluid particles at t = 0.
+#[derive(Debug, Clone)]
+pub struct WaterVolume {
+    pub name: String,
+    /// The region, already clipped to the tank. A bed is the floor layer of its depth.
+    pub region: Aabb,
+    pub is_bed: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct SolverSettings {
+    /// Initial particle spacing Δp [m].
+    pub spacing: Real,
+    /// Smoothing length h [m] (kernel radius 2h).
+    pub smoothing_length: Real,
+    /// Courant factor of the time step.
+    pub cfl: Real,
+    pub end_time: Real,
+    pub gravity: Vec3,
+    /// Boundary model plugin.
+    pub boundary: PluginChoice,
+}
+
+/// How the chosen boundary model wants its particles laid out.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundaryLayout {
+    /// Layers of boundary particles behind every wall surface.
+    pub layers: usize,
+    /// Depth of the first layer behind the wall surface, in units of Δp (0.5: the fluid lattice
+    /// continued through the wall, so the wall lies midway between fluid and boundary).
+    pub first_layer_depth: Real,
+}
+
+#[derive(Debug, Clone)]
+pub struct Probe {
+    pub name: String,
+    pub kind: ProbeKind,
+    /// Sampling interval [s].
+    pub every: Real,
+    pub filter: Option<Filter>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ProbeKind {
+    /// Net force that the fluid exerts on a body.
+    Force { body: BodyId },
+    Velocity { at: Vec3 },
+    Pressure { at: Vec3 },
+    /// Free-surface height at (x, y).
+    SurfaceHeight { x: Real, y: Real },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Filter {
+    /// Triangular-weighted, double-sided moving average of total width [s] (the seed's 13 ms).
+    Triangular { width: Real },
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct OutputSettings {
+    pub vtk: Option<VtkOutput>,
+    /// Write each probe's time series as CSV (on unless `csv = false`).
+    pub probe_csv: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct VtkOutput {
+    /// Interval between frames [s].
+    pub every: Real,
+    pub fields: Vec<Field>,
+}
+
+/// Per-particle fields that output may ask for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Field {
+    Velocity,
+    Pressure,
+    Density,
+    Kind,
+    Body,
+    Acceleration,
+    Normal,
+}
+
+impl Field {
+    pub const ALL: [(Field, &'static str); 7] = [
+        (Field::Velocity, "velocity"),
+        (Field::Pressure, "pressure"),
+        (Field::Density, "density"),
+        (Field::Kind, "kind"),
+        (Field::Body, "body"),
+        (Field::Acceleration, "acceleration"),
+        (Field::Normal, "normal"),
+    ];
+}
+
+impl Scene {
+    /// The body called `name`.
+    pub fn body_by_name(&self, name: &str) -> Option<BodyId> {
+        self.bodies.iter().position(|b| b.name == name).map(BodyId)
+    }
+
+    pub fn body(&self, id: BodyId) -> &Body {
+        &self.bodies[id.0]
+    }
+
+    /// The obstacles, with their ids.
+    pub fn obstacles(&self) -> impl Iterator<Item = (BodyId, &Aabb)> {
+        self.bodies.iter().enumerate().filter_map(|(i, b)| match &b.kind {
+            BodyKind::Obstacle { shape } => Some((BodyId(i), shape)),
+            _ => None,
+        })
+    }
+
+    /// The gates, with their ids.
+    pub fn gates(&self) -> impl Iterator<Item = (BodyId, &Gate)> {
+        self.bodies.iter().enumerate().filter_map(|(i, b)| match &b.kind {
+            BodyKind::Gate(g) => Some((BodyId(i), g)),
+            _ => None,
+        })
+    }
+}
+
+impl Gate {
+    /// The solid slab the gate occupies at t = 0 when it carries `layout` (none when instant).
+    pub fn solid(&self, tank: &Aabb, spacing: Real, layout: &BoundaryLayout) -> Option<Aabb> {
+        if self.motion == GateMotion::Instant {
+            return None;
+        }
+        let thickness = spacing * (layout.first_layer_depth + layout.layers as Real - 0.5);
+        let mut min = tank.min;
+        let mut max = tank.max;
+        max.z = self.top;
+        let (a, b) = (self.position, self.position + self.layer_side * thickness);
+        min[self.axis] = a.min(b);
+        max[self.axis] = a.max(b);
+        Some(Aabb { min, max })
+    }
+}
