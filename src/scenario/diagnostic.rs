@@ -59,12 +59,14 @@ pub enum DiagnosticKind {
     TooManyParticles,
 }
 
-/// Where the offending text lives: the scenario file, or the n-th `--set` on the command line.
+/// Where the offending text lives: the scenario file, the n-th `--set` on the command line, or
+/// another command-line argument (such as `--variant`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Origin {
     #[default]
     Scenario,
     Override(usize),
+    Argument,
 }
 
 /// A secondary span with its own message ("first declared here").

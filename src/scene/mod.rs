@@ -1,4 +1,17 @@
-//! The checked, typed scene built from a scenario's syntax tree.
+//! The checked, typed scene built from a scenario's syntax tree. The solver sees only this.
 
+mod build;
+mod checks;
+mod context;
+mod entities;
+mod fields;
+mod layout;
 mod model;
+mod params;
+mod values;
+
+pub use build::{build, BuildOptions, BuildOutcome};
+pub use checks::MAX_PARTICLES;
+pub use layout::{boundary_layout, BOUNDARY_MODELS, EQUATIONS_OF_STATE};
 pub use model::*;
+pub use params::Override;

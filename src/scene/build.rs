@@ -1,0 +1,243 @@
+//! Syntax tree → checked scene: parameters first, then the entities in dependency order (tank,
+//! solids and water, gates, solver, fluid, probes, output), then the whole-scene checks.
+
+use super::checks::{check_scene, EntitySpans};
+use super::context::Cx;
+use super::entities::{bodies, fluid, gate, output, probe, solver, tank};
+use super::layout::{boundary_layout, BOUNDARY_MODELS, EQUATIONS_OF_STATE};
+use super::model::{Body, BodyKind, OutputSettings, ParamSource, PluginChoice, PluginSetting, Scene};
+use super::params::{read_variants, Override, ParamTable};
+use crate::scenario::syntax::{Document, Entity, Item};
+use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Origin, Span};
+
+/// What the command line adds to a scenario: a variant to apply, then `--set` overrides.
+#[derive(Debug, Default, Clone)]
+pub struct BuildOptions {
+    /// Name used when the scenario has no `scenario "title"` (usually the file stem).
+    pub name: String,
+    pub variant: Option<String>,
+    pub overrides: Vec<Override>,
+}
+
+/// The scene (when there are no errors) and every finding, errors and warnings alike.
+pub struct BuildOutcome {
+    pub scene: Option<Scene>,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+pub fn build(doc: &Document, options: &BuildOptions) -> BuildOutcome {
+    let mut diags = Vec::new();
+    let mut params = ParamTable::declare(doc, &mut diags);
+    let variants = read_variants(doc, &params, &mut diags);
+    if let Some(chosen) = &options.variant {
+        match variants.iter().find(|(v, _)| &v.name == chosen) {
+            Some((v, _)) => params.apply_variant(v),
+            None => {
+                let names: Vec<&str> = variants.iter().map(|(v, _)| v.name.as_str()).collect();
+                let hint = did_you_mean(chosen, names.iter().copied()).unwrap_or_else(|| {
+                    if names.is_empty() { "the scenario declares no variants".into() } else { format!("variants: {}", names.join(", ")) }
+                });
+                diags.push(
+                    Diagnostic::error(DiagnosticKind::UnknownName, Span::default(), format!("the scenario has no variant `{chosen}`"))
+                        .with_hint(hint)
+                        .with_origin(Origin::Argument),
+                );
+            }
+        }
+    }
+    for (i, o) in options.overrides.iter().enumerate() {
+        if let Err(d) = params.assign(&o.name, o.name_span, &o.value, ParamSource::CommandLine) {
+            diags.push(d.with_origin(Origin::Override(i)));
+        }
+    }
+    let mut cx = Cx::new(&params);
+    cx.diags = diags;
+    let scene = lower_entities(&mut cx, doc, options, variants.into_iter().map(|(v, _)| v).collect());
+    let scene = if cx.has_errors() { None } else { scene };
+    BuildOutcome { scene, diagnostics: cx.diags }
+}
+
+/// The entities of one keyword, in order.
+fn entities<'a>(doc: &'a Document, keyword: &'a str) -> impl Iterator<Item = &'a Entity> + 'a {
+    doc.items.iter().filter_map(move |i| match i {
+        Item::Entity(e) if e.keyword.text == keyword => Some(e),
+        _ => None,
+    })
+}
+
+/// The one entity of a keyword that a scene must have exactly once.
+fn single<'a>(cx: &mut Cx, doc: &'a Document, keyword: &'a str, required: bool, example: &str) -> Option<&'a Entity> {
+    let mut all = entities(doc, keyword);
+    let first = all.next();
+    for extra in all {
+        cx.diags.push(
+            Diagnostic::error(DiagnosticKind::DuplicateName, extra.keyword.span, format!("a scene has one `{keyword}`; this is a second"))
+                .with_label(first.map_or(extra.keyword.span, |f| f.keyword.span), "the first"),
+        );
+    }
+    if first.is_none() && required {
+        cx.diags.push(
+            Diagnostic::error(DiagnosticKind::MissingEntity, Span::default(), format!("the scenario has no `{keyword}`"))
+                .with_hint(format!("add `{example}`")),
+        );
+    }
+    first
+}
+
+fn lower_entities(cx: &mut Cx, doc: &Document, options: &BuildOptions, variants: Vec<super::model::Variant>) -> Option<Scene> {
+    let tank_e = single(cx, doc, "tank", true, "tank { min = (0, 0, 0) m  max = (1.6, 0.61, 0.75) m }");
+    let solver_e = single(cx, doc, "solver", true, "solver { spacing = 12 mm  end_time = 2 s  boundary = repulsive }");
+    let fluid_e = single(cx, doc, "fluid", true, "fluid water { density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 10 x max_speed }");
+    let output_e = single(cx, doc, "output", false, "");
+    if entities(doc, "water").next().is_none() {
+        cx.diags.push(
+            Diagnostic::error(DiagnosticKind::MissingEntity, Span::default(), "the scenario has no `water`: nothing would move")
+                .with_hint("add `water reservoir { min = (0, 0, 0) m  max = (0.4, 0.61, 0.3) m }`"),
+        );
+    }
+
+    let tank = tank::lower_tank(cx, tank_e?);
+    let solver = solver_e.and_then(|e| solver::lower_solver(cx, e));
+    let tank = tank?;
+    let mut spans = EntitySpans { bodies: vec![tank_e?.keyword.span], ..Default::default() };
+    let mut bodies_out = vec![Body { name: "tank".into(), kind: BodyKind::Tank }];
+
+    for e in entities(doc, "obstacle") {
+        if let Some((name, shape)) = bodies::lower_obstacle(cx, e) {
+            add_body(cx, &mut bodies_out, &mut spans.bodies, Body { name, kind: BodyKind::Obstacle { shape } }, e);
+        }
+    }
+    let mut water = Vec::new();
+    for e in entities(doc, "water") {
+        if let Some(w) = bodies::lower_water(cx, e, &tank.shape) {
+            if let Some(i) = water.iter().position(|x: &super::model::WaterVolume| x.name == w.name) {
+                let first = spans.water[i];
+                cx.diags.push(
+                    Diagnostic::error(DiagnosticKind::DuplicateName, e.labels[0].span, format!("water `{}` is declared twice", w.name))
+                        .with_label(first, "first declared here"),
+                );
+                continue;
+            }
+            water.push(w);
+            spans.water.push(e.labels[0].span);
+        }
+    }
+    for e in entities(doc, "gate") {
+        if let Some((name, g)) = gate::lower_gate(cx, e, &tank.shape, &water) {
+            add_body(cx, &mut bodies_out, &mut spans.bodies, Body { name, kind: BodyKind::Gate(g) }, e);
+        }
+    }
+
+    let (mut solver, boundary_span) = solver?;
+    let g = solver.gravity.norm();
+    let column = water.iter().map(|w| w.region.max.z - tank.shape.min.z).fold(0.0, f64::max);
+    // The speed a column of height H reaches falling freely: the dam-break front's scale.
+    let default_max_speed = (2.0 * g * column).sqrt().max(1e-3);
+    let (mut fluid, eos_span) = fluid::lower_fluid(cx, fluid_e?, default_max_speed)?;
+
+    let plugin_blocks = plugin_settings(cx, doc);
+    attach_plugin(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &BOUNDARY_MODELS, "boundary model");
+    attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &EQUATIONS_OF_STATE, "equation of state");
+    for (name, span, _) in &plugin_blocks {
+        if name != &solver.boundary.name && name != &fluid.eos.name {
+            cx.warn(DiagnosticKind::UnusedPlugin, *span, format!("settings for plugin `{name}`, which this scene does not use"));
+        }
+    }
+
+    let mut probes = Vec::new();
+    for e in entities(doc, "probe") {
+        if let Some((p, place_span)) = probe::lower_probe(cx, e, &bodies_out) {
+            if probes.iter().any(|q: &super::model::Probe| q.name == p.name) {
+                cx.error(DiagnosticKind::DuplicateName, e.labels[1].span, format!("probe `{}` is declared twice", p.name));
+                continue;
+            }
+            probes.push(p);
+            spans.probes.push(place_span);
+        }
+    }
+    let output = match output_e {
+        Some(e) => output::lower_output(cx, e)?,
+        None => OutputSettings { vtk: None, probe_csv: true },
+    };
+    let name = doc
+        .items
+        .iter()
+        .find_map(|i| match i {
+            Item::Title { text, .. } => Some(text.clone()),
+            _ => None,
+        })
+        .unwrap_or_else(|| options.name.clone());
+
+    let layout = match boundary_layout(&solver.boundary) {
+        Ok(l) => l,
+        Err(why) => return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, boundary_span, why)),
+    };
+    let scene = Scene {
+        name,
+        params: cx.params.resolved(),
+        fluid,
+        tank,
+        bodies: bodies_out,
+        water,
+        boundary: solver.boundary.clone(),
+        solver,
+        probes,
+        output,
+        variants,
+    };
+    check_scene(cx, &scene, &layout, &spans);
+    Some(scene)
+}
+
+fn add_body(cx: &mut Cx, bodies: &mut Vec<Body>, spans: &mut Vec<Span>, body: Body, e: &Entity) {
+    let span = e.labels.first().map_or(e.keyword.span, |l| l.span);
+    if let Some(i) = bodies.iter().position(|b| b.name == body.name) {
+        cx.diags.push(
+            Diagnostic::error(DiagnosticKind::DuplicateName, span, format!("a body called `{}` already exists", body.name))
+                .with_label(spans[i], "first declared here"),
+        );
+        return;
+    }
+    bodies.push(body);
+    spans.push(span);
+}
+
+fn plugin_settings(cx: &mut Cx, doc: &Document) -> Vec<(String, Span, Vec<PluginSetting>)> {
+    let mut out: Vec<(String, Span, Vec<PluginSetting>)> = Vec::new();
+    for e in entities(doc, "plugin") {
+        if let Some((name, span, settings)) = fluid::lower_plugin_settings(cx, e) {
+            if let Some((_, first, _)) = out.iter().find(|(n, _, _)| n == &name) {
+                let first = *first;
+                cx.diags.push(
+                    Diagnostic::error(DiagnosticKind::DuplicateName, span, format!("plugin `{name}` has two settings blocks"))
+                        .with_label(first, "the first"),
+                );
+                continue;
+            }
+            out.push((name, span, settings));
+        }
+    }
+    out
+}
+
+/// Check a chosen plugin's name and hand it the settings of its `plugin` block.
+fn attach_plugin(
+    cx: &mut Cx,
+    choice: &mut PluginChoice,
+    span: Span,
+    blocks: &[(String, Span, Vec<PluginSetting>)],
+    known: &[&str],
+    role: &str,
+) {
+    if !known.contains(&choice.name.as_str()) {
+        let hint = did_you_mean(&choice.name, known.iter().copied())
+            .unwrap_or_else(|| format!("available: {}", known.join(", ")));
+        cx.diags.push(
+            Diagnostic::error(DiagnosticKind::UnknownPlugin, span, format!("no {role} plugin called `{}`", choice.name)).with_hint(hint),
+        );
+        return;
+    }
+    if let Some((_, _, settings)) = blocks.iter().find(|(n, _, _)| n == &choice.name) {
+        choice.settings = settings.clone();
+    }
+}

@@ -1,0 +1,34 @@
+//! What every lowering step shares: the parameters in force and the list of findings.
+
+use super::params::ParamTable;
+use crate::scenario::{Diagnostic, DiagnosticKind, Span};
+
+/// Lowering context: parameters to resolve `$refs` against, diagnostics collected so far.
+pub struct Cx<'a> {
+    pub params: &'a ParamTable,
+    pub diags: Vec<Diagnostic>,
+}
+
+impl<'a> Cx<'a> {
+    pub fn new(params: &'a ParamTable) -> Self {
+        Cx { params, diags: Vec::new() }
+    }
+
+    /// Record a diagnostic and return `None`, so readers can write `return cx.fail(...)`.
+    pub fn fail<T>(&mut self, diag: Diagnostic) -> Option<T> {
+        self.diags.push(diag);
+        None
+    }
+
+    pub fn error(&mut self, kind: DiagnosticKind, span: Span, message: impl Into<String>) {
+        self.diags.push(Diagnostic::error(kind, span, message));
+    }
+
+    pub fn warn(&mut self, kind: DiagnosticKind, span: Span, message: impl Into<String>) {
+        self.diags.push(Diagnostic::warning(kind, span, message));
+    }
+
+    pub fn has_errors(&self) -> bool {
+        self.diags.iter().any(Diagnostic::is_error)
+    }
+}

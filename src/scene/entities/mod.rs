@@ -1,0 +1,9 @@
+//! One lowering function per kind of top-level entity.
+
+pub mod bodies;
+pub mod fluid;
+pub mod gate;
+pub mod output;
+pub mod probe;
+pub mod solver;
+pub mod tank;
