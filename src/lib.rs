@@ -5,6 +5,7 @@
 //! `cli`. See `docs/ARCHITECTURE.md`.
 
 pub mod cli;
+pub mod frontend;
 pub mod math;
 pub mod particles;
 pub mod scenario;

@@ -1,1 +1,55 @@
-//! The command line.
+//! The command line: `check` and `run`. `main.rs` only calls [`main`].
+
+mod args;
+mod check;
+mod load;
+mod render;
+mod run;
+mod summary;
+
+pub use args::{Cli, Command};
+pub use render::{kind_name, render};
+
+use clap::Parser;
+use std::process::ExitCode;
+
+/// How a command ended; each has its own exit status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exit {
+    Success,
+    /// The scenario has errors (exit 1).
+    ScenarioErrors,
+    /// The command line itself is wrong, or a file cannot be read (exit 2).
+    Usage,
+    /// A command that cannot do its job yet (exit 3).
+    NotAvailable,
+    /// A bug inside sphwave (exit 70).
+    Internal,
+}
+
+impl Exit {
+    pub fn code(self) -> u8 {
+        match self {
+            Exit::Success => 0,
+            Exit::ScenarioErrors => 1,
+            Exit::Usage => 2,
+            Exit::NotAvailable => 3,
+            Exit::Internal => 70,
+        }
+    }
+}
+
+/// Parse the arguments and run the command. A panic is caught here and reported as an
+/// internal error, so none reaches a user as a backtrace.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("internal error in sphwave (please report it): {info}");
+    }));
+    let exit = std::panic::catch_unwind(|| match &cli.command {
+        Command::Check(a) => check::check(a),
+        Command::Run(a) => run::run(a),
+    })
+    .unwrap_or(Exit::Internal);
+    ExitCode::from(exit.code())
+}

@@ -1,0 +1,41 @@
+//! The command-line grammar (clap). Every command has `--help`.
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Parser, Debug)]
+#[command(name = "sphwave", version, about = "Wave impacts on structures by Smoothed Particle Hydrodynamics")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Validate a scenario and print what it would simulate: particles per set, memory, time step.
+    Check(ScenarioArgs),
+    /// Run a scenario (the solver arrives with the WCSPH issue; today this checks and fills).
+    Run(RunArgs),
+}
+
+/// A scenario file and what the command line changes in it.
+#[derive(Args, Debug, Clone)]
+pub struct ScenarioArgs {
+    /// The scenario file (`*.wave`).
+    pub file: PathBuf,
+    /// Override a declared parameter, with units: `--set dp=10mm`. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Apply one of the scenario's named variants (`variant A { ... }`) before any `--set`.
+    #[arg(long, value_name = "NAME")]
+    pub variant: Option<String>,
+}
+
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Output folder (default `runs/<scenario file stem>/`).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}

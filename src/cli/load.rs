@@ -1,0 +1,52 @@
+//! Read a scenario named on the command line and check it, printing every diagnostic.
+
+use super::args::ScenarioArgs;
+use super::render::render;
+use super::Exit;
+use crate::frontend::check_scenario;
+use crate::scene::{BuildOptions, Override, Scene};
+use crate::scenario::{Diagnostic, SourceFile};
+
+/// A scenario that passed every check, with its source and the number of warnings printed.
+pub struct Loaded {
+    pub source: SourceFile,
+    pub scene: Scene,
+    pub warnings: usize,
+}
+
+/// Load, parse and check; diagnostics go to stderr. Errors give exit 1, an unreadable file 2.
+pub fn load(args: &ScenarioArgs) -> Result<Loaded, Exit> {
+    let shown = args.file.display().to_string();
+    let bytes = std::fs::read(&args.file).map_err(|e| {
+        eprintln!("error: cannot read scenario `{shown}`: {e}");
+        Exit::Usage
+    })?;
+    let mut overrides = Vec::new();
+    let mut bad = Vec::new();
+    for (i, text) in args.set.iter().enumerate() {
+        match Override::parse(text, i) {
+            Ok(o) => overrides.push(o),
+            Err(d) => bad.push(d),
+        }
+    }
+    let name = args.file.file_stem().map_or_else(|| "scenario".into(), |s| s.to_string_lossy().into_owned());
+    let options = BuildOptions { name, variant: args.variant.clone(), overrides };
+    let checked = check_scenario(&shown, &bytes, &options);
+    let diagnostics: Vec<&Diagnostic> = bad.iter().chain(&checked.diagnostics).collect();
+    for d in &diagnostics {
+        eprint!("{}", render(d, &checked.source, &args.set));
+    }
+    let errors = diagnostics.iter().filter(|d| d.is_error()).count();
+    let warnings = diagnostics.len() - errors;
+    match checked.scene {
+        Some(scene) if errors == 0 => Ok(Loaded { source: checked.source, scene, warnings }),
+        _ => {
+            eprintln!(
+                "{shown}: {errors} error{}, {warnings} warning{}",
+                if errors == 1 { "" } else { "s" },
+                if warnings == 1 { "" } else { "s" }
+            );
+            Err(Exit::ScenarioErrors)
+        }
+    }
+}

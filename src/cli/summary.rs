@@ -1,0 +1,158 @@
+//! The summary `check` prints: parameters, physics, particles per set, memory, time step.
+
+use crate::particles::{fill, FillReport};
+use crate::scene::{
+    boundary_layout, expected_time_step, BodyKind, Filter, GateMotion, ParamSource, ParamValue, PluginChoice, PluginValue,
+    ProbeKind, Scene, SoundSpeedRule, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE,
+};
+
+/// The seed paper's particle totals (Table 1), for comparison at the same spacing and model.
+const SEED_TOTALS: [(f64, &str, usize); 4] = [
+    (0.012, "repulsive", 59_223),
+    (0.010, "repulsive", 106_051),
+    (0.005, "repulsive", 744_391),
+    (0.005, "dynamic", 891_916),
+];
+
+pub fn print_summary(scene: &Scene, file: &str) {
+    println!("scenario  {} ({file})", scene.name);
+    if !scene.params.is_empty() {
+        println!("parameters");
+        for p in &scene.params {
+            let value = match &p.value {
+                ParamValue::Quantity(q) => q.to_string(),
+                ParamValue::Word(w) => w.clone(),
+            };
+            let from = match p.source {
+                ParamSource::Scenario => "",
+                ParamSource::Variant => "  (variant)",
+                ParamSource::CommandLine => "  (--set)",
+            };
+            println!("  {:<14} {value}{from}", p.name);
+        }
+    }
+    let f = &scene.fluid;
+    let rule = match f.sound_speed_rule {
+        SoundSpeedRule::Given => String::new(),
+        SoundSpeedRule::FactorOfMaxSpeed(k) => format!(" = {k} x max_speed {:.3} m/s", f.max_speed),
+    };
+    println!(
+        "fluid     {}: density {} kg/m^3, viscosity {} Pa*s, sound speed {:.3} m/s{rule}, eos {}",
+        f.name,
+        f.density,
+        f.viscosity,
+        f.sound_speed,
+        plugin(&f.eos)
+    );
+    let s = &scene.solver;
+    println!(
+        "solver    spacing {:.2} mm, h = {:.2} mm ({:.2} x spacing), CFL {}, end {} s, boundary {}",
+        s.spacing * 1e3,
+        s.smoothing_length * 1e3,
+        s.smoothing_length / s.spacing,
+        s.cfl,
+        s.end_time,
+        plugin(&s.boundary)
+    );
+    for (id, g) in scene.gates() {
+        let motion = match &g.motion {
+            GateMotion::Instant => "removed at t = 0".to_string(),
+            GateMotion::Lift { speed, start } => format!("lifted at {speed:.3} m/s from t = {start} s"),
+            GateMotion::Table(rows) => format!("lifted by a table of {} rows", rows.len()),
+        };
+        println!("gate      {} at {} = {} m: {motion}", scene.body(id).name, ["x", "y"][g.axis], g.position);
+    }
+    let Ok(layout) = boundary_layout(&s.boundary) else { return };
+    let particles = fill(scene, &layout);
+    print_particles(scene, &particles.report, layout.layers);
+
+    let fluid_n = particles.fluid.positions.len();
+    let boundary_n = particles.boundary.len();
+    let bytes = fluid_n * BYTES_PER_FLUID_PARTICLE + boundary_n * BYTES_PER_BOUNDARY_PARTICLE;
+    println!("memory    about {:.1} MB of particle state", bytes as f64 / 1e6);
+    let (dt, limit) = expected_time_step(scene);
+    let limit = match limit {
+        StepLimit::Acoustic => "Courant: h / (c_s + v_max)",
+        StepLimit::Viscous => "viscous: rho h^2 / (8 mu)",
+        StepLimit::BodyForce => "body force: sqrt(h / g)",
+    };
+    let steps = (s.end_time / dt).ceil();
+    println!("time step about {:.3e} s (limited by {limit}), about {steps:.0} steps to {} s", dt, s.end_time);
+    println!(
+        "          {:.2e} particle-steps in all",
+        steps * (fluid_n + boundary_n) as f64
+    );
+    for p in &scene.probes {
+        let what = match &p.kind {
+            ProbeKind::Force { body } => format!("force on `{}`", scene.body(*body).name),
+            ProbeKind::Velocity { at } => format!("velocity at ({}, {}, {}) m", at.x, at.y, at.z),
+            ProbeKind::Pressure { at } => format!("pressure at ({}, {}, {}) m", at.x, at.y, at.z),
+            ProbeKind::SurfaceHeight { x, y } => format!("free-surface height at ({x}, {y}) m"),
+        };
+        let filter = match p.filter {
+            Some(Filter::Triangular { width }) => format!(", triangular filter {:.1} ms", width * 1e3),
+            None => String::new(),
+        };
+        println!("probe     {}: {what}, every {:.2} ms{filter}", p.name, p.every * 1e3);
+    }
+    if let Some(vtk) = &scene.output.vtk {
+        let names: Vec<&str> =
+            vtk.fields.iter().filter_map(|f| crate::scene::Field::ALL.iter().find(|(g, _)| g == f).map(|(_, n)| *n)).collect();
+        println!("output    VTK every {:.1} ms: {}", vtk.every * 1e3, names.join(", "));
+    }
+    if scene.output.probe_csv && !scene.probes.is_empty() {
+        println!("output    one CSV per probe");
+    }
+}
+
+fn print_particles(scene: &Scene, report: &FillReport, layers: usize) {
+    println!("particles ({layers} boundary layer{})", if layers == 1 { "" } else { "s" });
+    println!(
+        "  fluid          {:>10}   (water volume {:.6} m^3 / spacing^3 = {:.0}, {:+.2}%)",
+        report.fluid_count,
+        report.water_volume,
+        report.expected_fluid_count,
+        100.0 * report.fluid_count_relative_difference
+    );
+    let mut boundary = 0;
+    for c in &report.boundary_counts {
+        let body = scene.body(c.body);
+        let kind = match body.kind {
+            BodyKind::Tank => "tank",
+            BodyKind::Obstacle { .. } => "obstacle",
+            BodyKind::Gate(_) => "gate",
+        };
+        println!("  {:<14} {:>10}   ({kind} boundary)", body.name, c.count);
+        boundary += c.count;
+    }
+    let total = report.fluid_count + boundary;
+    println!("  total          {total:>10}");
+    let dp = scene.solver.spacing;
+    for (seed_dp, model, n) in SEED_TOTALS {
+        if (dp - seed_dp).abs() < 1e-9 && scene.solver.boundary.name == model {
+            println!(
+                "  seed paper     {n:>10}   (Silvester & Cleary, Table 1, {model} at {:.0} mm: {:+.1}% here)",
+                seed_dp * 1e3,
+                100.0 * (total as f64 / n as f64 - 1.0)
+            );
+        }
+    }
+    for w in &report.warnings {
+        println!("  note: {w}");
+    }
+}
+
+fn plugin(p: &PluginChoice) -> String {
+    if p.settings.is_empty() {
+        return p.name.clone();
+    }
+    let settings: Vec<String> = p
+        .settings
+        .iter()
+        .map(|s| match &s.value {
+            PluginValue::Number(v) => format!("{} = {v}", s.key),
+            PluginValue::Word(w) => format!("{} = {w}", s.key),
+        })
+        .collect();
+    format!("{} {{ {} }}", p.name, settings.join(", "))
+}
