@@ -1,1 +1,14 @@
 //! Particle storage and the filling of a scene with particles.
+
+mod axis_samples;
+mod fill;
+mod filled;
+mod lattice;
+mod monotone;
+mod shell;
+mod wall_shells;
+mod water_volume;
+
+pub use fill::{estimate_counts, fill};
+pub use filled::{BodyCount, BoundarySet, FillReport, FillWarning, FilledParticles, FluidSet};
+pub use water_volume::exact_water_volume;

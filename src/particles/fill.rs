@@ -1,0 +1,123 @@
+//! Filling a scene: the fluid lattice, the boundary layers of every body, and the report.
+
+use crate::math::{Aabb, Real};
+use crate::scene::{BodyId, BodyKind, BoundaryLayout, Scene};
+
+use super::filled::{BodyCount, FillReport, FillWarning, FilledParticles};
+use super::lattice::FluidLattice;
+use super::shell::LayerShell;
+use super::wall_shells::{gate_shells, obstacle_shells, tank_shells};
+use super::water_volume::exact_water_volume;
+
+/// A layer tag is a `u8`.
+const MAX_LAYERS: usize = u8::MAX as usize + 1;
+
+/// Fills `scene` with fluid and boundary particles laid out as `layout` asks. Pure; never
+/// panics: what it cannot place is left out and said in the report's warnings.
+pub fn fill(scene: &Scene, layout: &BoundaryLayout) -> FilledParticles {
+    let plan = FillPlan::new(scene, layout);
+    let mut out = FilledParticles::default();
+    if let Some(lattice) = &plan.lattice {
+        let _ = out.fluid.positions.try_reserve(usize::try_from(lattice.count()).unwrap_or(0));
+        lattice.fill(&mut out.fluid.positions);
+    }
+    let boundary = &mut out.boundary;
+    let mut boundary_counts = Vec::with_capacity(plan.bodies.len());
+    for (body, shells) in &plan.bodies {
+        let before = boundary.len();
+        for shell in shells {
+            shell.for_each(|p, n| {
+                boundary.positions.push(p);
+                boundary.normals.push(n);
+                boundary.body.push(*body);
+                boundary.layer.push(shell.layer);
+            });
+        }
+        boundary_counts.push(BodyCount { body: *body, count: boundary.len() - before });
+    }
+    out.report = plan.report(out.fluid.positions.len(), boundary_counts);
+    out
+}
+
+/// The (fluid, boundary) particle counts `fill` would produce, in closed form and without
+/// allocating particles, so absurd counts can be refused first. Saturates at `usize::MAX`.
+pub fn estimate_counts(scene: &Scene, layout: &BoundaryLayout) -> (usize, usize) {
+    let plan = FillPlan::new(scene, layout);
+    let fluid = plan.lattice.as_ref().map_or(0, FluidLattice::count);
+    let boundary =
+        plan.bodies.iter().flat_map(|(_, shells)| shells.iter().map(LayerShell::count)).fold(0u64, u64::saturating_add);
+    let to_usize = |n: u64| usize::try_from(n).unwrap_or(usize::MAX);
+    (to_usize(fluid), to_usize(boundary))
+}
+
+/// What to place, decided once and shared by `fill` and `estimate_counts` so they agree exactly.
+struct FillPlan {
+    dp: Real,
+    water_volume: Real,
+    lattice: Option<FluidLattice>,
+    bodies: Vec<(BodyId, Vec<LayerShell>)>,
+    warnings: Vec<FillWarning>,
+}
+
+impl FillPlan {
+    fn new(scene: &Scene, layout: &BoundaryLayout) -> Self {
+        let dp = scene.solver.spacing;
+        let tank = scene.tank.shape;
+        let water: Vec<Aabb> = scene.water.iter().map(|w| w.region).collect();
+        let solids: Vec<Aabb> = scene
+            .obstacles()
+            .map(|(_, shape)| *shape)
+            .chain(scene.gates().filter_map(|(_, g)| g.solid(&tank, dp, layout)))
+            .collect();
+        let mut plan = FillPlan {
+            dp,
+            water_volume: exact_water_volume(&tank, &water, &solids),
+            lattice: None,
+            bodies: Vec::new(),
+            warnings: Vec::new(),
+        };
+        if !(dp > 0.0 && dp.is_finite()) {
+            plan.warnings.push(FillWarning::InvalidSpacing(dp));
+            return plan;
+        }
+        plan.lattice = Some(FluidLattice::new(&tank, dp, &water, &solids));
+        let layers = layout.layers.min(MAX_LAYERS);
+        if layers < layout.layers {
+            plan.warnings.push(FillWarning::TooManyLayers { wanted: layout.layers, placed: layers });
+        }
+        let depths: Vec<Real> = (0..layers).map(|k| (layout.first_layer_depth + k as Real) * dp).collect();
+        for (i, body) in scene.bodies.iter().enumerate() {
+            let id = BodyId(i);
+            let shells = match &body.kind {
+                BodyKind::Tank => tank_shells(&scene.tank, dp, &depths),
+                BodyKind::Obstacle { shape } => {
+                    let shells = obstacle_shells(shape, &tank, dp, &depths);
+                    if shells.len() < layers {
+                        plan.warnings.push(FillWarning::ObstacleTooThin {
+                            body: id,
+                            placed: shells.len(),
+                            wanted: layers,
+                        });
+                    }
+                    shells
+                }
+                BodyKind::Gate(gate) => gate_shells(gate, &tank, dp, &depths),
+            };
+            plan.bodies.push((id, shells));
+        }
+        plan
+    }
+
+    fn report(self, fluid_count: usize, boundary_counts: Vec<BodyCount>) -> FillReport {
+        let expected = if self.dp > 0.0 { self.water_volume / self.dp.powi(3) } else { 0.0 };
+        let difference = if expected > 0.0 { (fluid_count as Real - expected) / expected } else { 0.0 };
+        FillReport {
+            fluid_count,
+            boundary_counts,
+            water_volume: self.water_volume,
+            expected_fluid_count: expected,
+            fluid_count_relative_difference: difference,
+            warnings: self.warnings,
+        }
+    }
+}
