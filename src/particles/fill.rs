@@ -67,7 +67,8 @@ impl FillPlan {
         let solids: Vec<Aabb> = scene
             .obstacles()
             .map(|(_, shape)| *shape)
-            .chain(scene.gates().filter_map(|(_, g)| g.solid(&tank, dp, layout)))
+            // A gate normal to z is not one the model describes; `gate_shells` skips it too.
+            .chain(scene.gates().filter(|(_, g)| g.axis <= 1).filter_map(|(_, g)| g.solid(&tank, dp, layout)))
             .collect();
         let mut plan = FillPlan {
             dp,
