@@ -4,8 +4,8 @@ use super::args::ScenarioArgs;
 use super::render::render;
 use super::Exit;
 use crate::frontend::check_scenario;
-use crate::scene::{BuildOptions, Override, Scene};
 use crate::scenario::{Diagnostic, SourceFile};
+use crate::scene::{BuildOptions, Override, Scene};
 
 /// A scenario that passed every check, with its source and the number of warnings printed.
 pub struct Loaded {

@@ -45,7 +45,11 @@ fn snippet(out: &mut String, src: &SourceFile, start: usize, end: usize, note: &
     let _ = writeln!(out, "{:width$} |", "");
     let _ = writeln!(out, "{line} | {}", text.replace('\t', " "));
     let (end_line, end_col) = src.line_col(end);
-    let len = if end_line == line { end_col.saturating_sub(col).max(1) } else { text.chars().count().saturating_sub(col - 1).max(1) };
+    let len = if end_line == line {
+        end_col.saturating_sub(col).max(1)
+    } else {
+        text.chars().count().saturating_sub(col - 1).max(1)
+    };
     let pad = " ".repeat(col - 1);
     let _ = writeln!(out, "{:width$} | {pad}{}{}{note}", "", "^".repeat(len), if note.is_empty() { "" } else { " " });
 }

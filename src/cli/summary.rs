@@ -2,8 +2,8 @@
 
 use crate::particles::{fill, FillReport};
 use crate::scene::{
-    boundary_layout, expected_time_step, BodyKind, Filter, GateMotion, ParamSource, ParamValue, PluginChoice, PluginValue,
-    ProbeKind, Scene, SoundSpeedRule, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE,
+    boundary_layout, expected_time_step, BodyKind, Filter, GateMotion, ParamSource, ParamValue, PluginChoice,
+    PluginValue, ProbeKind, Scene, SoundSpeedRule, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE,
 };
 
 /// The seed paper's particle totals (Table 1), for comparison at the same spacing and model.
@@ -78,10 +78,7 @@ pub fn print_summary(scene: &Scene, file: &str) {
     };
     let steps = (s.end_time / dt).ceil();
     println!("time step about {:.3e} s (limited by {limit}), about {steps:.0} steps to {} s", dt, s.end_time);
-    println!(
-        "          {:.2e} particle-steps in all",
-        steps * (fluid_n + boundary_n) as f64
-    );
+    println!("          {:.2e} particle-steps in all", steps * (fluid_n + boundary_n) as f64);
     for p in &scene.probes {
         let what = match &p.kind {
             ProbeKind::Force { body } => format!("force on `{}`", scene.body(*body).name),
@@ -96,8 +93,11 @@ pub fn print_summary(scene: &Scene, file: &str) {
         println!("probe     {}: {what}, every {:.2} ms{filter}", p.name, p.every * 1e3);
     }
     if let Some(vtk) = &scene.output.vtk {
-        let names: Vec<&str> =
-            vtk.fields.iter().filter_map(|f| crate::scene::Field::ALL.iter().find(|(g, _)| g == f).map(|(_, n)| *n)).collect();
+        let names: Vec<&str> = vtk
+            .fields
+            .iter()
+            .filter_map(|f| crate::scene::Field::ALL.iter().find(|(g, _)| g == f).map(|(_, n)| *n))
+            .collect();
         println!("output    VTK every {:.1} ms: {}", vtk.every * 1e3, names.join(", "));
     }
     if scene.output.probe_csv && !scene.probes.is_empty() {

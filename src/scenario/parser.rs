@@ -4,8 +4,7 @@ use super::source::SourceFile;
 use super::syntax::{Document, Value};
 
 pub const TOP_LEVEL_KEYWORDS: &[&str] = &[
-    "scenario", "param", "fluid", "plugin", "tank", "obstacle", "water", "gate", "solver", "probe",
-    "output", "variant",
+    "scenario", "param", "fluid", "plugin", "tank", "obstacle", "water", "gate", "solver", "probe", "output", "variant",
 ];
 
 pub fn parse(_source: &SourceFile) -> (Document, Vec<Diagnostic>) {

@@ -14,9 +14,7 @@ impl SourceFile {
     /// A source from text already known to be valid UTF-8.
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
         let text = text.into();
-        let line_starts = std::iter::once(0)
-            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
-            .collect();
+        let line_starts = std::iter::once(0).chain(text.match_indices('\n').map(|(i, _)| i + 1)).collect();
         SourceFile { name: name.into(), text, line_starts }
     }
 
@@ -29,8 +27,7 @@ impl SourceFile {
                 let good = err.valid_up_to();
                 let text = String::from_utf8_lossy(bytes).into_owned();
                 let bad_len = err.error_len().unwrap_or(bytes.len() - good);
-                let shown: Vec<String> =
-                    bytes[good..good + bad_len].iter().map(|b| format!("0x{b:02x}")).collect();
+                let shown: Vec<String> = bytes[good..good + bad_len].iter().map(|b| format!("0x{b:02x}")).collect();
                 let diag = Diagnostic::error(
                     DiagnosticKind::NotUtf8,
                     // The lossy text keeps the valid prefix byte for byte, so `good` is the

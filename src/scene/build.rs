@@ -35,12 +35,20 @@ pub fn build(doc: &Document, options: &BuildOptions) -> BuildOutcome {
             None => {
                 let names: Vec<&str> = variants.iter().map(|(v, _)| v.name.as_str()).collect();
                 let hint = did_you_mean(chosen, names.iter().copied()).unwrap_or_else(|| {
-                    if names.is_empty() { "the scenario declares no variants".into() } else { format!("variants: {}", names.join(", ")) }
+                    if names.is_empty() {
+                        "the scenario declares no variants".into()
+                    } else {
+                        format!("variants: {}", names.join(", "))
+                    }
                 });
                 diags.push(
-                    Diagnostic::error(DiagnosticKind::UnknownName, Span::default(), format!("the scenario has no variant `{chosen}`"))
-                        .with_hint(hint)
-                        .with_origin(Origin::Argument),
+                    Diagnostic::error(
+                        DiagnosticKind::UnknownName,
+                        Span::default(),
+                        format!("the scenario has no variant `{chosen}`"),
+                    )
+                    .with_hint(hint)
+                    .with_origin(Origin::Argument),
                 );
             }
         }
@@ -71,28 +79,51 @@ fn single<'a>(cx: &mut Cx, doc: &'a Document, keyword: &'a str, required: bool, 
     let first = all.next();
     for extra in all {
         cx.diags.push(
-            Diagnostic::error(DiagnosticKind::DuplicateName, extra.keyword.span, format!("a scene has one `{keyword}`; this is a second"))
-                .with_label(first.map_or(extra.keyword.span, |f| f.keyword.span), "the first"),
+            Diagnostic::error(
+                DiagnosticKind::DuplicateName,
+                extra.keyword.span,
+                format!("a scene has one `{keyword}`; this is a second"),
+            )
+            .with_label(first.map_or(extra.keyword.span, |f| f.keyword.span), "the first"),
         );
     }
     if first.is_none() && required {
         cx.diags.push(
-            Diagnostic::error(DiagnosticKind::MissingEntity, Span::default(), format!("the scenario has no `{keyword}`"))
-                .with_hint(format!("add `{example}`")),
+            Diagnostic::error(
+                DiagnosticKind::MissingEntity,
+                Span::default(),
+                format!("the scenario has no `{keyword}`"),
+            )
+            .with_hint(format!("add `{example}`")),
         );
     }
     first
 }
 
-fn lower_entities(cx: &mut Cx, doc: &Document, options: &BuildOptions, variants: Vec<super::model::Variant>) -> Option<Scene> {
+fn lower_entities(
+    cx: &mut Cx,
+    doc: &Document,
+    options: &BuildOptions,
+    variants: Vec<super::model::Variant>,
+) -> Option<Scene> {
     let tank_e = single(cx, doc, "tank", true, "tank { min = (0, 0, 0) m  max = (1.6, 0.61, 0.75) m }");
     let solver_e = single(cx, doc, "solver", true, "solver { spacing = 12 mm  end_time = 2 s  boundary = repulsive }");
-    let fluid_e = single(cx, doc, "fluid", true, "fluid water { density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 10 x max_speed }");
+    let fluid_e = single(
+        cx,
+        doc,
+        "fluid",
+        true,
+        "fluid water { density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 10 x max_speed }",
+    );
     let output_e = single(cx, doc, "output", false, "");
     if entities(doc, "water").next().is_none() {
         cx.diags.push(
-            Diagnostic::error(DiagnosticKind::MissingEntity, Span::default(), "the scenario has no `water`: nothing would move")
-                .with_hint("add `water reservoir { min = (0, 0, 0) m  max = (0.4, 0.61, 0.3) m }`"),
+            Diagnostic::error(
+                DiagnosticKind::MissingEntity,
+                Span::default(),
+                "the scenario has no `water`: nothing would move",
+            )
+            .with_hint("add `water reservoir { min = (0, 0, 0) m  max = (0.4, 0.61, 0.3) m }`"),
         );
     }
 
@@ -113,8 +144,12 @@ fn lower_entities(cx: &mut Cx, doc: &Document, options: &BuildOptions, variants:
             if let Some(i) = water.iter().position(|x: &super::model::WaterVolume| x.name == w.name) {
                 let first = spans.water[i];
                 cx.diags.push(
-                    Diagnostic::error(DiagnosticKind::DuplicateName, e.labels[0].span, format!("water `{}` is declared twice", w.name))
-                        .with_label(first, "first declared here"),
+                    Diagnostic::error(
+                        DiagnosticKind::DuplicateName,
+                        e.labels[0].span,
+                        format!("water `{}` is declared twice", w.name),
+                    )
+                    .with_label(first, "first declared here"),
                 );
                 continue;
             }
@@ -140,7 +175,11 @@ fn lower_entities(cx: &mut Cx, doc: &Document, options: &BuildOptions, variants:
     attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &EQUATIONS_OF_STATE, "equation of state");
     for (name, span, _) in &plugin_blocks {
         if name != &solver.boundary.name && name != &fluid.eos.name {
-            cx.warn(DiagnosticKind::UnusedPlugin, *span, format!("settings for plugin `{name}`, which this scene does not use"));
+            cx.warn(
+                DiagnosticKind::UnusedPlugin,
+                *span,
+                format!("settings for plugin `{name}`, which this scene does not use"),
+            );
         }
     }
 
@@ -148,7 +187,11 @@ fn lower_entities(cx: &mut Cx, doc: &Document, options: &BuildOptions, variants:
     for e in entities(doc, "probe") {
         if let Some((p, place_span)) = probe::lower_probe(cx, e, &bodies_out) {
             if probes.iter().any(|q: &super::model::Probe| q.name == p.name) {
-                cx.error(DiagnosticKind::DuplicateName, e.labels[1].span, format!("probe `{}` is declared twice", p.name));
+                cx.error(
+                    DiagnosticKind::DuplicateName,
+                    e.labels[1].span,
+                    format!("probe `{}` is declared twice", p.name),
+                );
                 continue;
             }
             probes.push(p);
@@ -193,8 +236,12 @@ fn add_body(cx: &mut Cx, bodies: &mut Vec<Body>, spans: &mut Vec<Span>, body: Bo
     let span = e.labels.first().map_or(e.keyword.span, |l| l.span);
     if let Some(i) = bodies.iter().position(|b| b.name == body.name) {
         cx.diags.push(
-            Diagnostic::error(DiagnosticKind::DuplicateName, span, format!("a body called `{}` already exists", body.name))
-                .with_label(spans[i], "first declared here"),
+            Diagnostic::error(
+                DiagnosticKind::DuplicateName,
+                span,
+                format!("a body called `{}` already exists", body.name),
+            )
+            .with_label(spans[i], "first declared here"),
         );
         return;
     }
@@ -209,8 +256,12 @@ fn plugin_settings(cx: &mut Cx, doc: &Document) -> Vec<(String, Span, Vec<Plugin
             if let Some((_, first, _)) = out.iter().find(|(n, _, _)| n == &name) {
                 let first = *first;
                 cx.diags.push(
-                    Diagnostic::error(DiagnosticKind::DuplicateName, span, format!("plugin `{name}` has two settings blocks"))
-                        .with_label(first, "the first"),
+                    Diagnostic::error(
+                        DiagnosticKind::DuplicateName,
+                        span,
+                        format!("plugin `{name}` has two settings blocks"),
+                    )
+                    .with_label(first, "the first"),
                 );
                 continue;
             }
@@ -233,7 +284,12 @@ fn attach_plugin(
         let hint = did_you_mean(&choice.name, known.iter().copied())
             .unwrap_or_else(|| format!("available: {}", known.join(", ")));
         cx.diags.push(
-            Diagnostic::error(DiagnosticKind::UnknownPlugin, span, format!("no {role} plugin called `{}`", choice.name)).with_hint(hint),
+            Diagnostic::error(
+                DiagnosticKind::UnknownPlugin,
+                span,
+                format!("no {role} plugin called `{}`", choice.name),
+            )
+            .with_hint(hint),
         );
         return;
     }

@@ -27,13 +27,20 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         cx.error(
             DiagnosticKind::InvalidValue,
             spans.bodies[0],
-            format!("the spacing {:.4} m leaves fewer than 4 particles across the tank ({smallest_tank_side:.4} m)", dp),
+            format!(
+                "the spacing {:.4} m leaves fewer than 4 particles across the tank ({smallest_tank_side:.4} m)",
+                dp
+            ),
         );
         return;
     }
     for (i, w) in scene.water.iter().enumerate() {
         if !tank.contains_box(&w.region, TOL) {
-            cx.error(DiagnosticKind::OutsideTank, spans.water[i], format!("water `{}` reaches outside the tank", w.name));
+            cx.error(
+                DiagnosticKind::OutsideTank,
+                spans.water[i],
+                format!("water `{}` reaches outside the tank", w.name),
+            );
         } else if w.region.size().min() < 2.0 * dp {
             cx.warn(
                 DiagnosticKind::TooCoarse,

@@ -23,13 +23,21 @@ impl<'a> Fields<'a> {
                 let hint = did_you_mean(key, allowed.iter().copied())
                     .unwrap_or_else(|| format!("{what} takes: {}", allowed.join(", ")));
                 cx.diags.push(
-                    Diagnostic::error(DiagnosticKind::UnknownKey, entry.key.span, format!("{what} has no setting `{key}`"))
-                        .with_hint(hint),
+                    Diagnostic::error(
+                        DiagnosticKind::UnknownKey,
+                        entry.key.span,
+                        format!("{what} has no setting `{key}`"),
+                    )
+                    .with_hint(hint),
                 );
             } else if let Some(first) = block.entries[..i].iter().find(|e| e.key.text == key) {
                 cx.diags.push(
-                    Diagnostic::error(DiagnosticKind::DuplicateKey, entry.key.span, format!("`{key}` is set twice in {what}"))
-                        .with_label(first.key.span, "first set here"),
+                    Diagnostic::error(
+                        DiagnosticKind::DuplicateKey,
+                        entry.key.span,
+                        format!("`{key}` is set twice in {what}"),
+                    )
+                    .with_label(first.key.span, "first set here"),
                 );
             }
         }

@@ -19,7 +19,9 @@ pub fn boundary_layout(choice: &PluginChoice) -> Result<BoundaryLayout, String> 
         "dynamic" => {
             let layers = choice.number("layers").unwrap_or(2.0);
             if layers.fract() != 0.0 || !(1.0..=8.0).contains(&layers) {
-                return Err(format!("`layers` of the dynamic boundary must be a whole number from 1 to 8, got {layers}"));
+                return Err(format!(
+                    "`layers` of the dynamic boundary must be a whole number from 1 to 8, got {layers}"
+                ));
             }
             Ok(BoundaryLayout { layers: layers as usize, first_layer_depth: 0.5 })
         }

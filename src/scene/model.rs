@@ -129,7 +129,9 @@ pub enum BodyKind {
     /// The tank: fluid inside, boundary layers outside its faces.
     Tank,
     /// A box obstacle such as the column: fluid outside, boundary layers inside its faces.
-    Obstacle { shape: Aabb },
+    Obstacle {
+        shape: Aabb,
+    },
     Gate(Gate),
 }
 
@@ -203,11 +205,20 @@ pub struct Probe {
 #[derive(Debug, Clone, PartialEq)]
 pub enum ProbeKind {
     /// Net force that the fluid exerts on a body.
-    Force { body: BodyId },
-    Velocity { at: Vec3 },
-    Pressure { at: Vec3 },
+    Force {
+        body: BodyId,
+    },
+    Velocity {
+        at: Vec3,
+    },
+    Pressure {
+        at: Vec3,
+    },
     /// Free-surface height at (x, y).
-    SurfaceHeight { x: Real, y: Real },
+    SurfaceHeight {
+        x: Real,
+        y: Real,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -30,8 +30,12 @@ impl Override {
         };
         let name_trim = name.trim();
         if name_trim.is_empty() {
-            return Err(Diagnostic::error(DiagnosticKind::UnexpectedToken, Span::new(0, 1), "missing parameter name before `=`")
-                .with_origin(origin));
+            return Err(Diagnostic::error(
+                DiagnosticKind::UnexpectedToken,
+                Span::new(0, 1),
+                "missing parameter name before `=`",
+            )
+            .with_origin(origin));
         }
         let offset = name.len() + 1;
         let mut value = parse_value(value).map_err(|d| shifted(d, offset).with_origin(origin))?;
@@ -174,7 +178,11 @@ fn literal(v: &Value) -> Result<ParamValue, Diagnostic> {
 }
 
 /// Read every `variant NAME { param = value ... }`, checking each against the declarations.
-pub fn read_variants<'a>(doc: &'a Document, table: &ParamTable, diags: &mut Vec<Diagnostic>) -> Vec<(Variant, &'a Entity)> {
+pub fn read_variants<'a>(
+    doc: &'a Document,
+    table: &ParamTable,
+    diags: &mut Vec<Diagnostic>,
+) -> Vec<(Variant, &'a Entity)> {
     let mut out: Vec<(Variant, &Entity)> = Vec::new();
     for item in &doc.items {
         let Item::Entity(e) = item else { continue };
@@ -190,8 +198,12 @@ pub fn read_variants<'a>(doc: &'a Document, table: &ParamTable, diags: &mut Vec<
         };
         if let Some((_, first)) = out.iter().find(|(v, _)| v.name == name.text) {
             diags.push(
-                Diagnostic::error(DiagnosticKind::DuplicateName, name.span, format!("variant `{}` is declared twice", name.text))
-                    .with_label(first.labels[0].span, "first declared here"),
+                Diagnostic::error(
+                    DiagnosticKind::DuplicateName,
+                    name.span,
+                    format!("variant `{}` is declared twice", name.text),
+                )
+                .with_label(first.labels[0].span, "first declared here"),
             );
             continue;
         }
@@ -200,7 +212,9 @@ pub fn read_variants<'a>(doc: &'a Document, table: &ParamTable, diags: &mut Vec<
         let mut assignments = Vec::new();
         for entry in &e.body.entries {
             match scratch.assign(&entry.key.text, entry.key.span, &entry.value, ParamSource::Variant) {
-                Ok(()) => assignments.push((entry.key.text.clone(), scratch.get(&entry.key.text).unwrap().value.clone())),
+                Ok(()) => {
+                    assignments.push((entry.key.text.clone(), scratch.get(&entry.key.text).unwrap().value.clone()))
+                }
                 Err(d) => diags.push(d),
             }
         }

@@ -50,11 +50,8 @@ impl Cx<'_> {
         match self.params.get(name) {
             Some(p) => Some(p.value.clone()),
             None => {
-                let mut d = Diagnostic::error(
-                    DiagnosticKind::UnknownParam,
-                    span,
-                    format!("no parameter `{name}` is declared"),
-                );
+                let mut d =
+                    Diagnostic::error(DiagnosticKind::UnknownParam, span, format!("no parameter `{name}` is declared"));
                 d = d.with_hint(match self.params.suggest(name) {
                     Some(s) => s,
                     None => format!("declare it first: `param {name} = ...`"),
@@ -170,7 +167,9 @@ impl Cx<'_> {
             ValueKind::Word { word, settings: None } => Some((word.text.clone(), word.span)),
             ValueKind::ParamRef(id) => match self.param(&id.text, id.span)? {
                 ParamValue::Word(w) => Some((w, v.span)),
-                ParamValue::Quantity(q) => self.fail(wrong_type(v.span, key, "a word", &format!("`${}` = {q}", id.text))),
+                ParamValue::Quantity(q) => {
+                    self.fail(wrong_type(v.span, key, "a word", &format!("`${}` = {q}", id.text)))
+                }
             },
             other => self.fail(wrong_type(v.span, key, "a word", describe(other))),
         }
@@ -197,9 +196,5 @@ impl Cx<'_> {
 }
 
 pub fn wrong_type(span: Span, key: &str, wanted: &str, found: &str) -> Diagnostic {
-    Diagnostic::error(
-        DiagnosticKind::WrongValueType,
-        span,
-        format!("`{key}` needs {wanted}, found {found}"),
-    )
+    Diagnostic::error(DiagnosticKind::WrongValueType, span, format!("`{key}` needs {wanted}, found {found}"))
 }

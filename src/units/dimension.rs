@@ -22,7 +22,8 @@ impl Dim {
         Dim { mass, length, time }
     }
 
-    pub fn mul(self, o: Dim) -> Dim {
+    /// The dimension of a product.
+    pub fn times(self, o: Dim) -> Dim {
         Dim::new(self.mass + o.mass, self.length + o.length, self.time + o.time)
     }
 

@@ -83,7 +83,7 @@ pub fn parse_unit(text: &str) -> Result<(f64, Dim), UnitError> {
             }
             let power = if dividing { -power } else { power };
             factor *= f.powi(power);
-            dim = dim.mul(d.pow(power as i8));
+            dim = dim.times(d.pow(power as i8));
             expect_atom = false;
         } else if c == '*' || c == '·' || c == '/' {
             if expect_atom {
@@ -129,9 +129,9 @@ mod tests {
     fn bad_units_are_errors_with_position() {
         let e = parse_unit("kg/mm^x").unwrap_err();
         assert_eq!(e.at, 5);
-        let e = parse_unit("mn").unwrap_err();
-        assert_eq!(e.at, 0);
-        assert!(e.hint.unwrap().contains("mm"));
+        let e = parse_unit("kg/Paa").unwrap_err();
+        assert_eq!(e.at, 3);
+        assert!(e.hint.unwrap().contains("`Pa`"));
         assert!(parse_unit("m/").is_err());
         assert!(parse_unit("/s").is_err());
     }

@@ -2,11 +2,11 @@
 
 use super::tank::lower_box;
 use crate::math::{Aabb, Vec3};
+use crate::scenario::syntax::{Entity, Ident};
+use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::WaterVolume;
-use crate::scenario::syntax::{Entity, Ident};
-use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::units::Dim;
 
 /// The single name label of an entity such as `obstacle column`.
@@ -14,8 +14,12 @@ pub fn name_label<'a>(cx: &mut Cx, e: &'a Entity, example: &str) -> Option<&'a I
     match e.labels.as_slice() {
         [name] => Some(name),
         [] => cx.fail(
-            Diagnostic::error(DiagnosticKind::MissingKey, e.keyword.span, format!("this {} needs a name", e.keyword.text))
-                .with_hint(format!("write `{example}`")),
+            Diagnostic::error(
+                DiagnosticKind::MissingKey,
+                e.keyword.span,
+                format!("this {} needs a name", e.keyword.text),
+            )
+            .with_hint(format!("write `{example}`")),
         ),
         [_, extra, ..] => cx.fail(Diagnostic::error(
             DiagnosticKind::UnexpectedToken,
@@ -40,8 +44,12 @@ pub fn lower_water(cx: &mut Cx, e: &Entity, tank: &Aabb) -> Option<WaterVolume> 
     if let Some(depth_v) = f.get("depth") {
         if f.get("min").is_some() || f.get("max").is_some() {
             return cx.fail(
-                Diagnostic::error(DiagnosticKind::InvalidValue, depth_v.span, format!("{what} has both `depth` and a box"))
-                    .with_hint("a bed is `depth = 10 mm` alone; a block is `min`/`max`"),
+                Diagnostic::error(
+                    DiagnosticKind::InvalidValue,
+                    depth_v.span,
+                    format!("{what} has both `depth` and a box"),
+                )
+                .with_hint("a bed is `depth = 10 mm` alone; a block is `min`/`max`"),
             );
         }
         let depth = cx.positive(depth_v, "depth", Dim::LENGTH)?;

@@ -1,12 +1,12 @@
 //! `fluid NAME { density viscosity sound_speed max_speed eos }` and `plugin NAME { ... }`.
 
 use crate::math::Real;
+use crate::scenario::syntax::{Entity, ValueKind};
+use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{Fluid, ParamValue, PluginChoice, PluginSetting, PluginValue, SoundSpeedRule};
 use crate::scene::values::{describe, wrong_type};
-use crate::scenario::syntax::{Entity, ValueKind};
-use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::units::Dim;
 
 /// The fluid, and the span of its EOS plugin's name. `default_max_speed` is sqrt(2 g H) of the
@@ -16,7 +16,8 @@ pub fn lower_fluid(cx: &mut Cx, e: &Entity, default_max_speed: Real) -> Option<(
     let keys = ["density", "viscosity", "sound_speed", "max_speed", "eos"];
     let f = Fields::new(cx, &e.body, "the fluid", e.keyword.span, &keys);
     let density = f.require(cx, "density", "1000 kg/m^3").and_then(|v| cx.positive(v, "density", Dim::DENSITY));
-    let viscosity = f.require(cx, "viscosity", "0.001 Pa*s").and_then(|v| cx.quantity(v, "viscosity", Dim::DYNAMIC_VISCOSITY));
+    let viscosity =
+        f.require(cx, "viscosity", "0.001 Pa*s").and_then(|v| cx.quantity(v, "viscosity", Dim::DYNAMIC_VISCOSITY));
     if let (Some(mu), Some(v)) = (viscosity, f.get("viscosity")) {
         if mu < 0.0 {
             cx.error(DiagnosticKind::InvalidValue, v.span, "`viscosity` cannot be negative");
@@ -36,8 +37,12 @@ pub fn lower_fluid(cx: &mut Cx, e: &Entity, default_max_speed: Real) -> Option<(
             Some((k * max_speed?, SoundSpeedRule::FactorOfMaxSpeed(k)))
         }
         ValueKind::Multiple { of, .. } => cx.fail(
-            Diagnostic::error(DiagnosticKind::UnknownName, of.span, format!("`sound_speed` is a multiple of `max_speed`, not of `{}`", of.text))
-                .with_hint("write `sound_speed = 10 x max_speed` or a speed such as `25 m/s`"),
+            Diagnostic::error(
+                DiagnosticKind::UnknownName,
+                of.span,
+                format!("`sound_speed` is a multiple of `max_speed`, not of `{}`", of.text),
+            )
+            .with_hint("write `sound_speed = 10 x max_speed` or a speed such as `25 m/s`"),
         ),
         _ => cx.positive(v, "sound_speed", Dim::SPEED).map(|c| (c, SoundSpeedRule::Given)),
     });
@@ -64,8 +69,12 @@ pub fn lower_plugin_settings(cx: &mut Cx, e: &Entity) -> Option<(String, Span, V
         let key = entry.key.text.as_str();
         if let Some(first) = e.body.entries[..i].iter().find(|x| x.key.text == key) {
             cx.diags.push(
-                Diagnostic::error(DiagnosticKind::DuplicateKey, entry.key.span, format!("`{key}` is set twice for plugin `{}`", name.text))
-                    .with_label(first.key.span, "first set here"),
+                Diagnostic::error(
+                    DiagnosticKind::DuplicateKey,
+                    entry.key.span,
+                    format!("`{key}` is set twice for plugin `{}`", name.text),
+                )
+                .with_label(first.key.span, "first set here"),
             );
             continue;
         }

@@ -2,11 +2,11 @@
 
 use super::bodies::name_label;
 use crate::math::{Aabb, Real};
+use crate::scenario::syntax::{Entity, Value, ValueKind};
+use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{Gate, GateMotion, WaterVolume};
-use crate::scenario::syntax::{Entity, Value, ValueKind};
-use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::units::Dim;
 
 /// Lower a gate; `water` gives the side it holds water on and the height it must clear.
@@ -35,7 +35,10 @@ pub fn lower_gate(cx: &mut Cx, e: &Entity, tank: &Aabb, water: &[WaterVolume]) -
         return cx.fail(Diagnostic::error(
             DiagnosticKind::OutsideTank,
             pos_v.span,
-            format!("{what} lies outside the tank, which spans {:.4} to {:.4} m along this axis", tank.min[axis], tank.max[axis]),
+            format!(
+                "{what} lies outside the tank, which spans {:.4} to {:.4} m along this axis",
+                tank.min[axis], tank.max[axis]
+            ),
         ));
     }
     let top = match f.get("top") {
@@ -127,8 +130,12 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
                 }
                 _ => {
                     return cx.fail(
-                        Diagnostic::error(DiagnosticKind::MissingKey, word.span, "a lifting gate needs exactly one of `speed` and `opening_time`")
-                            .with_hint("write `lift { opening_time = 0.1 s }` or `lift { speed = 3 m/s }`"),
+                        Diagnostic::error(
+                            DiagnosticKind::MissingKey,
+                            word.span,
+                            "a lifting gate needs exactly one of `speed` and `opening_time`",
+                        )
+                        .with_hint("write `lift { opening_time = 0.1 s }` or `lift { speed = 3 m/s }`"),
                     )
                 }
             };
@@ -140,8 +147,12 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
             lower_table(cx, rows_v).map(GateMotion::Table)
         }
         other => {
-            let hint = crate::scenario::did_you_mean(other, KINDS).unwrap_or_else(|| format!("choose one of: {}", KINDS.join(", ")));
-            cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, word.span, format!("`{other}` is not a gate motion")).with_hint(hint))
+            let hint = crate::scenario::did_you_mean(other, KINDS)
+                .unwrap_or_else(|| format!("choose one of: {}", KINDS.join(", ")));
+            cx.fail(
+                Diagnostic::error(DiagnosticKind::InvalidValue, word.span, format!("`{other}` is not a gate motion"))
+                    .with_hint(hint),
+            )
         }
     }
 }
@@ -149,7 +160,12 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
 /// Rows of (time, lift height), times strictly increasing from zero or later.
 fn lower_table(cx: &mut Cx, v: &Value) -> Option<Vec<(Real, Real)>> {
     let ValueKind::List(rows) = &v.kind else {
-        return cx.fail(crate::scene::values::wrong_type(v.span, "rows", "a list of (time, lift) rows", crate::scene::values::describe(&v.kind)));
+        return cx.fail(crate::scene::values::wrong_type(
+            v.span,
+            "rows",
+            "a list of (time, lift) rows",
+            crate::scene::values::describe(&v.kind),
+        ));
     };
     let mut out: Vec<(Real, Real)> = Vec::with_capacity(rows.len());
     for row in rows {
@@ -157,14 +173,22 @@ fn lower_table(cx: &mut Cx, v: &Value) -> Option<Vec<(Real, Real)>> {
         let (t, h) = (xs[0], xs[1]);
         if t < 0.0 || h < 0.0 || out.last().is_some_and(|&(t0, _)| t <= t0) {
             return cx.fail(
-                Diagnostic::error(DiagnosticKind::InvalidValue, row.span, "table rows need times that increase from zero and lifts of zero or more")
-                    .with_hint("for example `[(0 s, 0 m), (50 ms, 0.1 m), (0.1 s, 0.4 m)]`"),
+                Diagnostic::error(
+                    DiagnosticKind::InvalidValue,
+                    row.span,
+                    "table rows need times that increase from zero and lifts of zero or more",
+                )
+                .with_hint("for example `[(0 s, 0 m), (50 ms, 0.1 m), (0.1 s, 0.4 m)]`"),
             );
         }
         out.push((t, h));
     }
     if out.is_empty() {
-        return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, v.span, "a motion table needs at least one row"));
+        return cx.fail(Diagnostic::error(
+            DiagnosticKind::InvalidValue,
+            v.span,
+            "a motion table needs at least one row",
+        ));
     }
     Some(out)
 }

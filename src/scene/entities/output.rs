@@ -1,10 +1,10 @@
 //! `output { vtk { every fields }  csv = true }`.
 
+use crate::scenario::syntax::{Entity, Value, ValueKind};
+use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{Field, OutputSettings, VtkOutput};
-use crate::scenario::syntax::{Entity, Value, ValueKind};
-use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind};
 use crate::units::Dim;
 
 pub fn lower_output(cx: &mut Cx, e: &Entity) -> Option<OutputSettings> {
@@ -52,7 +52,10 @@ fn lower_fields(cx: &mut Cx, v: &Value) -> Option<Vec<Field>> {
             Some(_) => cx.warn(DiagnosticKind::DuplicateKey, span, format!("field `{word}` is listed twice")),
             None => {
                 let hint = did_you_mean(&word, names).unwrap_or_else(|| format!("fields: {}", names.join(", ")));
-                cx.diags.push(Diagnostic::error(DiagnosticKind::InvalidValue, span, format!("`{word}` is not an output field")).with_hint(hint));
+                cx.diags.push(
+                    Diagnostic::error(DiagnosticKind::InvalidValue, span, format!("`{word}` is not an output field"))
+                        .with_hint(hint),
+                );
             }
         }
     }

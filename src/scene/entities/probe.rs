@@ -1,10 +1,10 @@
 //! `probe KIND NAME { ... }`: force on a body, velocity or pressure at a point, surface height.
 
+use crate::scenario::syntax::{Entity, Value, ValueKind};
+use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{Body, BodyId, Filter, Probe, ProbeKind};
-use crate::scenario::syntax::{Entity, Value, ValueKind};
-use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
 use crate::units::Dim;
 
 const KINDS: [&str; 4] = ["force", "velocity", "pressure", "surface"];
@@ -24,8 +24,12 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
     if !KINDS.contains(&kind_id.text.as_str()) {
         let hint = did_you_mean(&kind_id.text, KINDS).unwrap_or_else(|| format!("probe kinds: {}", KINDS.join(", ")));
         return cx.fail(
-            Diagnostic::error(DiagnosticKind::UnknownKeyword, kind_id.span, format!("`{}` is not a kind of probe", kind_id.text))
-                .with_hint(hint),
+            Diagnostic::error(
+                DiagnosticKind::UnknownKeyword,
+                kind_id.span,
+                format!("`{}` is not a kind of probe", kind_id.text),
+            )
+            .with_hint(hint),
         );
     }
     let what = format!("probe `{}`", name.text);

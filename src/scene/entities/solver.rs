@@ -1,9 +1,9 @@
 use crate::math::Vec3;
+use crate::scenario::syntax::{Entity, ValueKind};
+use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{PluginChoice, SolverSettings};
-use crate::scenario::syntax::{Entity, ValueKind};
-use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::units::Dim;
 
 /// `solver { spacing smoothing cfl end_time gravity boundary }`. The boundary plugin's settings
@@ -32,8 +32,12 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
                 cx.positive(factor, "smoothing", Dim::NONE).map(|k| k * spacing)
             }
             ValueKind::Multiple { of, .. } => cx.fail(
-                Diagnostic::error(DiagnosticKind::UnknownName, of.span, format!("`smoothing` is a multiple of `spacing`, not of `{}`", of.text))
-                    .with_hint("write `smoothing = 1.3 x spacing`"),
+                Diagnostic::error(
+                    DiagnosticKind::UnknownName,
+                    of.span,
+                    format!("`smoothing` is a multiple of `spacing`, not of `{}`", of.text),
+                )
+                .with_hint("write `smoothing = 1.3 x spacing`"),
             ),
             _ => cx.positive(v, "smoothing", Dim::LENGTH),
         },

@@ -1,9 +1,9 @@
 use crate::math::Aabb;
+use crate::scenario::syntax::Entity;
+use crate::scenario::DiagnosticKind;
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{BodyId, Tank};
-use crate::scenario::syntax::Entity;
-use crate::scenario::DiagnosticKind;
 use crate::units::Dim;
 
 /// `tank { min = (..) m  max = (..) m  top = open|closed }`.

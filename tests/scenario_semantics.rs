@@ -1,0 +1,202 @@
+//! Semantic errors of scenarios: each case edits a valid scenario and asserts the kind and the
+//! line:column of the finding. The position is that of a marker text in the edited scenario,
+//! so the table stays readable; the assertion is still an exact line:column.
+
+use sphwave::frontend::check_scenario;
+use sphwave::scenario::{DiagnosticKind as K, Severity};
+use sphwave::scene::{BuildOptions, GateMotion, Override, ParamValue};
+
+const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
+
+fn options() -> BuildOptions {
+    BuildOptions { name: "test".into(), ..Default::default() }
+}
+
+/// (kind, line, column, severity) of every finding for `text`.
+fn findings(text: &str, options: &BuildOptions) -> Vec<(K, usize, usize, Severity)> {
+    let checked = check_scenario("case.wave", text.as_bytes(), options);
+    checked
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let (l, c) = checked.source.line_col(d.span.start);
+            (d.kind, l, c, d.severity)
+        })
+        .collect()
+}
+
+fn position_of(text: &str, marker: &str) -> (usize, usize) {
+    let at = text.find(marker).unwrap_or_else(|| panic!("marker `{marker}` not in the edited text"));
+    sphwave::scenario::SourceFile::new("x", text).line_col(at)
+}
+
+/// Replace `from` by `to` in the base scenario; expect an error of `kind` at `marker`.
+fn assert_edit(from: &str, to: &str, kind: K, marker: &str) {
+    assert!(BASE.contains(from), "`{from}` is not in the base scenario");
+    let text = BASE.replacen(from, to, 1);
+    let (line, col) = position_of(&text, marker);
+    let got = findings(&text, &options());
+    assert!(
+        got.iter().any(|&(k, l, c, _)| k == kind && l == line && c == col),
+        "edit `{from}` -> `{to}`: expected {kind:?} at {line}:{col}, got {got:?}"
+    );
+}
+
+#[test]
+fn the_seed_scenario_is_valid_with_only_the_bed_warning() {
+    let checked = check_scenario("s.wave", BASE.as_bytes(), &options());
+    let scene = checked.scene.expect("valid");
+    assert!(checked.diagnostics.iter().all(|d| d.severity == Severity::Warning), "{:?}", checked.diagnostics);
+    // The 10 mm bed is thinner than two 12 mm spacings: warned, not refused.
+    assert!(checked.diagnostics.iter().any(|d| d.kind == K::TooCoarse));
+    assert!((scene.solver.spacing - 0.012).abs() < 1e-15);
+    assert!((scene.solver.smoothing_length - 1.3 * 0.012).abs() < 1e-15);
+    assert_eq!(scene.bodies.len(), 3, "tank, column, gate");
+    // Sound speed: 10 x sqrt(2 g H) with H = 0.3 m.
+    let vmax = (2.0f64 * 9.81 * 0.3).sqrt();
+    assert!((scene.fluid.sound_speed - 10.0 * vmax).abs() < 1e-12);
+    assert!((scene.fluid.viscosity - 1e-3).abs() < 1e-18);
+    assert_eq!(scene.solver.boundary.name, "repulsive");
+    assert_eq!(scene.solver.boundary.number("s"), Some(8.0));
+    assert_eq!(scene.variants.len(), 8);
+}
+
+#[test]
+fn wrong_units_are_reported_where_written() {
+    assert_edit("spacing = $dp", "spacing = 12 kg", K::UnitMismatch, "12 kg");
+    assert_edit("density = 1000 kg/m^3", "density = 1000 kg/m^2", K::UnitMismatch, "1000 kg/m^2");
+    assert_edit("end_time = 2 s", "end_time = 2", K::UnitMismatch, "2\n");
+    assert_edit("every = 1 ms", "every = 1 mm", K::UnitMismatch, "1 mm");
+    assert_edit("width = 13 ms", "width = 13 mss", K::UnknownUnit, "mss");
+    assert_edit("gravity = (0, 0, -9.81) m/s^2", "gravity = (0, 0, -9.81) m/s", K::UnitMismatch, "0, 0, -9.81");
+}
+
+#[test]
+fn unknown_names_get_did_you_mean() {
+    assert_edit("body = column", "body = colum", K::UnknownName, "colum\n");
+    assert_edit("spacing = $dp", "spacing = $pd", K::UnknownParam, "$pd");
+    assert_edit("cfl = 0.3", "clf = 0.3", K::UnknownKey, "clf");
+    assert_edit("eos = tait\n", "eos = tiat\n", K::UnknownPlugin, "tiat");
+    assert_edit("top = open", "top = opn", K::InvalidValue, "opn");
+    assert_edit("fields = [velocity,", "fields = [velocty,", K::InvalidValue, "velocty");
+    let text = BASE.replacen("body = column", "body = colum", 1);
+    let checked = check_scenario("s.wave", text.as_bytes(), &options());
+    let d = checked.diagnostics.iter().find(|d| d.kind == K::UnknownName).unwrap();
+    assert!(d.hints.iter().any(|h| h.contains("`column`")), "{:?}", d.hints);
+}
+
+#[test]
+fn geometry_outside_the_tank_is_an_error() {
+    assert_edit("max = (0.4, 0.61, 0.3) m", "max = (0.4, 0.71, 0.3) m", K::OutsideTank, "reservoir");
+    assert_edit("max = (1.02, 0.37, 0.75) m", "max = (1.02, 0.37, 0.95) m", K::OutsideTank, "column {");
+    assert_edit("x = 0.4 m", "x = 1.7 m", K::OutsideTank, "1.7 m");
+    assert_edit(
+        "at = (0.814, 0.305, 0.026) m",
+        "at = (0.814, 0.305, 0.926) m",
+        K::ProbeOutside,
+        "(0.814, 0.305, 0.926) m",
+    );
+    assert_edit("at = (0.814, 0.305, 0.026) m", "at = (0.95, 0.3, 0.026) m", K::ProbeOutside, "(0.95, 0.3, 0.026) m");
+}
+
+#[test]
+fn overlapping_solids_are_an_error() {
+    let text = BASE.replacen(
+        "water reservoir {",
+        "obstacle second { min = (0.95, 0.3, 0) m  max = (1.1, 0.5, 0.2) m }\nwater reservoir {",
+        1,
+    );
+    let (line, col) = position_of(&text, "second");
+    let got = findings(&text, &options());
+    assert!(got.iter().any(|&(k, l, c, _)| k == K::Overlap && l == line && c == col), "{got:?}");
+}
+
+#[test]
+fn a_gate_must_hold_water_back() {
+    assert_edit("x = 0.4 m", "x = 0.8 m", K::GateHoldsNoWater, "0.8 m");
+    assert_edit("x = 0.4 m", "x = 0.2 m", K::GateHoldsNoWater, "0.2 m");
+}
+
+#[test]
+fn missing_entities_and_keys_are_named() {
+    let text = BASE.replacen("tank {", "tonk_removed {", 1);
+    // `tonk_removed` is not a keyword: that is a syntax error, caught before the meaning.
+    assert!(findings(&text, &options()).iter().any(|f| f.0 == K::UnknownKeyword));
+    let no_solver = "fluid w { density = 1000 kg/m^3 viscosity = 0.001 Pa*s sound_speed = 20 m/s }\n\
+                     tank { min = (0,0,0) m max = (1,1,1) m }\nwater a { min = (0,0,0) m max = (0.5,0.5,0.5) m }\n";
+    let got = findings(no_solver, &options());
+    assert!(got.iter().any(|f| f.0 == K::MissingEntity), "{got:?}");
+    assert_edit("  spacing = $dp\n", "\n", K::MissingKey, "solver {");
+}
+
+#[test]
+fn spacing_coarser_than_the_tank_is_refused_and_too_fine_is_refused() {
+    let coarse = Override::parse("dp=0.3m", 0).unwrap();
+    let got = findings(BASE, &BuildOptions { overrides: vec![coarse], ..options() });
+    assert!(got.iter().any(|f| f.0 == K::InvalidValue && f.3 == Severity::Error), "{got:?}");
+    let fine = Override::parse("dp=0.1mm", 0).unwrap();
+    let got = findings(BASE, &BuildOptions { overrides: vec![fine], ..options() });
+    assert!(got.iter().any(|f| f.0 == K::TooManyParticles), "{got:?}");
+}
+
+#[test]
+fn overrides_change_parameters_and_keep_their_dimension() {
+    let set = |s: &str| Override::parse(s, 0).unwrap();
+    let ok = check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("dp=10mm")], ..options() });
+    let scene = ok.scene.unwrap();
+    assert!((scene.solver.spacing - 0.010).abs() < 1e-15);
+
+    let wrong_unit =
+        check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("dp=10kg")], ..options() });
+    assert!(wrong_unit.scene.is_none());
+    assert!(wrong_unit.diagnostics.iter().any(|d| d.kind == K::UnitMismatch));
+
+    let undeclared =
+        check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("dx=10mm")], ..options() });
+    let d = undeclared.diagnostics.iter().find(|d| d.kind == K::UnknownParam).expect("unknown param");
+    assert!(d.hints.iter().any(|h| h.contains("`dp`")), "{:?}", d.hints);
+
+    let word =
+        check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("boundary=dynamic")], ..options() });
+    assert_eq!(word.scene.unwrap().solver.boundary.name, "dynamic");
+    assert!(Override::parse("dp", 0).is_err());
+}
+
+#[test]
+fn variants_reproduce_the_seed_table() {
+    let case = |v: &str| {
+        let c = check_scenario("s", BASE.as_bytes(), &BuildOptions { variant: Some(v.into()), ..options() });
+        c.scene.unwrap_or_else(|| panic!("variant {v}: {:?}", c.diagnostics))
+    };
+    let h = case("H");
+    assert!((h.solver.spacing - 0.005).abs() < 1e-15);
+    assert_eq!(h.solver.boundary.name, "dynamic");
+    assert_eq!(h.solver.boundary.number("layers"), Some(2.0));
+    let i = case("I");
+    assert!((i.fluid.viscosity - 0.01).abs() < 1e-15);
+    // Case K: a 100 ms opening clears the 0.3 m water column at 3 m/s.
+    let k = case("K");
+    let (_, gate) = k.gates().next().unwrap();
+    match gate.motion {
+        GateMotion::Lift { speed, .. } => assert!((speed - 3.0).abs() < 1e-12),
+        ref m => panic!("{m:?}"),
+    }
+    let a = case("A");
+    assert_eq!(a.gates().next().unwrap().1.motion, GateMotion::Instant);
+    assert!(a
+        .params
+        .iter()
+        .any(|p| p.name == "dp" && matches!(p.value, ParamValue::Quantity(q) if (q.value - 0.012).abs() < 1e-15)));
+    let missing = check_scenario("s", BASE.as_bytes(), &BuildOptions { variant: Some("Z".into()), ..options() });
+    assert!(missing.diagnostics.iter().any(|d| d.kind == K::UnknownName));
+}
+
+#[test]
+fn every_shipped_scenario_is_valid() {
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios")).unwrap() {
+        let path = entry.unwrap().path();
+        let bytes = std::fs::read(&path).unwrap();
+        let c = check_scenario(&path.display().to_string(), &bytes, &options());
+        assert!(c.scene.is_some(), "{}: {:?}", path.display(), c.diagnostics);
+    }
+}
