@@ -81,8 +81,9 @@ pub enum ValueKind {
     /// `(0.9, 0.25, 0) m` or `(0 s, 0.3 m)`: elements are numbers or `$refs`; a trailing unit
     /// applies to every element written without one.
     Vector { elements: Vec<Value>, unit: Option<UnitText> },
-    /// `10 x max_speed`, `1.3 x spacing`: a factor times a named reference quantity.
-    Multiple { factor: f64, of: Ident },
+    /// `10 x max_speed`, `1.3 x spacing`, `$sound_factor x max_speed`: a factor times a named
+    /// reference quantity. The factor is a unitless `Number` or a `ParamRef`.
+    Multiple { factor: Box<Value>, of: Ident },
     /// `open`, `repulsive`, `lift { opening_time = 0.1 s }`: a word, optionally with settings.
     Word { word: Ident, settings: Option<Block> },
     /// `"SPHERIC Test 1"`.
