@@ -289,3 +289,11 @@ fn grammar_and_parser_agree_on_the_keywords() {
     in_parser.sort_unstable();
     assert_eq!(in_grammar, in_parser);
 }
+
+#[test]
+fn regression_unit_hint_after_multibyte_char_did_not_panic() {
+    // Found by the fuzz test: the spaced-unit hint sliced inside `·`.
+    assert!(parse_value("\n0Pa·s^Pa·").is_err());
+    let (_, _, diagnostics) = parse_text("fluid w { mu = 1 Pa·s ^ 2 }");
+    assert!(!diagnostics.is_empty());
+}

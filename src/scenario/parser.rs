@@ -38,7 +38,9 @@ pub fn parse(source: &SourceFile) -> (Document, Vec<Diagnostic>) {
     let mut guard = NestingGuard::new(text);
     while pos < text.len() {
         let next = parse_item(text, pos, &mut guard, &mut document, &mut diagnostics);
-        pos = skip_trivia(text, next.max(pos + 1).min(text.len()));
+        // Recovery always moves forward; should it not, step over one character.
+        let next = if next > pos { next } else { pos + text[pos..].chars().next().map_or(1, char::len_utf8) };
+        pos = skip_trivia(text, next.min(text.len()));
     }
     (document, diagnostics)
 }
@@ -88,6 +90,14 @@ fn parse_item(
 /// Parses one value, as given on the command line (`--set dp=10mm`: the `10mm`). Spans are
 /// relative to `text`.
 pub fn parse_value(text: &str) -> Result<Value, Diagnostic> {
+    if text.trim().is_empty() {
+        let end = text.len();
+        return Err(Diagnostic::error(
+            DiagnosticKind::UnexpectedEnd,
+            Span::new(end, end),
+            "expected a value such as `12 mm`",
+        ));
+    }
     if let Some(at) = NestingGuard::new(text).too_deep_from(0) {
         return Err(too_deep(at));
     }

@@ -170,7 +170,11 @@ fn spaced_unit(text: &str, at: usize) -> Option<String> {
     }
     let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
     let before = text[line_start..at].trim_end_matches([' ', '\t']);
-    let atom_start = before.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '^' || c == '-')).map_or(0, |i| i + 1);
+    let atom_start = before
+        .char_indices()
+        .rev()
+        .find(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '^' || c == '-'))
+        .map_or(0, |(i, c)| i + c.len_utf8());
     let first_atom = &before[atom_start..];
     if !first_atom.starts_with(|c: char| c.is_ascii_alphabetic()) {
         return None;
