@@ -95,12 +95,48 @@ const VOCABULARY: &[&str] = &[
 fn check_one(text: &str) {
     let source = SourceFile::new("fuzz.wave", text);
     let outcome = catch_unwind(AssertUnwindSafe(|| parse(&source)));
-    let Ok((_document, diagnostics)) = outcome else {
+    let Ok((document, diagnostics)) = outcome else {
         panic!("parse panicked on {text:?}");
     };
     for diagnostic in &diagnostics {
         check_spans(text, diagnostic);
+        check_render(&source, diagnostic);
     }
+    if diagnostics.iter().any(Diagnostic::is_error) {
+        return;
+    }
+    BUILT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    // The meaning, and (for affordable scenes) the particle fill, must not panic either.
+    let options = sphwave::scene::BuildOptions { name: "fuzz".into(), ..Default::default() };
+    let built = catch_unwind(AssertUnwindSafe(|| sphwave::scene::build(&document, &options)));
+    let Ok(outcome) = built else {
+        panic!("scene::build panicked on {text:?}");
+    };
+    for diagnostic in &outcome.diagnostics {
+        check_spans(text, diagnostic);
+        check_render(&source, diagnostic);
+    }
+    if let Some(scene) = outcome.scene {
+        VALID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let filled = catch_unwind(AssertUnwindSafe(|| {
+            let layout = sphwave::scene::boundary_layout(&scene.solver.boundary).expect("checked in build");
+            let (fluid, boundary) = sphwave::particles::estimate_counts(&scene, &layout);
+            if fluid + boundary < 200_000 {
+                let p = sphwave::particles::fill(&scene, &layout);
+                assert_eq!(p.fluid.positions.len(), fluid);
+            }
+        }));
+        assert!(filled.is_ok(), "filling panicked on {text:?}");
+    }
+}
+
+/// How many inputs reached the scene checks, and how many of those were valid scenes.
+static BUILT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+static VALID: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+fn check_render(source: &SourceFile, diagnostic: &Diagnostic) {
+    let rendered = catch_unwind(AssertUnwindSafe(|| sphwave::cli::render(diagnostic, source, &[])));
+    assert!(rendered.is_ok(), "rendering panicked on {:?}: {diagnostic:?}", source.text);
 }
 
 /// `parse_value` on a snippet, as `--set NAME=SNIPPET` would pass it.
@@ -160,7 +196,8 @@ fn tokens(text: &str) -> Vec<&str> {
 
 /// One mutation of `text` as bytes, which may leave invalid UTF-8 for `from_bytes` to decode.
 fn mutate(rng: &mut Rng, text: &str) -> Vec<u8> {
-    match rng.below(9) {
+    match rng.below(12) {
+        9..=11 => change_values(rng, text).into_bytes(),
         0 => text.as_bytes()[..rng.below(text.len() + 1)].to_vec(),
         1 | 2 => {
             let mut toks: Vec<String> = tokens(text).into_iter().map(String::from).collect();
@@ -218,6 +255,51 @@ fn mutate(rng: &mut Rng, text: &str) -> Vec<u8> {
     }
 }
 
+/// Swap numbers, units and words for others of the same shape, so the syntax stays valid and
+/// the scene checks (and the fill) see the damage.
+fn change_values(rng: &mut Rng, text: &str) -> String {
+    const NUMBERS: &[&str] = &["0", "-1", "1e9", "1e-9", "0.5", "3", "0.001", "-0.3", "1e300", "2"];
+    const UNITS: &[&str] = &["m", "mm", "s", "ms", "kg", "kg/m^3", "Pa*s", "m/s", "m/s^2", "N", "Pa"];
+    const WORDS: &[&str] = &[
+        "open",
+        "closed",
+        "repulsive",
+        "dynamic",
+        "tait",
+        "linear",
+        "instant",
+        "lift",
+        "table",
+        "column",
+        "tank",
+        "gate",
+        "true",
+        "false",
+        "velocity",
+        "spacing",
+        "max_speed",
+        "triangular",
+        "x",
+        "y",
+    ];
+    let mut toks: Vec<String> = tokens(text).into_iter().map(String::from).collect();
+    for _ in 0..1 + rng.below(3) {
+        if toks.is_empty() {
+            break;
+        }
+        let at = rng.below(toks.len());
+        let t = toks[at].as_str();
+        if t.parse::<f64>().is_ok() {
+            toks[at] = rng.pick(NUMBERS).to_string();
+        } else if UNITS.contains(&t) {
+            toks[at] = rng.pick(UNITS).to_string();
+        } else if t.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) {
+            toks[at] = rng.pick(WORDS).to_string();
+        }
+    }
+    toks.concat()
+}
+
 /// A snippet of `text` between char boundaries, at most 40 bytes long.
 fn snippet(rng: &mut Rng, text: &str) -> String {
     let start = rng.below(text.len() + 1);
@@ -248,4 +330,7 @@ fn parser_survives_random_and_mutated_scenarios() {
         let word = *rng.pick(VOCABULARY);
         check_value(word);
     }
+    let built = BUILT.load(std::sync::atomic::Ordering::Relaxed);
+    let valid = VALID.load(std::sync::atomic::Ordering::Relaxed);
+    eprintln!("{cases} cases: {built} reached the scene checks, {valid} were valid scenes");
 }

@@ -173,16 +173,23 @@ fn lower_entities(
     let plugin_blocks = plugin_settings(cx, doc);
     attach_plugin(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &BOUNDARY_MODELS, "boundary model");
     attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &EQUATIONS_OF_STATE, "equation of state");
+    // Settings for a known plugin that this scene does not pick are kept for a one-word switch;
+    // a block whose name no plugin has is most likely a typo.
+    let known: Vec<&str> = BOUNDARY_MODELS.iter().chain(&EQUATIONS_OF_STATE).copied().collect();
     for (name, span, _) in &plugin_blocks {
-        if name != &solver.boundary.name && name != &fluid.eos.name {
-            cx.warn(
-                DiagnosticKind::UnusedPlugin,
-                *span,
-                format!("settings for plugin `{name}`, which this scene does not use"),
+        if !known.contains(&name.as_str()) {
+            let hint =
+                did_you_mean(name, known.iter().copied()).unwrap_or_else(|| format!("plugins: {}", known.join(", ")));
+            cx.diags.push(
+                Diagnostic::warning(
+                    DiagnosticKind::UnusedPlugin,
+                    *span,
+                    format!("settings for `{name}`, which is not a known plugin"),
+                )
+                .with_hint(hint),
             );
         }
     }
-
     let mut probes = Vec::new();
     for e in entities(doc, "probe") {
         if let Some((p, place_span)) = probe::lower_probe(cx, e, &bodies_out) {

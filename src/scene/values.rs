@@ -68,7 +68,7 @@ impl Cx<'_> {
                 Ok(q) => Some(q),
                 Err(d) => self.fail(d),
             },
-            ValueKind::ParamRef(id) => match self.param(&id.text, id.span)? {
+            ValueKind::ParamRef(id) => match self.param(&id.text, v.span)? {
                 ParamValue::Quantity(q) => Some(q),
                 ParamValue::Word(w) => self.fail(Diagnostic::error(
                     DiagnosticKind::WrongValueType,
@@ -165,7 +165,7 @@ impl Cx<'_> {
     pub fn word(&mut self, v: &Value, key: &str) -> Option<(String, Span)> {
         match &v.kind {
             ValueKind::Word { word, settings: None } => Some((word.text.clone(), word.span)),
-            ValueKind::ParamRef(id) => match self.param(&id.text, id.span)? {
+            ValueKind::ParamRef(id) => match self.param(&id.text, v.span)? {
                 ParamValue::Word(w) => Some((w, v.span)),
                 ParamValue::Quantity(q) => {
                     self.fail(wrong_type(v.span, key, "a word", &format!("`${}` = {q}", id.text)))

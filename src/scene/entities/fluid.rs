@@ -81,7 +81,7 @@ pub fn lower_plugin_settings(cx: &mut Cx, e: &Entity) -> Option<(String, Span, V
         let value = match &entry.value.kind {
             ValueKind::Word { word, settings: None } => Some(PluginValue::Word(word.text.clone())),
             ValueKind::Number { .. } => cx.any_quantity(&entry.value, key).map(|q| PluginValue::Number(q.value)),
-            ValueKind::ParamRef(id) => cx.param(&id.text, id.span).map(|p| match p {
+            ValueKind::ParamRef(id) => cx.param(&id.text, entry.value.span).map(|p| match p {
                 ParamValue::Quantity(q) => PluginValue::Number(q.value),
                 ParamValue::Word(w) => PluginValue::Word(w),
             }),
