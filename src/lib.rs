@@ -6,8 +6,11 @@
 
 pub mod cli;
 pub mod frontend;
+pub mod kernel;
 pub mod math;
+pub mod neighbors;
 pub mod particles;
 pub mod scenario;
 pub mod scene;
+pub mod solver;
 pub mod units;

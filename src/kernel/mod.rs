@@ -1,0 +1,4 @@
+//! Smoothing kernels.
+
+mod cubic_spline;
+pub use cubic_spline::CubicSpline;
