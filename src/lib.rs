@@ -10,6 +10,7 @@ pub mod kernel;
 pub mod math;
 pub mod neighbors;
 pub mod particles;
+pub mod plugin;
 pub mod scenario;
 pub mod scene;
 pub mod solver;

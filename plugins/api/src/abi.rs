@@ -133,16 +133,25 @@ pub type DestroyFn = unsafe extern "C" fn(handle: *mut c_void);
 
 /// Equation of state: `pressure(handle, density, pressure_out, n, err) -> status`, for `n`
 /// densities [kg/m³] into `n` pressures [Pa].
-pub type PressureFn =
-    unsafe extern "C" fn(handle: *const c_void, density: *const f64, pressure_out: *mut f64, n: usize, err: *mut ErrorBuf) -> i32;
+pub type PressureFn = unsafe extern "C" fn(
+    handle: *const c_void,
+    density: *const f64,
+    pressure_out: *mut f64,
+    n: usize,
+    err: *mut ErrorBuf,
+) -> i32;
 
 /// Boundary model: `layout(handle, out, err) -> status`, what the model needs from the host.
 pub type LayoutFn = unsafe extern "C" fn(handle: *const c_void, out: *mut BoundaryLayoutC, err: *mut ErrorBuf) -> i32;
 
 /// Boundary model: `wall_acceleration(handle, batch, accel_out, err) -> status`. `accel_out[i]`
 /// is the magnitude [m/s²] of the acceleration of the fluid particle of pair `i` along n̂_k.
-pub type WallAccelerationFn =
-    unsafe extern "C" fn(handle: *const c_void, batch: *const PairBatch, accel_out: *mut f64, err: *mut ErrorBuf) -> i32;
+pub type WallAccelerationFn = unsafe extern "C" fn(
+    handle: *const c_void,
+    batch: *const PairBatch,
+    accel_out: *mut f64,
+    err: *mut ErrorBuf,
+) -> i32;
 
 /// What a plugin is and which functions it provides. Static data in the plugin, returned by
 /// [`DESCRIPTOR_SYMBOL`](crate::DESCRIPTOR_SYMBOL).

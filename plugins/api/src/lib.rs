@@ -30,7 +30,7 @@ mod settings;
 
 pub use abi::*;
 pub use export::{destroy_handle, handle_ref, into_handle, read_prefix};
-pub use guard::{guard, input, output, Failure, ErrorBuf, ERROR_CAPACITY};
+pub use guard::{guard, input, output, ErrorBuf, Failure, ERROR_CAPACITY};
 pub use settings::{create, SettingValue, Settings};
 
 /// ABI version; a plugin built against another version is refused before any other symbol is read.

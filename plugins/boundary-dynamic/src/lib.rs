@@ -65,7 +65,9 @@ unsafe extern "C" fn dynamic_layout(handle: *const c_void, out: *mut BoundaryLay
 pub static DESCRIPTOR: PluginDescriptor = PluginDescriptor {
     role: ROLE_BOUNDARY,
     name: StrRef::new(NAME),
-    description: StrRef::new("Dynamic boundary particles in the continuity and pressure sums (the seed's press./cont.)"),
+    description: StrRef::new(
+        "Dynamic boundary particles in the continuity and pressure sums (the seed's press./cont.)",
+    ),
     create: Some(dynamic_create),
     destroy: Some(dynamic_destroy),
     layout: Some(dynamic_layout),

@@ -1,0 +1,125 @@
+//! Opening a plugin library: load it once and keep it for the life of the process, check the ABI
+//! version before anything else, then read and validate its descriptor.
+
+use std::mem::{offset_of, size_of};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use libloading::Library;
+use sphwave_plugin_api::{read_prefix, PluginDescriptor, ABI_VERSION, DESCRIPTOR_SYMBOL, VERSION_SYMBOL};
+
+use super::error::{PluginError, PluginErrorKind};
+use super::search::{PluginSearch, Role};
+
+/// The smallest descriptor of ABI version 1: every field up to `wall_acceleration`. Fields
+/// appended later are read only when the plugin's `size` covers them (see [`read_prefix`]).
+const MIN_DESCRIPTOR_SIZE: usize = offset_of!(PluginDescriptor, wall_acceleration) + size_of::<usize>();
+
+/// Every library loaded so far, by path. Never emptied: a library is never unloaded, so function
+/// pointers and static data taken from it stay valid for the life of the process.
+static LOADED: Mutex<Vec<(PathBuf, &'static Library)>> = Mutex::new(Vec::new());
+
+/// A checked plugin library: its name, where it was found, and its descriptor (copied, with
+/// fields the plugin was built without left absent).
+#[derive(Debug, Clone)]
+pub(crate) struct PluginLibrary {
+    pub name: String,
+    pub path: PathBuf,
+    pub descriptor: PluginDescriptor,
+}
+
+type VersionFn = unsafe extern "C" fn() -> u32;
+type DescriptorFn = unsafe extern "C" fn() -> *const PluginDescriptor;
+
+/// Finds, loads and checks the `role` plugin called `name`.
+pub(crate) fn open(search: &PluginSearch, role: Role, name: &str) -> Result<PluginLibrary, PluginError> {
+    let path = search.locate(role, name)?;
+    let fail = |kind, message: String| PluginError::new(name, kind, format!("{}: {message}", path.display()));
+    let library = load(&path).map_err(|e| fail(PluginErrorKind::Failed, format!("cannot load the library: {e}")))?;
+
+    // The version comes first: nothing else is read from a library built for another ABI.
+    let version_fn: VersionFn = symbol(library, VERSION_SYMBOL).map_err(|e| fail(PluginErrorKind::MissingSymbol, e))?;
+    // SAFETY: the symbol has the ABI's signature by the ABI's first rule; a library that lies here
+    // is beyond any check.
+    let version = unsafe { version_fn() };
+    if version != ABI_VERSION {
+        return Err(fail(
+            PluginErrorKind::AbiMismatch,
+            format!(
+                "built for plugin ABI version {version}, but this sphwave uses version {ABI_VERSION}; rebuild the \
+                 plugin against sphwave-plugin-api with ABI_VERSION = {ABI_VERSION}"
+            ),
+        ));
+    }
+
+    let descriptor_fn: DescriptorFn =
+        symbol(library, DESCRIPTOR_SYMBOL).map_err(|e| fail(PluginErrorKind::MissingSymbol, e))?;
+    // SAFETY: as for the version symbol; the version matched, so the signature is version 1's.
+    let raw = unsafe { descriptor_fn() };
+    if raw.is_null() {
+        return Err(fail(PluginErrorKind::Failed, "the descriptor pointer is null".into()));
+    }
+    // SAFETY: a non-null descriptor starts with `abi_version` and `size` in every version.
+    let (descriptor_version, size) =
+        unsafe { (std::ptr::addr_of!((*raw).abi_version).read(), std::ptr::addr_of!((*raw).size).read()) };
+    if descriptor_version != ABI_VERSION {
+        return Err(fail(
+            PluginErrorKind::AbiMismatch,
+            format!("descriptor of ABI version {descriptor_version}, but this sphwave uses version {ABI_VERSION}"),
+        ));
+    }
+    if (size as usize) < MIN_DESCRIPTOR_SIZE {
+        return Err(fail(
+            PluginErrorKind::Failed,
+            format!("descriptor of {size} bytes; ABI version {ABI_VERSION} needs at least {MIN_DESCRIPTOR_SIZE}"),
+        ));
+    }
+    let mut descriptor = PluginDescriptor::EMPTY;
+    // SAFETY: the plugin's static descriptor is `size` bytes long; every field is plain data.
+    unsafe { read_prefix(raw, size as usize, &mut descriptor) };
+
+    if descriptor.role != role.code() {
+        return Err(fail(
+            PluginErrorKind::Failed,
+            format!("the descriptor's role code {} is not a {role}", descriptor.role),
+        ));
+    }
+    // SAFETY: the descriptor's strings are static data of the never-unloaded library.
+    let declared = unsafe { descriptor.name.as_str() }.unwrap_or("(not UTF-8)");
+    if declared != name {
+        return Err(fail(
+            PluginErrorKind::Failed,
+            format!("the file is named for `{name}` but the plugin calls itself `{declared}`"),
+        ));
+    }
+    for (present, function) in [(descriptor.create.is_some(), "create"), (descriptor.destroy.is_some(), "destroy")] {
+        if !present {
+            return Err(fail(PluginErrorKind::MissingSymbol, format!("the descriptor has no `{function}` function")));
+        }
+    }
+    Ok(PluginLibrary { name: name.to_string(), path, descriptor })
+}
+
+/// The library at `path`, loaded now or earlier; never unloaded.
+fn load(path: &Path) -> Result<&'static Library, libloading::Error> {
+    let key = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+    let mut loaded = LOADED.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some((_, library)) = loaded.iter().find(|(p, _)| *p == key) {
+        return Ok(library);
+    }
+    // SAFETY: loading runs the library's initialisers; plugins are trusted code that the user put
+    // on the search path, named by role and a checked name.
+    let library: &'static Library = Box::leak(Box::new(unsafe { Library::new(&key) }?));
+    loaded.push((key, library));
+    Ok(library)
+}
+
+/// The function `symbol` (NUL-terminated) of `library`, copied out as a plain function pointer.
+fn symbol<T: Copy>(library: &'static Library, symbol: &[u8]) -> Result<T, String> {
+    // SAFETY: `T` is the function type the ABI gives this symbol; the library is never unloaded,
+    // so the pointer outlives the `Symbol`.
+    unsafe { library.get::<T>(symbol) }.map(|s| *s).map_err(|e| {
+        let name = String::from_utf8_lossy(symbol.strip_suffix(b"\0").unwrap_or(symbol)).into_owned();
+        format!("does not export `{name}` ({e})")
+    })
+}

@@ -1,0 +1,16 @@
+//! Host side of the plugin ABI: find plugin libraries by name, load them once, check their
+//! version and descriptor, and call them in batches. The solver names no plugin; it asks for a
+//! role and a name from the scene. See `docs/plugins.md`.
+
+mod boundary;
+mod eos;
+mod error;
+mod instance;
+mod library;
+mod search;
+
+pub use boundary::{BoundaryPlugin, BoundaryTraits};
+pub use eos::EosPlugin;
+pub use error::{PluginError, PluginErrorKind};
+pub use instance::PluginEnv;
+pub use search::{available, library_file_name, PluginSearch, Role, PLUGIN_PATH_VAR};

@@ -1,0 +1,59 @@
+//! Helpers shared by the integration tests: building the plugin crates that live outside the
+//! workspace (deliberately broken ones, and the out-of-tree example) with the same cargo.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// The repository root.
+pub fn repo_root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Builds every package of the workspace at `manifest` (debug profile) into `target_dir` with the
+/// cargo that runs the tests; returns the directory holding the built libraries.
+pub fn cargo_build(manifest: &Path, target_dir: &Path) -> PathBuf {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let out = Command::new(cargo)
+        .args(["build", "--quiet", "--workspace", "--manifest-path"])
+        .arg(manifest)
+        .arg("--target-dir")
+        .arg(target_dir)
+        .output()
+        .expect("cannot run cargo");
+    assert!(
+        out.status.success(),
+        "cargo build of {} failed:\n{}",
+        manifest.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    target_dir.join("debug")
+}
+
+/// Builds `tests/bad-plugins/` once per test binary; returns the directory of its libraries
+/// (`libsphwave_eos_{wrong_abi,no_descriptor,panics,nan}.so`).
+#[allow(dead_code)] // not every test binary uses every helper
+pub fn build_bad_plugins() -> PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        cargo_build(
+            &repo_root().join("tests/bad-plugins/Cargo.toml"),
+            &Path::new(env!("CARGO_TARGET_TMPDIR")).join("bad-plugins"),
+        )
+    })
+    .clone()
+}
+
+/// Builds the out-of-tree example plugin `tests/out-of-tree-plugin/` (the EOS `stiffened`) once
+/// per test binary; returns the directory holding `libsphwave_eos_stiffened.so`.
+#[allow(dead_code)] // not every test binary uses every helper
+pub fn build_out_of_tree_plugin() -> PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        cargo_build(
+            &repo_root().join("tests/out-of-tree-plugin/Cargo.toml"),
+            &Path::new(env!("CARGO_TARGET_TMPDIR")).join("out-of-tree-plugin"),
+        )
+    })
+    .clone()
+}
