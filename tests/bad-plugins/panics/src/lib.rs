@@ -3,8 +3,8 @@
 use std::ffi::c_void;
 
 use sphwave_plugin_api::{
-    create, destroy_handle, guard, input, output, Environment, ErrorBuf, Failure, PluginDescriptor, Setting,
-    Settings, StrRef, ROLE_EOS,
+    create, destroy_handle, guard, input, output, Environment, ErrorBuf, Failure, PluginDescriptor, Setting, Settings,
+    StrRef, ROLE_EOS,
 };
 
 struct Nothing;
