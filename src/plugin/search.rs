@@ -54,14 +54,19 @@ impl PluginSearch {
     /// The directories in `SPHWAVE_PLUGIN_PATH`, then the running executable's directory, then
     /// its parent when that directory is `deps` (so test binaries find `target/<profile>/*.so`).
     pub fn from_env() -> Self {
-        let mut dirs: Vec<PathBuf> = std::env::var_os(PLUGIN_PATH_VAR)
+        Self::from_parts(std::env::var_os(PLUGIN_PATH_VAR), std::env::current_exe().ok())
+    }
+
+    /// [`from_env`](Self::from_env) given the variable's value and the executable's path.
+    fn from_parts(plugin_path: Option<std::ffi::OsString>, exe: Option<PathBuf>) -> Self {
+        let mut dirs: Vec<PathBuf> = plugin_path
             .map(|v| std::env::split_paths(&v).filter(|p| !p.as_os_str().is_empty()).collect())
             .unwrap_or_default();
-        if let Some(exe_dir) = std::env::current_exe().ok().and_then(|e| e.parent().map(Path::to_path_buf)) {
-            let parent =
-                (exe_dir.file_name() == Some("deps".as_ref())).then(|| exe_dir.parent().map(Path::to_path_buf));
-            dirs.push(exe_dir);
-            dirs.extend(parent.flatten());
+        if let Some(exe_dir) = exe.as_deref().and_then(Path::parent) {
+            dirs.push(exe_dir.to_path_buf());
+            if exe_dir.file_name() == Some("deps".as_ref()) {
+                dirs.extend(exe_dir.parent().map(Path::to_path_buf));
+            }
         }
         PluginSearch { dirs }
     }
@@ -146,6 +151,15 @@ mod tests {
         for bad in ["", "../x", "a/b", "Tait", "a.so", "a-b", "a b"] {
             assert!(!valid_name(bad), "{bad:?}");
         }
+    }
+
+    #[test]
+    fn the_plugin_path_comes_first_then_the_executable_and_above_deps() {
+        let search = PluginSearch::from_parts(Some("/a:/b::".into()), Some("/t/debug/deps/plugins-1234".into()));
+        let want: Vec<PathBuf> = ["/a", "/b", "/t/debug/deps", "/t/debug"].iter().map(PathBuf::from).collect();
+        assert_eq!(search.dirs(), want);
+        let search = PluginSearch::from_parts(None, Some("/opt/sphwave/bin/sphwave".into()));
+        assert_eq!(search.dirs(), [PathBuf::from("/opt/sphwave/bin")]);
     }
 
     #[test]
