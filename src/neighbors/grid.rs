@@ -105,6 +105,28 @@ impl CellGrid {
         });
     }
 
+    /// Call `f(index, d²)` for every sorted particle whose horizontal distance `d` from the
+    /// vertical line through `(x, y)` is below `radius`, at any height: the cylinder a
+    /// surface-height probe looks down. Walks one range of cells per (y, z) row of the column.
+    pub fn for_each_in_column(&self, positions: &[Vec3], x: Real, y: Real, radius: Real, mut f: impl FnMut(usize, Real)) {
+        let r2max = radius * radius;
+        let lo = self.coords(&Vec3::new(x - radius, y - radius, self.origin.z));
+        let hi = self.coords(&Vec3::new(x + radius, y + radius, self.origin.z));
+        for z in 0..self.dims[2] {
+            for cy in lo[1]..=hi[1] {
+                let first = self.index([lo[0], cy, z]);
+                let last = self.index([hi[0], cy, z]);
+                for j in self.cell_start[first] as usize..self.cell_start[last + 1] as usize {
+                    let (dx, dy) = (positions[j].x - x, positions[j].y - y);
+                    let d2 = dx * dx + dy * dy;
+                    if d2 < r2max {
+                        f(j, d2);
+                    }
+                }
+            }
+        }
+    }
+
     /// The cell edge length.
     pub fn cell_size(&self) -> Real {
         1.0 / self.inv_cell
@@ -141,6 +163,33 @@ mod tests {
             grid.for_each_within(&pos, &probe, 0.1, |j, _| found.push(j));
             found.sort();
             let brute: Vec<usize> = (0..pos.len()).filter(|&j| (pos[j] - probe).norm() < 0.1).collect();
+            assert_eq!(found, brute);
+        }
+    }
+
+    #[test]
+    fn a_column_query_finds_exactly_the_particles_within_the_cylinder() {
+        let domain = Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.7));
+        let mut grid = CellGrid::new(&domain, 0.1);
+        let mut rng = 987u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng % 10_000) as Real / 10_000.0
+        };
+        let mut pos: Vec<Vec3> = (0..3000).map(|_| Vec3::new(next(), 0.5 * next(), 0.7 * next())).collect();
+        pos.push(Vec3::new(0.5, 0.25, 3.0)); // far above the domain: clamped, still found
+        let order = grid.sort(&pos);
+        permute(&mut pos, &order);
+        // A radius wider than a cell, one at a corner, one straddling the domain's edge.
+        for (x, y, radius) in [(0.5, 0.25, 0.15), (0.0, 0.0, 0.05), (0.98, 0.49, 0.04)] {
+            let mut found = Vec::new();
+            grid.for_each_in_column(&pos, x, y, radius, |j, _| found.push(j));
+            found.sort();
+            let brute: Vec<usize> = (0..pos.len())
+                .filter(|&j| (pos[j].x - x).powi(2) + (pos[j].y - y).powi(2) < radius * radius)
+                .collect();
             assert_eq!(found, brute);
         }
     }

@@ -1,0 +1,17 @@
+//! Everything a run writes to disk: the run folder, its manifest, and the CSV writer the probes
+//! use. No other module creates files.
+
+mod atomic;
+pub mod csv;
+mod error;
+pub mod hash;
+mod manifest;
+mod run_folder;
+
+pub use atomic::write_atomically;
+pub use error::OutputError;
+pub use manifest::{
+    BodyParticles, Manifest, ParamRecord, ParticleRecord, PluginRecord, RecordedValue, RunRecord, RunStatus,
+    ScenarioRecord,
+};
+pub use run_folder::RunFolder;

@@ -1,0 +1,19 @@
+//! Probes: force on a body, velocity and pressure at a point, free-surface height, sampled after
+//! every step; the seed's triangular filter and cumulative impulse applied to force histories.
+
+pub mod filter;
+pub mod force;
+pub mod impulse;
+mod point;
+mod probe_set;
+mod schedule;
+mod summary;
+mod surface;
+mod table;
+
+pub use point::{shepard_at, PointSample};
+pub use probe_set::ProbeSet;
+pub use schedule::SampleClock;
+pub use summary::ProbeSummary;
+pub use surface::SurfaceGauge;
+pub use table::SampleTable;

@@ -1,0 +1,215 @@
+//! The probes a scene declares, sampled after every step. Each probe writes its raw rows to
+//! `probes/<name>.csv` as it goes (when the scene's output asks for CSV) and keeps them in memory
+//! for what it derives at the end. A scene without probes costs nothing per step.
+
+use std::collections::BTreeMap;
+use std::io;
+use std::path::{Path, PathBuf};
+
+use crate::math::{Real, Vec3};
+use crate::output::csv::{self, CsvWriter};
+use crate::probes::force::{self, RAW_HEADER};
+use crate::probes::point::shepard_at;
+use crate::probes::{ProbeSummary, SampleClock, SampleTable, SurfaceGauge};
+use crate::scene::{BodyId, Filter, ProbeKind, Scene};
+use crate::solver::StepView;
+
+const VELOCITY_HEADER: &[&str] = &["t", "u", "v", "w", "kernel_sum"];
+const PRESSURE_HEADER: &[&str] = &["t", "p", "kernel_sum"];
+const SURFACE_HEADER: &[&str] = &["t", "height"];
+
+/// All probes of one run.
+pub struct ProbeSet {
+    recorders: Vec<Recorder>,
+}
+
+/// What one probe measures.
+enum Gauge {
+    Force { body: BodyId, filter: Option<Filter> },
+    Velocity { at: Vec3 },
+    Pressure { at: Vec3 },
+    Surface(SurfaceGauge),
+}
+
+struct Recorder {
+    name: String,
+    gauge: Gauge,
+    clock: SampleClock,
+    table: SampleTable,
+    /// The raw CSV, when the scene writes CSV.
+    csv: Option<CsvWriter>,
+    /// Where derived files go (`probes/`), when the scene writes CSV.
+    dir: Option<PathBuf>,
+}
+
+impl ProbeSet {
+    /// One recorder per declared probe. With `scene.output.probe_csv`, creates
+    /// `dir/probes/<name>.csv` with its header row; otherwise samples stay in memory.
+    pub fn new(scene: &Scene, dir: &Path) -> io::Result<Self> {
+        let probes_dir = dir.join("probes");
+        if scene.output.probe_csv && !scene.probes.is_empty() {
+            std::fs::create_dir_all(&probes_dir).map_err(|e| csv::with_path(e, "cannot create", &probes_dir))?;
+        }
+        let mut recorders = Vec::with_capacity(scene.probes.len());
+        for probe in &scene.probes {
+            let gauge = match probe.kind {
+                ProbeKind::Force { body } => Gauge::Force { body, filter: probe.filter },
+                ProbeKind::Velocity { at } => Gauge::Velocity { at },
+                ProbeKind::Pressure { at } => Gauge::Pressure { at },
+                ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge {
+                    x,
+                    y,
+                    spacing: scene.solver.spacing,
+                    floor: scene.tank.shape.min.z,
+                }),
+            };
+            let header = gauge.header();
+            let (csv, dir) = if scene.output.probe_csv {
+                let path = probes_dir.join(format!("{}.csv", probe.name));
+                (Some(CsvWriter::create(&path, header)?), Some(probes_dir.clone()))
+            } else {
+                (None, None)
+            };
+            recorders.push(Recorder {
+                name: probe.name.clone(),
+                gauge,
+                clock: SampleClock::new(probe.every),
+                table: SampleTable::new(header),
+                csv,
+                dir,
+            });
+        }
+        Ok(ProbeSet { recorders })
+    }
+
+    pub fn len(&self) -> usize {
+        self.recorders.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.recorders.is_empty()
+    }
+
+    /// Call after every step: each probe whose due time `view.time` has reached takes one row.
+    pub fn sample(&mut self, view: &StepView) -> io::Result<()> {
+        let mut row = Vec::with_capacity(5);
+        for r in &mut self.recorders {
+            if !r.clock.is_due(view.time) {
+                continue;
+            }
+            row.clear();
+            row.push(view.time);
+            r.gauge.measure(view, &mut row);
+            r.clock.advance(view.time);
+            r.table.push(&row);
+            if let Some(csv) = &mut r.csv {
+                csv.row(&row)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Push every raw row written so far to disk.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.recorders.iter_mut().filter_map(|r| r.csv.as_mut()).try_for_each(CsvWriter::flush)
+    }
+
+    /// Flush the raw files and (re)write the derived ones from the samples so far, so that a run
+    /// stopped early still leaves a filtered force and an impulse.
+    pub fn flush_derived(&mut self) -> io::Result<()> {
+        self.flush()?;
+        for r in &self.recorders {
+            if let (Gauge::Force { filter, .. }, Some(dir)) = (&r.gauge, &r.dir) {
+                let (header, rows) = force::derived(&r.table, *filter);
+                let suffix = if filter.is_some() { "filtered" } else { "impulse" };
+                csv::write_table(&dir.join(format!("{}.{suffix}.csv", r.name)), header, rows.into_iter())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Write the derived files and return one summary per probe, in declaration order.
+    pub fn finish(&mut self) -> io::Result<Vec<ProbeSummary>> {
+        self.flush_derived()?;
+        Ok(self.recorders.iter().map(Recorder::summary).collect())
+    }
+
+    /// The samples of the probe called `name`, as taken.
+    pub fn samples(&self, name: &str) -> Option<&SampleTable> {
+        self.recorders.iter().find(|r| r.name == name).map(|r| &r.table)
+    }
+}
+
+impl Gauge {
+    fn header(&self) -> &'static [&'static str] {
+        match self {
+            Gauge::Force { .. } => RAW_HEADER,
+            Gauge::Velocity { .. } => VELOCITY_HEADER,
+            Gauge::Pressure { .. } => PRESSURE_HEADER,
+            Gauge::Surface(_) => SURFACE_HEADER,
+        }
+    }
+
+    fn kind(&self) -> &'static str {
+        match self {
+            Gauge::Force { .. } => "force",
+            Gauge::Velocity { .. } => "velocity",
+            Gauge::Pressure { .. } => "pressure",
+            Gauge::Surface(_) => "surface",
+        }
+    }
+
+    /// Append this gauge's values (after the time) to `row`.
+    fn measure(&self, view: &StepView, row: &mut Vec<Real>) {
+        match self {
+            Gauge::Force { body, .. } => row.extend(view.body_forces[body.0].iter()),
+            Gauge::Velocity { at } => {
+                let s = shepard_at(view, at);
+                row.extend(s.velocity.iter());
+                row.push(s.kernel_sum);
+            }
+            Gauge::Pressure { at } => {
+                let s = shepard_at(view, at);
+                row.extend([s.pressure, s.kernel_sum]);
+            }
+            Gauge::Surface(g) => row.push(g.height(view)),
+        }
+    }
+}
+
+impl Recorder {
+    fn summary(&self) -> ProbeSummary {
+        let t = &self.table;
+        let figures = match &self.gauge {
+            Gauge::Force { filter, .. } => force::figures(t, *filter),
+            Gauge::Velocity { .. } => {
+                let speed = t.rows().map(|r| Vec3::new(r[1], r[2], r[3]).norm());
+                peak_and_wet(t, speed, ["max_speed_m_per_s", "max_speed_t_s"], Some(4))
+            }
+            Gauge::Pressure { .. } => peak_and_wet(t, t.rows().map(|r| r[1]), ["max_pressure_Pa", "max_pressure_t_s"], Some(2)),
+            Gauge::Surface(_) => peak_and_wet(t, t.rows().map(|r| r[1]), ["max_height_m", "max_height_t_s"], None),
+        };
+        ProbeSummary { name: self.name.clone(), kind: self.gauge.kind().into(), samples: t.len(), figures }
+    }
+}
+
+/// The peak of `values` and its time, and the fraction of samples with fluid in reach.
+fn peak_and_wet(
+    t: &SampleTable,
+    values: impl Iterator<Item = Real>,
+    [name, time_name]: [&str; 2],
+    kernel_sum_column: Option<usize>,
+) -> BTreeMap<String, Real> {
+    let mut out = BTreeMap::new();
+    if t.is_empty() {
+        return out;
+    }
+    let (i, peak) = force::arg_max(values);
+    out.insert(name.to_string(), peak);
+    out.insert(time_name.to_string(), t.times()[i]);
+    if let Some(c) = kernel_sum_column {
+        let wet = t.rows().filter(|r| r[c] > 0.0).count();
+        out.insert("wet_fraction".into(), wet as Real / t.len() as Real);
+    }
+    out
+}
