@@ -2,7 +2,7 @@
 //!
 //! Layers, bottom to top (an arrow only points down): `math`, `units` → `scenario` (text to
 //! syntax tree and diagnostics) → `scene` (checked, typed scene) → `particles` (filling) →
-//! `cli`. See `docs/ARCHITECTURE.md`.
+//! `probes`, `output` → `cli`. See `docs/ARCHITECTURE.md`.
 
 pub mod cli;
 pub mod frontend;

@@ -167,8 +167,8 @@ fn shepard_interpolation_returns_the_hydrostatic_pressure() {
     let p = set.samples("p_inside").unwrap().rows().next().unwrap()[1];
     let want = RHO * G * (H - 0.0874);
     // A linear field is reproduced up to the lattice's asymmetry about an off-lattice point.
-    eprintln!("relative pressure error {:e}", (p - want) / want);
-    assert!((p - want).abs() < 0.005 * want, "p = {p}, hydrostatic {want}");
+    // Measured: 7e-5 relative; the bound leaves room, the 0.5 % asked of a probe is far wider.
+    assert!((p - want).abs() < 1e-3 * want, "p = {p}, hydrostatic {want}");
 }
 
 #[test]

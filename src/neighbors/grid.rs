@@ -108,7 +108,14 @@ impl CellGrid {
     /// Call `f(index, d²)` for every sorted particle whose horizontal distance `d` from the
     /// vertical line through `(x, y)` is below `radius`, at any height: the cylinder a
     /// surface-height probe looks down. Walks one range of cells per (y, z) row of the column.
-    pub fn for_each_in_column(&self, positions: &[Vec3], x: Real, y: Real, radius: Real, mut f: impl FnMut(usize, Real)) {
+    pub fn for_each_in_column(
+        &self,
+        positions: &[Vec3],
+        x: Real,
+        y: Real,
+        radius: Real,
+        mut f: impl FnMut(usize, Real),
+    ) {
         let r2max = radius * radius;
         let lo = self.coords(&Vec3::new(x - radius, y - radius, self.origin.z));
         let hi = self.coords(&Vec3::new(x + radius, y + radius, self.origin.z));
@@ -116,11 +123,13 @@ impl CellGrid {
             for cy in lo[1]..=hi[1] {
                 let first = self.index([lo[0], cy, z]);
                 let last = self.index([hi[0], cy, z]);
-                for j in self.cell_start[first] as usize..self.cell_start[last + 1] as usize {
-                    let (dx, dy) = (positions[j].x - x, positions[j].y - y);
+                let start = self.cell_start[first] as usize;
+                let row = &positions[start..self.cell_start[last + 1] as usize];
+                for (k, p) in row.iter().enumerate() {
+                    let (dx, dy) = (p.x - x, p.y - y);
                     let d2 = dx * dx + dy * dy;
                     if d2 < r2max {
-                        f(j, d2);
+                        f(start + k, d2);
                     }
                 }
             }
@@ -187,9 +196,8 @@ mod tests {
             let mut found = Vec::new();
             grid.for_each_in_column(&pos, x, y, radius, |j, _| found.push(j));
             found.sort();
-            let brute: Vec<usize> = (0..pos.len())
-                .filter(|&j| (pos[j].x - x).powi(2) + (pos[j].y - y).powi(2) < radius * radius)
-                .collect();
+            let brute: Vec<usize> =
+                (0..pos.len()).filter(|&j| (pos[j].x - x).powi(2) + (pos[j].y - y).powi(2) < radius * radius).collect();
             assert_eq!(found, brute);
         }
     }

@@ -79,6 +79,11 @@ pub fn write_table(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<
     w.flush()
 }
 
+/// Create a folder (and its parents) for CSV files.
+pub fn create_dir(path: &Path) -> io::Result<()> {
+    std::fs::create_dir_all(path).map_err(|e| with_path(e, "cannot create", path))
+}
+
 /// The same error, with the path and what we were doing in the message.
 pub(crate) fn with_path(e: io::Error, action: &str, path: &Path) -> io::Error {
     io::Error::new(e.kind(), format!("{action} {}: {e}", path.display()))

@@ -7,10 +7,18 @@ use std::path::PathBuf;
 #[derive(Debug)]
 pub enum OutputError {
     /// The run folder exists and holds files; `--force` writes into it anyway.
-    NotEmpty { path: PathBuf },
+    NotEmpty {
+        path: PathBuf,
+    },
     /// Something other than a folder is in the way.
-    NotAFolder { path: PathBuf },
-    Io { action: &'static str, path: PathBuf, source: io::Error },
+    NotAFolder {
+        path: PathBuf,
+    },
+    Io {
+        action: &'static str,
+        path: PathBuf,
+        source: io::Error,
+    },
 }
 
 impl OutputError {

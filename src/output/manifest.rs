@@ -158,7 +158,8 @@ impl Manifest {
 
     /// Record how the run went.
     pub fn finish(&mut self, status: RunStatus, wall_time_s: Real, steps: u64, simulated_time_s: Real) {
-        let throughput = if wall_time_s > 0.0 { self.particles.fluid as Real * steps as Real / wall_time_s } else { 0.0 };
+        let throughput =
+            if wall_time_s > 0.0 { self.particles.fluid as Real * steps as Real / wall_time_s } else { 0.0 };
         self.run = RunRecord { status, wall_time_s, steps, simulated_time_s, particle_steps_per_s: throughput };
     }
 

@@ -48,7 +48,7 @@ impl ProbeSet {
     pub fn new(scene: &Scene, dir: &Path) -> io::Result<Self> {
         let probes_dir = dir.join("probes");
         if scene.output.probe_csv && !scene.probes.is_empty() {
-            std::fs::create_dir_all(&probes_dir).map_err(|e| csv::with_path(e, "cannot create", &probes_dir))?;
+            csv::create_dir(&probes_dir)?;
         }
         let mut recorders = Vec::with_capacity(scene.probes.len());
         for probe in &scene.probes {
@@ -56,12 +56,9 @@ impl ProbeSet {
                 ProbeKind::Force { body } => Gauge::Force { body, filter: probe.filter },
                 ProbeKind::Velocity { at } => Gauge::Velocity { at },
                 ProbeKind::Pressure { at } => Gauge::Pressure { at },
-                ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge {
-                    x,
-                    y,
-                    spacing: scene.solver.spacing,
-                    floor: scene.tank.shape.min.z,
-                }),
+                ProbeKind::SurfaceHeight { x, y } => {
+                    Gauge::Surface(SurfaceGauge { x, y, spacing: scene.solver.spacing, floor: scene.tank.shape.min.z })
+                }
             };
             let header = gauge.header();
             let (csv, dir) = if scene.output.probe_csv {
@@ -186,7 +183,9 @@ impl Recorder {
                 let speed = t.rows().map(|r| Vec3::new(r[1], r[2], r[3]).norm());
                 peak_and_wet(t, speed, ["max_speed_m_per_s", "max_speed_t_s"], Some(4))
             }
-            Gauge::Pressure { .. } => peak_and_wet(t, t.rows().map(|r| r[1]), ["max_pressure_Pa", "max_pressure_t_s"], Some(2)),
+            Gauge::Pressure { .. } => {
+                peak_and_wet(t, t.rows().map(|r| r[1]), ["max_pressure_Pa", "max_pressure_t_s"], Some(2))
+            }
             Gauge::Surface(_) => peak_and_wet(t, t.rows().map(|r| r[1]), ["max_height_m", "max_height_t_s"], None),
         };
         ProbeSummary { name: self.name.clone(), kind: self.gauge.kind().into(), samples: t.len(), figures }
