@@ -2,15 +2,17 @@
 //!
 //! Layers, bottom to top (an arrow only points down): `math`, `units` → `scenario` (text to
 //! syntax tree and diagnostics) → `scene` (checked, typed scene) → `particles` (filling) →
-//! `cli`. See `docs/ARCHITECTURE.md`.
+//! `solver` (stepping, with `plugin` filling its two slots) → `probes`, `output` → `cli`. See `docs/ARCHITECTURE.md`.
 
 pub mod cli;
 pub mod frontend;
 pub mod kernel;
 pub mod math;
 pub mod neighbors;
+pub mod output;
 pub mod particles;
 pub mod plugin;
+pub mod probes;
 pub mod scenario;
 pub mod scene;
 pub mod solver;
