@@ -1,28 +1,30 @@
 //! The whole front end in one call: bytes → text → syntax tree → checked scene.
 
 use crate::scenario::{self, Diagnostic, SourceFile};
-use crate::scene::{self, BuildOptions, Scene};
+use crate::scene::{self, BoundaryLayout, BuildOptions, PluginCatalog, Scene};
 
 /// What the front end made of one scenario.
 pub struct Checked {
     pub source: SourceFile,
     /// The scene, when there is no error.
     pub scene: Option<Scene>,
+    /// The particle layout its boundary model asks for, with the scene.
+    pub layout: Option<BoundaryLayout>,
     /// Errors and warnings, in the order found.
     pub diagnostics: Vec<Diagnostic>,
 }
 
 /// Check a scenario given as raw bytes. Syntax errors stop before the meaning is checked, so a
 /// broken item never reappears as a cascade of "missing" errors.
-pub fn check_scenario(file_name: &str, bytes: &[u8], options: &BuildOptions) -> Checked {
+pub fn check_scenario(file_name: &str, bytes: &[u8], options: &BuildOptions, catalog: &dyn PluginCatalog) -> Checked {
     let (source, utf8_error) = SourceFile::from_bytes(file_name, bytes);
     let mut diagnostics: Vec<Diagnostic> = utf8_error.into_iter().collect();
     let (doc, syntax) = scenario::parse(&source);
     diagnostics.extend(syntax);
     if diagnostics.iter().any(Diagnostic::is_error) {
-        return Checked { source, scene: None, diagnostics };
+        return Checked { source, scene: None, layout: None, diagnostics };
     }
-    let outcome = scene::build(&doc, options);
+    let outcome = scene::build(&doc, options, catalog);
     diagnostics.extend(outcome.diagnostics);
-    Checked { source, scene: outcome.scene, diagnostics }
+    Checked { source, scene: outcome.scene, layout: outcome.layout, diagnostics }
 }

@@ -14,7 +14,7 @@ pub struct Cli {
 pub enum Command {
     /// Validate a scenario and print what it would simulate: particles per set, memory, time step.
     Check(ScenarioArgs),
-    /// Run a scenario (the solver arrives with the WCSPH issue; today this checks and fills).
+    /// Run a scenario: step it to its end time, writing probes and a manifest into a run folder.
     Run(RunArgs),
 }
 
@@ -38,4 +38,13 @@ pub struct RunArgs {
     /// Output folder (default `runs/<scenario file stem>/`).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Write into an existing, non-empty output folder (files of the same name are replaced).
+    #[arg(long)]
+    pub force: bool,
+    /// Worker threads for the particle loops (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Stop at this simulated time instead of the scenario's end time (e.g. `0.5s`).
+    #[arg(long, value_name = "TIME")]
+    pub until: Option<String>,
 }

@@ -8,7 +8,7 @@ use super::Exit;
 pub fn check(args: &ScenarioArgs) -> Exit {
     match load(args) {
         Ok(loaded) => {
-            print_summary(&loaded.scene, &loaded.source.name);
+            print_summary(&loaded.scene, &loaded.layout, &loaded.source.name);
             let w = loaded.warnings;
             println!("ok: the scenario is valid ({w} warning{})", if w == 1 { "" } else { "s" });
             Exit::Success

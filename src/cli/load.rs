@@ -4,13 +4,18 @@ use super::args::ScenarioArgs;
 use super::render::render;
 use super::Exit;
 use crate::frontend::check_scenario;
+use crate::plugin::HostCatalog;
 use crate::scenario::{Diagnostic, SourceFile};
+use crate::scene::BoundaryLayout;
 use crate::scene::{BuildOptions, Override, Scene};
 
 /// A scenario that passed every check, with its source and the number of warnings printed.
 pub struct Loaded {
     pub source: SourceFile,
     pub scene: Scene,
+    pub layout: BoundaryLayout,
+    /// The scenario's bytes as read (copied into a run folder, hashed in its manifest).
+    pub bytes: Vec<u8>,
     pub warnings: usize,
 }
 
@@ -31,15 +36,17 @@ pub fn load(args: &ScenarioArgs) -> Result<Loaded, Exit> {
     }
     let name = args.file.file_stem().map_or_else(|| "scenario".into(), |s| s.to_string_lossy().into_owned());
     let options = BuildOptions { name, variant: args.variant.clone(), overrides };
-    let checked = check_scenario(&shown, &bytes, &options);
+    let checked = check_scenario(&shown, &bytes, &options, &HostCatalog::from_env());
     let diagnostics: Vec<&Diagnostic> = bad.iter().chain(&checked.diagnostics).collect();
     for d in &diagnostics {
         eprint!("{}", render(d, &checked.source, &args.set));
     }
     let errors = diagnostics.iter().filter(|d| d.is_error()).count();
     let warnings = diagnostics.len() - errors;
-    match checked.scene {
-        Some(scene) if errors == 0 => Ok(Loaded { source: checked.source, scene, warnings }),
+    match (checked.scene, checked.layout) {
+        (Some(scene), Some(layout)) if errors == 0 => {
+            Ok(Loaded { source: checked.source, scene, layout, bytes, warnings })
+        }
         _ => {
             eprintln!(
                 "{shown}: {errors} error{}, {warnings} warning{}",

@@ -3,6 +3,7 @@
 mod args;
 mod check;
 mod load;
+mod progress;
 mod render;
 mod run;
 mod summary;
@@ -21,8 +22,10 @@ pub enum Exit {
     ScenarioErrors,
     /// The command line itself is wrong, or a file cannot be read (exit 2).
     Usage,
-    /// A command that cannot do its job yet (exit 3).
-    NotAvailable,
+    /// A run stopped by Ctrl-C; what it wrote is kept (exit 3).
+    Interrupted,
+    /// A run that failed (unstable, a plugin fault, a file that cannot be written) (exit 4).
+    RunFailed,
     /// A bug inside sphwave (exit 70).
     Internal,
 }
@@ -33,7 +36,8 @@ impl Exit {
             Exit::Success => 0,
             Exit::ScenarioErrors => 1,
             Exit::Usage => 2,
-            Exit::NotAvailable => 3,
+            Exit::Interrupted => 3,
+            Exit::RunFailed => 4,
             Exit::Internal => 70,
         }
     }

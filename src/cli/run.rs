@@ -1,17 +1,156 @@
-//! `sphwave run FILE`: the entry the solver fills (WCSPH issue). Today it checks the scenario,
-//! fills the particles and says plainly that stepping is not available yet.
+//! `sphwave run FILE`: check, fill, load the plugins, step to the end time, and write the run
+//! folder (scenario copy, manifest, probe CSVs). Ctrl-C and failures stop cleanly and keep
+//! everything written so far.
 
 use super::args::RunArgs;
 use super::load::load;
+use super::progress::Progress;
 use super::summary::print_summary;
 use super::Exit;
+use crate::output::{Manifest, RunFolder, RunStatus};
+use crate::particles::fill;
+use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginSearch};
+use crate::probes::ProbeSet;
+use crate::solver::Simulation;
+use crate::units::{parse_unit, Dim};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
 
 pub fn run(args: &RunArgs) -> Exit {
+    if let Some(n) = args.threads {
+        if rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global().is_err() {
+            eprintln!("warning: the thread pool was already set up; --threads ignored");
+        }
+    }
+    let until = match args.until.as_deref().map(parse_time) {
+        Some(Err(e)) => {
+            eprintln!("error: --until {e}");
+            return Exit::Usage;
+        }
+        Some(Ok(t)) => Some(t),
+        None => None,
+    };
     let loaded = match load(&args.scenario) {
         Ok(l) => l,
         Err(exit) => return exit,
     };
-    print_summary(&loaded.scene, &loaded.source.name);
-    eprintln!("error: this build of sphwave has no time stepping yet; `run` stops after the particle fill");
-    Exit::NotAvailable
+    let scene = &loaded.scene;
+    print_summary(scene, &loaded.layout, &loaded.source.name);
+
+    let dir = args.out.clone().unwrap_or_else(|| RunFolder::default_for(&args.scenario.file));
+    let folder = match RunFolder::create(&dir, &args.scenario.file, args.force) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Exit::Usage;
+        }
+    };
+    let particles = fill(scene, &loaded.layout);
+    let search = PluginSearch::from_env();
+    let env = plugin_env(scene);
+    let plugins = EosPlugin::load(&search, &scene.fluid.eos, &env)
+        .and_then(|eos| BoundaryPlugin::load(&search, &scene.solver.boundary, &env).map(|wall| (eos, wall)));
+    let (eos, wall) = match plugins {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Exit::RunFailed;
+        }
+    };
+    let mut manifest =
+        Manifest::new(scene, &loaded.source.name, &loaded.bytes, args.scenario.variant.as_deref(), &particles.report);
+    let mut probes = match ProbeSet::new(scene, folder.root()) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: cannot create the probe files in {}: {e}", folder.root().display());
+            return Exit::Usage;
+        }
+    };
+    if let Err(e) = folder.write_manifest(&manifest) {
+        eprintln!("error: {e}");
+        return Exit::Usage;
+    }
+    let mut sim = match Simulation::new(scene, &particles, Box::new(eos), Box::new(wall)) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: the simulation could not start: {e}");
+            return Exit::RunFailed;
+        }
+    };
+
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    // Without a handler (e.g. one already installed in this process) Ctrl-C simply kills.
+    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+
+    let end = until.unwrap_or(scene.solver.end_time).min(scene.solver.end_time);
+    let particle_count = sim.fluid.len() + sim.boundary.len();
+    let mut progress = Progress::new(end, particle_count);
+    let started = Instant::now();
+    let status = loop {
+        if sim.time >= end - 1e-12 {
+            break RunStatus::Completed;
+        }
+        if stop.load(Ordering::SeqCst) {
+            break RunStatus::Interrupted;
+        }
+        if let Err(e) = sim.step() {
+            break RunStatus::Failed(e.to_string());
+        }
+        if let Err(e) = probes.sample(&sim.view()) {
+            break RunStatus::Failed(format!("writing probes: {e}"));
+        }
+        progress.update(sim.time, sim.steps, sim.dt, sim.dt_limit);
+    };
+    let wall = started.elapsed().as_secs_f64();
+    let summaries = probes.finish();
+    if let Ok(s) = &summaries {
+        manifest.probes = s.clone();
+    }
+    manifest.finish(status.clone(), wall, sim.steps, sim.time);
+    let manifest_written = folder.write_manifest(&manifest);
+
+    let rate = particle_count as f64 * sim.steps as f64 / wall.max(1e-9);
+    println!(
+        "run       {}: {} steps to t = {:.4} s in {:.1} s wall, {:.3e} particle-steps/s",
+        String::from(status.clone()),
+        sim.steps,
+        sim.time,
+        wall,
+        rate
+    );
+    println!("output    {}", folder.root().display());
+    if let Err(e) = summaries {
+        eprintln!("error: writing the probe files: {e}");
+        return Exit::RunFailed;
+    }
+    if let Err(e) = manifest_written {
+        eprintln!("error: {e}");
+        return Exit::RunFailed;
+    }
+    match status {
+        RunStatus::Completed => Exit::Success,
+        RunStatus::Interrupted => Exit::Interrupted,
+        RunStatus::Failed(why) => {
+            eprintln!("error: the run failed: {why}");
+            eprintln!("       everything written until then is in {}", folder.root().display());
+            Exit::RunFailed
+        }
+        RunStatus::Running => Exit::Internal,
+    }
+}
+
+fn parse_time(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    let split = t.find(|c: char| c.is_ascii_alphabetic()).unwrap_or(t.len());
+    let value: f64 = t[..split].trim().parse().map_err(|_| format!("`{text}` is not a time such as `0.5s`"))?;
+    let unit = t[split..].trim();
+    if unit.is_empty() {
+        return Err(format!("`{text}` needs a unit, e.g. `{text}s`"));
+    }
+    match parse_unit(unit) {
+        Ok((f, d)) if d == Dim::TIME => Ok(value * f),
+        _ => Err(format!("`{text}` is not a time such as `0.5s` or `300ms`")),
+    }
 }

@@ -2,7 +2,7 @@
 
 use crate::particles::{fill, FillReport};
 use crate::scene::{
-    boundary_layout, expected_time_step, BodyKind, Filter, GateMotion, ParamSource, ParamValue, PluginChoice,
+    expected_time_step, BodyKind, BoundaryLayout, Filter, GateMotion, ParamSource, ParamValue, PluginChoice,
     PluginValue, ProbeKind, Scene, SoundSpeedRule, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE,
 };
 
@@ -14,7 +14,7 @@ const SEED_TOTALS: [(f64, &str, usize); 4] = [
     (0.005, "dynamic", 891_916),
 ];
 
-pub fn print_summary(scene: &Scene, file: &str) {
+pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     println!("scenario  {} ({file})", scene.name);
     if !scene.params.is_empty() {
         println!("parameters");
@@ -62,8 +62,7 @@ pub fn print_summary(scene: &Scene, file: &str) {
         };
         println!("gate      {} at {} = {} m: {motion}", scene.body(id).name, ["x", "y"][g.axis], g.position);
     }
-    let Ok(layout) = boundary_layout(&s.boundary) else { return };
-    let particles = fill(scene, &layout);
+    let particles = fill(scene, layout);
     print_particles(scene, &particles.report, layout.layers);
 
     let fluid_n = particles.fluid.positions.len();

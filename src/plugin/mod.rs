@@ -3,6 +3,7 @@
 //! role and a name from the scene. See `docs/plugins.md`.
 
 mod boundary;
+mod catalog;
 mod eos;
 mod error;
 mod instance;
@@ -10,6 +11,7 @@ mod library;
 mod search;
 
 pub use boundary::{BoundaryPlugin, BoundaryTraits};
+pub use catalog::{plugin_env, HostCatalog};
 pub use eos::EosPlugin;
 pub use error::{PluginError, PluginErrorKind};
 pub use instance::PluginEnv;

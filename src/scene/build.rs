@@ -4,8 +4,8 @@
 use super::checks::{check_scene, EntitySpans};
 use super::context::Cx;
 use super::entities::{bodies, fluid, gate, output, probe, solver, tank};
-use super::layout::{boundary_layout, BOUNDARY_MODELS, EQUATIONS_OF_STATE};
-use super::model::{Body, BodyKind, OutputSettings, ParamSource, PluginChoice, PluginSetting, Scene};
+use super::layout::{PluginCatalog, PluginRole};
+use super::model::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, PluginChoice, PluginSetting, Scene};
 use super::params::{read_variants, Override, ParamTable};
 use crate::scenario::syntax::{Document, Entity, Item};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Origin, Span};
@@ -19,13 +19,16 @@ pub struct BuildOptions {
     pub overrides: Vec<Override>,
 }
 
-/// The scene (when there are no errors) and every finding, errors and warnings alike.
+/// The scene (when there are no errors), the particle layout its boundary model asks for, and
+/// every finding, errors and warnings alike.
 pub struct BuildOutcome {
     pub scene: Option<Scene>,
+    pub layout: Option<BoundaryLayout>,
     pub diagnostics: Vec<Diagnostic>,
 }
 
-pub fn build(doc: &Document, options: &BuildOptions) -> BuildOutcome {
+/// Check a syntax tree and build its scene; `catalog` says which plugins exist.
+pub fn build(doc: &Document, options: &BuildOptions, catalog: &dyn PluginCatalog) -> BuildOutcome {
     let mut diags = Vec::new();
     let mut params = ParamTable::declare(doc, &mut diags);
     let variants = read_variants(doc, &params, &mut diags);
@@ -60,9 +63,13 @@ pub fn build(doc: &Document, options: &BuildOptions) -> BuildOutcome {
     }
     let mut cx = Cx::new(&params);
     cx.diags = diags;
-    let scene = lower_entities(&mut cx, doc, options, variants.into_iter().map(|(v, _)| v).collect());
-    let scene = if cx.has_errors() { None } else { scene };
-    BuildOutcome { scene, diagnostics: cx.diags }
+    let lowered = lower_entities(&mut cx, doc, options, catalog, variants.into_iter().map(|(v, _)| v).collect());
+    match lowered {
+        Some((scene, layout)) if !cx.has_errors() => {
+            BuildOutcome { scene: Some(scene), layout: Some(layout), diagnostics: cx.diags }
+        }
+        _ => BuildOutcome { scene: None, layout: None, diagnostics: cx.diags },
+    }
 }
 
 /// The entities of one keyword, in order.
@@ -104,8 +111,9 @@ fn lower_entities(
     cx: &mut Cx,
     doc: &Document,
     options: &BuildOptions,
+    catalog: &dyn PluginCatalog,
     variants: Vec<super::model::Variant>,
-) -> Option<Scene> {
+) -> Option<(Scene, BoundaryLayout)> {
     let tank_e = single(cx, doc, "tank", true, "tank { min = (0, 0, 0) m  max = (1.6, 0.61, 0.75) m }");
     let solver_e = single(cx, doc, "solver", true, "solver { spacing = 12 mm  end_time = 2 s  boundary = repulsive }");
     let fluid_e = single(
@@ -171,11 +179,14 @@ fn lower_entities(
     let (mut fluid, eos_span) = fluid::lower_fluid(cx, fluid_e?, default_max_speed)?;
 
     let plugin_blocks = plugin_settings(cx, doc);
-    attach_plugin(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &BOUNDARY_MODELS, "boundary model");
-    attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &EQUATIONS_OF_STATE, "equation of state");
+    let boundary_models = catalog.names(PluginRole::Boundary);
+    let equations_of_state = catalog.names(PluginRole::Eos);
+    let boundary_ok =
+        attach_plugin(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &boundary_models, PluginRole::Boundary);
+    let eos_ok = attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &equations_of_state, PluginRole::Eos);
     // Settings for a known plugin that this scene does not pick are kept for a one-word switch;
     // a block whose name no plugin has is most likely a typo.
-    let known: Vec<&str> = BOUNDARY_MODELS.iter().chain(&EQUATIONS_OF_STATE).copied().collect();
+    let known: Vec<&str> = boundary_models.iter().chain(&equations_of_state).map(String::as_str).collect();
     for (name, span, _) in &plugin_blocks {
         if !known.contains(&name.as_str()) {
             let hint =
@@ -218,10 +229,9 @@ fn lower_entities(
         })
         .unwrap_or_else(|| options.name.clone());
 
-    let layout = match boundary_layout(&solver.boundary) {
-        Ok(l) => l,
-        Err(why) => return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, boundary_span, why)),
-    };
+    if !(boundary_ok && eos_ok) {
+        return None;
+    }
     let scene = Scene {
         name,
         params: cx.params.resolved(),
@@ -235,8 +245,16 @@ fn lower_entities(
         output,
         variants,
     };
+    // The chosen plugins judge their own settings; their messages name them.
+    let layout = match catalog.boundary_layout(&scene) {
+        Ok(l) => l,
+        Err(why) => return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, boundary_span, why)),
+    };
+    if let Err(why) = catalog.check_eos(&scene) {
+        return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, eos_span, why));
+    }
     check_scene(cx, &scene, &layout, &spans);
-    Some(scene)
+    Some((scene, layout))
 }
 
 fn add_body(cx: &mut Cx, bodies: &mut Vec<Body>, spans: &mut Vec<Span>, body: Body, e: &Entity) {
@@ -284,23 +302,30 @@ fn attach_plugin(
     choice: &mut PluginChoice,
     span: Span,
     blocks: &[(String, Span, Vec<PluginSetting>)],
-    known: &[&str],
-    role: &str,
-) {
-    if !known.contains(&choice.name.as_str()) {
-        let hint = did_you_mean(&choice.name, known.iter().copied())
-            .unwrap_or_else(|| format!("available: {}", known.join(", ")));
+    known: &[String],
+    role: PluginRole,
+) -> bool {
+    if !known.contains(&choice.name) {
+        let hint = did_you_mean(&choice.name, known.iter().map(String::as_str)).unwrap_or_else(|| {
+            if known.is_empty() {
+                "no plugin of this kind was found: build them with `cargo build --workspace`, or set SPHWAVE_PLUGIN_PATH"
+                    .to_string()
+            } else {
+                format!("available: {}", known.join(", "))
+            }
+        });
         cx.diags.push(
             Diagnostic::error(
                 DiagnosticKind::UnknownPlugin,
                 span,
-                format!("no {role} plugin called `{}`", choice.name),
+                format!("no {} plugin called `{}`", role.describe(), choice.name),
             )
             .with_hint(hint),
         );
-        return;
+        return false;
     }
     if let Some((_, _, settings)) = blocks.iter().find(|(n, _, _)| n == &choice.name) {
         choice.settings = settings.clone();
     }
+    true
 }

@@ -10,7 +10,8 @@ pub enum StepLimit {
     Acoustic,
     /// ρ0 h² / (8 μ): the viscous diffusion limit (Cleary 1998's modification).
     Viscous,
-    /// sqrt(h / |g|): a particle must not fall through its own support in one step.
+    /// sqrt(h / |a|max): no particle may cross its own support in one step under its
+    /// acceleration (gravity alone before the run).
     BodyForce,
 }
 

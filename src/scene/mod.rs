@@ -14,6 +14,6 @@ mod values;
 pub use build::{build, BuildOptions, BuildOutcome};
 pub use checks::MAX_PARTICLES;
 pub use estimates::{expected_time_step, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE};
-pub use layout::{boundary_layout, BOUNDARY_MODELS, EQUATIONS_OF_STATE};
+pub use layout::{PluginCatalog, PluginRole};
 pub use model::*;
 pub use params::Override;

@@ -1,4 +1,22 @@
 //! The weakly compressible SPH solver of the seed paper: stages of a step, time step, integrator.
 
+mod error;
+mod gate_motion;
+mod integrate;
+mod models;
+mod physics;
+mod rates;
+mod setup;
+mod simulation;
+mod state;
+mod timestep;
 mod view;
+
+pub use error::SolverError;
+pub use models::{EquationOfState, WallModel, WallTraits};
+pub use physics::{xi, Physics};
+pub use rates::RateSummary;
+pub use simulation::Simulation;
+pub use state::{BoundaryState, FluidState, WallSite};
+pub use timestep::{time_step, StepLimit};
 pub use view::StepView;

@@ -1,0 +1,48 @@
+//! The constants of the equations, resolved once from the scene.
+
+use crate::kernel::CubicSpline;
+use crate::math::{Real, Vec3};
+use crate::scene::Scene;
+
+#[derive(Debug, Clone, Copy)]
+pub struct Physics {
+    /// Mass of every particle, ρ0 Δp³ [kg].
+    pub mass: Real,
+    pub rho0: Real,
+    pub sound_speed: Real,
+    pub spacing: Real,
+    pub kernel: CubicSpline,
+    pub gravity: Vec3,
+    /// ξ · 4 μa μb / (μa + μb) of eq. (6); one fluid, so 2 ξ μ.
+    pub viscous_coefficient: Real,
+    /// η² of eq. (6): 0.01 h², removing the singularity at r = 0.
+    pub eta2: Real,
+    pub viscosity: Real,
+    pub dimension: u32,
+}
+
+/// ξ of eq. (6). The projected form (v_ab · r_ab) ∇W reproduces the shear viscosity μ when
+/// ξ = d + 2 (Español & Revenga 2003; Monaghan 2005, §8); Cleary (1998) calibrated 4.963 in 2D.
+pub fn xi(dimension: u32) -> Real {
+    dimension as Real + 2.0
+}
+
+impl Physics {
+    pub fn from_scene(scene: &Scene, dimension: u32) -> Self {
+        let h = scene.solver.smoothing_length;
+        let dp = scene.solver.spacing;
+        let mu = scene.fluid.viscosity;
+        Physics {
+            mass: scene.fluid.density * dp.powi(dimension as i32),
+            rho0: scene.fluid.density,
+            sound_speed: scene.fluid.sound_speed,
+            spacing: dp,
+            kernel: CubicSpline::new(h, dimension),
+            gravity: scene.solver.gravity,
+            viscous_coefficient: xi(dimension) * 2.0 * mu,
+            eta2: 0.01 * h * h,
+            viscosity: mu,
+            dimension,
+        }
+    }
+}

@@ -1,0 +1,253 @@
+//! One simulation: the state, the grids, the plugins chosen for the scene, and the step.
+//!
+//! A step, as data flowing through stages:
+//! predict (eq. 11) → move gates → sort by cell → pressure from density (EOS plugin, batches)
+//! → rates at the predicted state (eqs. 3, 5, 6; wall plugin, batches; body forces)
+//! → correct (eq. 12) → next time step.
+
+use super::gate_motion::lift_at;
+use super::integrate::{correct, correct_boundary, predict, predict_boundary};
+use super::models::{EquationOfState, WallModel, WallTraits};
+use super::physics::Physics;
+use super::rates::{boundary_density_rates, fluid_rates, RateInputs};
+use super::setup::{initial_boundary, initial_fluid};
+use super::state::{BoundaryState, FluidState};
+use super::timestep::{time_step, StepLimit};
+use super::{SolverError, StepView};
+use crate::math::{Aabb, Real, Vec3};
+use crate::neighbors::CellGrid;
+use crate::particles::FilledParticles;
+use crate::scene::{BodyKind, GateMotion, Scene};
+use rayon::prelude::*;
+
+/// A gate body and its prescribed motion.
+struct MovingGate {
+    body: u32,
+    motion: GateMotion,
+    /// Lift at which the gate has cleared the tank and stops.
+    max_lift: Real,
+}
+
+pub struct Simulation {
+    pub physics: Physics,
+    pub fluid: FluidState,
+    pub boundary: BoundaryState,
+    fluid_grid: CellGrid,
+    boundary_grid: CellGrid,
+    eos: Box<dyn EquationOfState>,
+    wall: Box<dyn WallModel>,
+    wall_traits: WallTraits,
+    gates: Vec<MovingGate>,
+    cfl: Real,
+    body_count: usize,
+    /// Simulated time of the end-of-step state.
+    pub time: Real,
+    pub steps: u64,
+    /// The step the next `step()` will take, and what limited it.
+    pub dt: Real,
+    pub dt_limit: StepLimit,
+    /// Net force of the fluid on each body in the last evaluation.
+    pub body_forces: Vec<Vec3>,
+    /// Neighbour interactions counted in the last evaluation.
+    pub interactions: u64,
+}
+
+impl Simulation {
+    pub fn new(
+        scene: &Scene,
+        filled: &FilledParticles,
+        eos: Box<dyn EquationOfState>,
+        wall: Box<dyn WallModel>,
+    ) -> Result<Self, SolverError> {
+        let at_start = |message: String| SolverError { message, step: 0, time: 0.0, particle: None };
+        let physics = Physics::from_scene(scene, 3);
+        let wall_traits = wall.traits();
+        let fluid = initial_fluid(scene, filled, eos.as_ref()).map_err(at_start)?;
+        let boundary =
+            initial_boundary(scene, filled, eos.as_ref(), wall_traits.joins_sums, &physics).map_err(at_start)?;
+        let domain = grid_domain(scene, physics.spacing);
+        let cell = physics.kernel.radius();
+        let tank = scene.tank.shape;
+        let gates = scene
+            .gates()
+            .filter(|(_, g)| g.motion != GateMotion::Instant)
+            .map(|(id, g)| MovingGate {
+                body: id.0 as u32,
+                motion: g.motion.clone(),
+                max_lift: (tank.max.z - tank.min.z) + 2.0 * cell,
+            })
+            .collect();
+        let mut sim = Simulation {
+            fluid_grid: CellGrid::new(&domain, cell),
+            boundary_grid: CellGrid::new(&domain, cell),
+            physics,
+            fluid,
+            boundary,
+            eos,
+            wall,
+            wall_traits,
+            gates,
+            cfl: scene.solver.cfl,
+            body_count: scene.bodies.len(),
+            time: 0.0,
+            steps: 0,
+            dt: 0.0,
+            dt_limit: StepLimit::Acoustic,
+            body_forces: vec![Vec3::zeros(); scene.bodies.len()],
+            interactions: 0,
+        };
+        sim.sort_boundary();
+        // The rates at t = 0 feed the first predictor.
+        sim.evaluate()?;
+        sim.choose_dt();
+        Ok(sim)
+    }
+
+    /// Advance by `self.dt`.
+    pub fn step(&mut self) -> Result<(), SolverError> {
+        let dt = self.dt;
+        predict(&mut self.fluid, dt);
+        if self.wall_traits.joins_sums {
+            predict_boundary(&mut self.boundary, dt);
+        }
+        self.move_gates(self.time + dt);
+        self.evaluate()?;
+        correct(&mut self.fluid, dt);
+        if self.wall_traits.joins_sums {
+            correct_boundary(&mut self.boundary, dt);
+        }
+        self.time += dt;
+        self.steps += 1;
+        self.choose_dt();
+        Ok(())
+    }
+
+    /// Sort by the predicted positions, then pressures and rates at the predicted state.
+    fn evaluate(&mut self) -> Result<(), SolverError> {
+        let order = self.fluid_grid.sort(&self.fluid.pos_pred);
+        self.fluid.permute(&order);
+        self.pressures()?;
+        let inputs = RateInputs {
+            physics: &self.physics,
+            fluid_grid: &self.fluid_grid,
+            boundary: &self.boundary,
+            boundary_grid: &self.boundary_grid,
+            wall: self.wall.as_ref(),
+            wall_traits: self.wall_traits,
+            body_count: self.body_count,
+        };
+        let summary = fluid_rates(&mut self.fluid, &inputs).map_err(|m| self.error(m, None))?;
+        if self.wall_traits.joins_sums {
+            boundary_density_rates(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics);
+        }
+        self.body_forces = summary.body_forces;
+        self.interactions = summary.interactions;
+        if !summary.max_acceleration.is_finite() {
+            let bad = self.fluid.acc.iter().position(|a| !a.norm().is_finite()).unwrap_or(0);
+            let who = (self.fluid.id[bad], self.fluid.pos_pred[bad]);
+            return Err(self.error("the acceleration of a particle is not finite".into(), Some(who)));
+        }
+        Ok(())
+    }
+
+    /// The EOS plugin on the predicted densities, in parallel chunks.
+    fn pressures(&mut self) -> Result<(), SolverError> {
+        const CHUNK: usize = 4096;
+        let eos = self.eos.as_ref();
+        let fluid = &mut self.fluid;
+        let r: Result<(), String> = fluid
+            .rho_pred
+            .par_chunks(CHUNK)
+            .zip(fluid.pressure.par_chunks_mut(CHUNK))
+            .try_for_each(|(rho, p)| eos.pressure(rho, p));
+        r.map_err(|m| self.error(m, None))?;
+        if self.wall_traits.joins_sums {
+            let b = &mut self.boundary;
+            let r: Result<(), String> = b
+                .rho_pred
+                .par_chunks(CHUNK)
+                .zip(b.pressure.par_chunks_mut(CHUNK))
+                .try_for_each(|(rho, p)| eos.pressure(rho, p));
+            r.map_err(|m| self.error(m, None))?;
+        }
+        Ok(())
+    }
+
+    fn choose_dt(&mut self) {
+        let max_speed = self.fluid.vel.par_iter().map(|v| v.norm()).reduce(|| 0.0, Real::max);
+        let max_acc = self.fluid.acc.par_iter().map(|a| a.norm()).reduce(|| 0.0, Real::max);
+        let (dt, limit) = time_step(&self.physics, self.cfl, max_speed, max_acc);
+        self.dt = dt;
+        self.dt_limit = limit;
+    }
+
+    /// Put every moving gate's particles where its motion says at time `t`.
+    fn move_gates(&mut self, t: Real) {
+        if self.gates.is_empty() {
+            return;
+        }
+        let b = &mut self.boundary;
+        for gate in &self.gates {
+            let (lift, speed) = lift_at(&gate.motion, t, gate.max_lift);
+            for k in 0..b.pos.len() {
+                if b.body[k] == gate.body {
+                    b.pos[k] = b.pos0[k] + Vec3::new(0.0, 0.0, lift);
+                    b.vel[k] = Vec3::new(0.0, 0.0, speed);
+                }
+            }
+        }
+        self.sort_boundary();
+    }
+
+    fn sort_boundary(&mut self) {
+        let order = self.boundary_grid.sort(&self.boundary.pos);
+        self.boundary.permute(&order);
+    }
+
+    fn error(&self, message: String, particle: Option<(u32, Vec3)>) -> SolverError {
+        SolverError { message, step: self.steps, time: self.time, particle }
+    }
+
+    /// The last evaluated (predicted) state, for probes and output.
+    pub fn view(&self) -> StepView<'_> {
+        StepView {
+            time: self.time,
+            step: self.steps,
+            dt: self.dt,
+            positions: &self.fluid.pos_pred,
+            velocities: &self.fluid.vel_pred,
+            densities: &self.fluid.rho_pred,
+            pressures: &self.fluid.pressure,
+            particle_mass: self.physics.mass,
+            kernel: &self.physics.kernel,
+            grid: &self.fluid_grid,
+            body_forces: &self.body_forces,
+            boundary_positions: &self.boundary.pos,
+        }
+    }
+
+    /// Total mass of the fluid [kg].
+    pub fn fluid_mass(&self) -> Real {
+        self.physics.mass * self.fluid.len() as Real
+    }
+
+    /// Total momentum of the fluid [kg m/s] at the end-of-step state.
+    pub fn fluid_momentum(&self) -> Vec3 {
+        self.fluid.vel.iter().fold(Vec3::zeros(), |s, v| s + v) * self.physics.mass
+    }
+}
+
+/// Where particles can be: the tank with its boundary layers, and above an open top room for
+/// splashes. Particles beyond are clamped into the border cells, never lost.
+fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
+    let tank = scene.tank.shape;
+    let mut domain = tank.expanded(6.0 * dp);
+    if scene.tank.open_top {
+        domain.max.z += 0.5 * (tank.max.z - tank.min.z);
+    }
+    // A gate may be lifted clear of the tank.
+    if scene.bodies.iter().any(|b| matches!(&b.kind, BodyKind::Gate(g) if g.motion != GateMotion::Instant)) {
+        domain.max.z = domain.max.z.max(2.0 * tank.max.z - tank.min.z + 6.0 * dp);
+    }
+    domain
+}
