@@ -108,7 +108,7 @@ fn check_one(text: &str) {
     BUILT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     // The meaning, and (for affordable scenes) the particle fill, must not panic either.
     let options = sphwave::scene::BuildOptions { name: "fuzz".into(), ..Default::default() };
-    let built = catch_unwind(AssertUnwindSafe(|| sphwave::scene::build(&document, &options)));
+    let built = catch_unwind(AssertUnwindSafe(|| sphwave::scene::build(&document, &options, catalog())));
     let Ok(outcome) = built else {
         panic!("scene::build panicked on {text:?}");
     };
@@ -116,10 +116,9 @@ fn check_one(text: &str) {
         check_spans(text, diagnostic);
         check_render(&source, diagnostic);
     }
-    if let Some(scene) = outcome.scene {
+    if let (Some(scene), Some(layout)) = (outcome.scene, outcome.layout) {
         VALID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let filled = catch_unwind(AssertUnwindSafe(|| {
-            let layout = sphwave::scene::boundary_layout(&scene.solver.boundary).expect("checked in build");
             let (fluid, boundary) = sphwave::particles::estimate_counts(&scene, &layout);
             if fluid + boundary < 200_000 {
                 let p = sphwave::particles::fill(&scene, &layout);
@@ -133,6 +132,12 @@ fn check_one(text: &str) {
 /// How many inputs reached the scene checks, and how many of those were valid scenes.
 static BUILT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 static VALID: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// The plugins built with the tests, found once.
+fn catalog() -> &'static sphwave::plugin::HostCatalog {
+    static CATALOG: std::sync::OnceLock<sphwave::plugin::HostCatalog> = std::sync::OnceLock::new();
+    CATALOG.get_or_init(sphwave::plugin::HostCatalog::from_env)
+}
 
 fn check_render(source: &SourceFile, diagnostic: &Diagnostic) {
     let rendered = catch_unwind(AssertUnwindSafe(|| sphwave::cli::render(diagnostic, source, &[])));

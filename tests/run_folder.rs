@@ -64,7 +64,9 @@ fn a_file_in_the_way_is_a_clear_error() {
 fn the_manifest_records_the_run_and_round_trips() {
     let bytes = std::fs::read(SCENARIO).unwrap();
     let options = BuildOptions { name: "spheric_test1".into(), variant: Some("H".into()), overrides: vec![] };
-    let scene = check_scenario("spheric_test1.wave", &bytes, &options).scene.expect("the example scenario checks");
+    let scene = check_scenario("spheric_test1.wave", &bytes, &options, &sphwave::plugin::HostCatalog::from_env())
+        .scene
+        .expect("the example scenario checks");
     let fill = FillReport {
         fluid_count: 1000,
         boundary_counts: vec![BodyCount { body: BodyId(0), count: 300 }, BodyCount { body: BodyId(1), count: 40 }],

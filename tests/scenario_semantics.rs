@@ -3,10 +3,16 @@
 //! so the table stays readable; the assertion is still an exact line:column.
 
 use sphwave::frontend::check_scenario;
+use sphwave::plugin::HostCatalog;
 use sphwave::scenario::{DiagnosticKind as K, Severity};
 use sphwave::scene::{BuildOptions, GateMotion, Override, ParamValue};
 
 const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
+
+/// The plugins built with the tests (the plugin crates are dev-dependencies).
+fn catalog() -> HostCatalog {
+    HostCatalog::from_env()
+}
 
 fn options() -> BuildOptions {
     BuildOptions { name: "test".into(), ..Default::default() }
@@ -14,7 +20,7 @@ fn options() -> BuildOptions {
 
 /// (kind, line, column, severity) of every finding for `text`.
 fn findings(text: &str, options: &BuildOptions) -> Vec<(K, usize, usize, Severity)> {
-    let checked = check_scenario("case.wave", text.as_bytes(), options);
+    let checked = check_scenario("case.wave", text.as_bytes(), options, &catalog());
     checked
         .diagnostics
         .iter()
@@ -44,7 +50,7 @@ fn assert_edit(from: &str, to: &str, kind: K, marker: &str) {
 
 #[test]
 fn the_seed_scenario_is_valid_with_only_the_bed_warning() {
-    let checked = check_scenario("s.wave", BASE.as_bytes(), &options());
+    let checked = check_scenario("s.wave", BASE.as_bytes(), &options(), &catalog());
     let scene = checked.scene.expect("valid");
     assert!(checked.diagnostics.iter().all(|d| d.severity == Severity::Warning), "{:?}", checked.diagnostics);
     // The 10 mm bed is thinner than two 12 mm spacings: warned, not refused.
@@ -80,7 +86,7 @@ fn unknown_names_get_did_you_mean() {
     assert_edit("top = open", "top = opn", K::InvalidValue, "opn");
     assert_edit("fields = [velocity,", "fields = [velocty,", K::InvalidValue, "velocty");
     let text = BASE.replacen("body = column", "body = colum", 1);
-    let checked = check_scenario("s.wave", text.as_bytes(), &options());
+    let checked = check_scenario("s.wave", text.as_bytes(), &options(), &catalog());
     let d = checked.diagnostics.iter().find(|d| d.kind == K::UnknownName).unwrap();
     assert!(d.hints.iter().any(|h| h.contains("`column`")), "{:?}", d.hints);
 }
@@ -142,22 +148,39 @@ fn spacing_coarser_than_the_tank_is_refused_and_too_fine_is_refused() {
 #[test]
 fn overrides_change_parameters_and_keep_their_dimension() {
     let set = |s: &str| Override::parse(s, 0).unwrap();
-    let ok = check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("dp=10mm")], ..options() });
+    let ok = check_scenario(
+        "s",
+        BASE.as_bytes(),
+        &BuildOptions { overrides: vec![set("dp=10mm")], ..options() },
+        &catalog(),
+    );
     let scene = ok.scene.unwrap();
     assert!((scene.solver.spacing - 0.010).abs() < 1e-15);
 
-    let wrong_unit =
-        check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("dp=10kg")], ..options() });
+    let wrong_unit = check_scenario(
+        "s",
+        BASE.as_bytes(),
+        &BuildOptions { overrides: vec![set("dp=10kg")], ..options() },
+        &catalog(),
+    );
     assert!(wrong_unit.scene.is_none());
     assert!(wrong_unit.diagnostics.iter().any(|d| d.kind == K::UnitMismatch));
 
-    let undeclared =
-        check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("dx=10mm")], ..options() });
+    let undeclared = check_scenario(
+        "s",
+        BASE.as_bytes(),
+        &BuildOptions { overrides: vec![set("dx=10mm")], ..options() },
+        &catalog(),
+    );
     let d = undeclared.diagnostics.iter().find(|d| d.kind == K::UnknownParam).expect("unknown param");
     assert!(d.hints.iter().any(|h| h.contains("`dp`")), "{:?}", d.hints);
 
-    let word =
-        check_scenario("s", BASE.as_bytes(), &BuildOptions { overrides: vec![set("boundary=dynamic")], ..options() });
+    let word = check_scenario(
+        "s",
+        BASE.as_bytes(),
+        &BuildOptions { overrides: vec![set("boundary=dynamic")], ..options() },
+        &catalog(),
+    );
     assert_eq!(word.scene.unwrap().solver.boundary.name, "dynamic");
     assert!(Override::parse("dp", 0).is_err());
 }
@@ -165,7 +188,8 @@ fn overrides_change_parameters_and_keep_their_dimension() {
 #[test]
 fn variants_reproduce_the_seed_table() {
     let case = |v: &str| {
-        let c = check_scenario("s", BASE.as_bytes(), &BuildOptions { variant: Some(v.into()), ..options() });
+        let c =
+            check_scenario("s", BASE.as_bytes(), &BuildOptions { variant: Some(v.into()), ..options() }, &catalog());
         c.scene.unwrap_or_else(|| panic!("variant {v}: {:?}", c.diagnostics))
     };
     let h = case("H");
@@ -187,7 +211,8 @@ fn variants_reproduce_the_seed_table() {
         .params
         .iter()
         .any(|p| p.name == "dp" && matches!(p.value, ParamValue::Quantity(q) if (q.value - 0.012).abs() < 1e-15)));
-    let missing = check_scenario("s", BASE.as_bytes(), &BuildOptions { variant: Some("Z".into()), ..options() });
+    let missing =
+        check_scenario("s", BASE.as_bytes(), &BuildOptions { variant: Some("Z".into()), ..options() }, &catalog());
     assert!(missing.diagnostics.iter().any(|d| d.kind == K::UnknownName));
 }
 
@@ -196,7 +221,7 @@ fn every_shipped_scenario_is_valid() {
     for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios")).unwrap() {
         let path = entry.unwrap().path();
         let bytes = std::fs::read(&path).unwrap();
-        let c = check_scenario(&path.display().to_string(), &bytes, &options());
+        let c = check_scenario(&path.display().to_string(), &bytes, &options(), &catalog());
         assert!(c.scene.is_some(), "{}: {:?}", path.display(), c.diagnostics);
     }
 }

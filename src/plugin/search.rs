@@ -52,7 +52,8 @@ pub struct PluginSearch {
 
 impl PluginSearch {
     /// The directories in `SPHWAVE_PLUGIN_PATH`, then the running executable's directory, then
-    /// its parent when that directory is `deps` (so test binaries find `target/<profile>/*.so`).
+    /// its parent when that directory is `deps` (so test binaries find `target/<profile>/*.so`),
+    /// else its `deps/` (where cargo puts plugins built as dependencies of the tests).
     pub fn from_env() -> Self {
         Self::from_parts(std::env::var_os(PLUGIN_PATH_VAR), std::env::current_exe().ok())
     }
@@ -66,6 +67,8 @@ impl PluginSearch {
             dirs.push(exe_dir.to_path_buf());
             if exe_dir.file_name() == Some("deps".as_ref()) {
                 dirs.extend(exe_dir.parent().map(Path::to_path_buf));
+            } else {
+                dirs.push(exe_dir.join("deps"));
             }
         }
         PluginSearch { dirs }
@@ -154,12 +157,12 @@ mod tests {
     }
 
     #[test]
-    fn the_plugin_path_comes_first_then_the_executable_and_above_deps() {
+    fn the_plugin_path_comes_first_then_the_executable_then_above_or_below_deps() {
         let search = PluginSearch::from_parts(Some("/a:/b::".into()), Some("/t/debug/deps/plugins-1234".into()));
         let want: Vec<PathBuf> = ["/a", "/b", "/t/debug/deps", "/t/debug"].iter().map(PathBuf::from).collect();
         assert_eq!(search.dirs(), want);
         let search = PluginSearch::from_parts(None, Some("/opt/sphwave/bin/sphwave".into()));
-        assert_eq!(search.dirs(), [PathBuf::from("/opt/sphwave/bin")]);
+        assert_eq!(search.dirs(), [PathBuf::from("/opt/sphwave/bin"), PathBuf::from("/opt/sphwave/bin/deps")]);
     }
 
     #[test]

@@ -57,3 +57,4 @@ pub fn build_out_of_tree_plugin() -> PathBuf {
     })
     .clone()
 }
+pub mod scenes;

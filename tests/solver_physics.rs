@@ -1,0 +1,174 @@
+//! The solver against the laws it must keep: kernel normalisation, hydrostatic pressure with
+//! each boundary plugin, exact mass, momentum conserved by the pair forces, a plugin built out
+//! of tree running a scene.
+
+mod common;
+
+use common::scenes::{pressure_at, simulation, simulation_with, still_tank};
+use nalgebra::Vector3;
+use sphwave::kernel::CubicSpline;
+use sphwave::plugin::PluginSearch;
+use sphwave::probes::SurfaceGauge;
+
+#[test]
+fn cubic_spline_integrates_to_one_in_3d_and_2d() {
+    let h = 0.013;
+    for dim in [3u32, 2] {
+        let k = CubicSpline::new(h, dim);
+        // ∫ W dV by the midpoint rule in r: 4π r² dr (3D) or 2π r dr (2D).
+        let n = 20_000;
+        let dr = k.radius() / n as f64;
+        let total: f64 = (0..n)
+            .map(|i| {
+                let r = (i as f64 + 0.5) * dr;
+                let shell = if dim == 3 { 4.0 * std::f64::consts::PI * r * r } else { 2.0 * std::f64::consts::PI * r };
+                k.w(r) * shell * dr
+            })
+            .sum();
+        assert!((total - 1.0).abs() < 1e-6, "dimension {dim}: ∫W = {total}");
+    }
+}
+
+#[test]
+fn kernel_sums_on_a_lattice_reproduce_one_and_the_identity_gradient() {
+    let dp = 0.01;
+    let k = CubicSpline::new(1.3 * dp, 3);
+    let (mut sum, mut grad, mut moment) = (0.0, Vector3::zeros(), nalgebra::Matrix3::zeros());
+    let reach = 4;
+    for i in -reach..=reach {
+        for j in -reach..=reach {
+            for l in -reach..=reach {
+                let rb = Vector3::new(i as f64, j as f64, l as f64) * dp;
+                let rab = -rb; // particle a at the origin
+                let r = rab.norm();
+                let v = dp * dp * dp;
+                sum += v * k.w(r);
+                let g = rab * k.grad_over_r(r);
+                grad += g * v;
+                moment += (rb - Vector3::zeros()) * g.transpose() * v;
+            }
+        }
+    }
+    // Σ V W = 1 and Σ V (r_b − r_a) ⊗ ∇_a W = I hold on a lattice to the kernel's accuracy.
+    assert!((sum - 1.0).abs() < 0.01, "Σ V W = {sum}");
+    assert!(grad.norm() < 1e-9, "Σ V ∇W = {grad}");
+    let identity_error = (moment - nalgebra::Matrix3::identity()).abs().max();
+    assert!(identity_error < 0.01, "Σ V r ⊗ ∇W = {moment}");
+}
+
+/// Hydrostatic balance with one boundary model: pressure at mid-depth, averaged over the last
+/// half second, within 5% of ρ g h; no fluid particle outside the tank; velocities settled.
+/// The fluid is 50 times more viscous than water so the start-up sloshing dies out within the
+/// test; the equilibrium itself does not depend on μ.
+fn hydrostatic_with(boundary: &str) {
+    let depth = 0.12;
+    let (scene, mut sim) = simulation(&still_tank(depth), &[&format!("boundary={boundary}"), "viscosity=0.05Pa*s"]);
+    let tank = scene.tank.shape;
+    let mass0 = sim.fluid_mass();
+    let n0 = sim.fluid.len();
+    let mid = Vector3::new(0.1, 0.05, depth / 2.0);
+    let (mut p_sum, mut level_sum, mut samples) = (0.0, 0.0, 0);
+    let gauge = SurfaceGauge { x: 0.1, y: 0.05, spacing: scene.solver.spacing, floor: tank.min.z };
+    let rms = |sim: &sphwave::solver::Simulation| {
+        (sim.fluid.vel.iter().map(|v| v.norm_squared()).sum::<f64>() / sim.fluid.len() as f64).sqrt()
+    };
+    let mut rms_early = 0.0;
+    while sim.time < 1.5 {
+        sim.step().expect("stable");
+        if sim.time > 1.0 && sim.steps % 20 == 0 {
+            p_sum += pressure_at(&sim, mid);
+            level_sum += gauge.height(&sim.view());
+            samples += 1;
+        }
+        if rms_early == 0.0 && sim.time > 0.25 {
+            rms_early = rms(&sim);
+        }
+    }
+    let g = scene.solver.gravity.norm();
+    let p = p_sum / samples as f64;
+    // Hydrostatics: p = ρ g (η − z), η the free surface the model settles at.
+    let level = level_sum / samples as f64;
+    let expected = scene.fluid.density * g * (level - mid.z);
+    let vmax = sim.fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let rms_late = rms(&sim);
+    println!(
+        "{boundary}: p(mid-depth) = {p:.1} Pa against ρ g (η − z) = {expected:.1} Pa, surface η = {level:.4} m \
+         (filled to {depth} m); |v|max = {vmax:.4} m/s, |v|rms {rms_early:.4} -> {rms_late:.4} m/s"
+    );
+    assert!((p / expected - 1.0).abs() < 0.05, "{boundary}: p(mid-depth) = {p:.1} Pa, ρ g h = {expected:.1} Pa");
+    for x in &sim.fluid.pos {
+        assert!(tank.contains_closed(x, 1e-9), "{boundary}: a fluid particle crossed a wall at {x}");
+    }
+    // Settling: the mean motion has fallen to a third of its start-up level or less and under 3%
+    // of the speed scale sqrt(2 g H) (the repulsive wall keeps a residual jitter of a few cm/s;
+    // the dynamic wall settles to under 1 mm/s), and the surface stands within one spacing of
+    // where the water was poured (the repulsive wall acts a little inside its particles).
+    assert!(
+        rms_late < rms_early / 3.0 && rms_late < 0.03 * scene.fluid.max_speed,
+        "{boundary}: |v|rms {rms_early} -> {rms_late}"
+    );
+    assert!((level - depth).abs() < scene.solver.spacing, "{boundary}: surface at {level} m");
+    assert_eq!(sim.fluid.len(), n0);
+    assert_eq!(sim.fluid_mass(), mass0, "mass is exactly conserved");
+}
+
+#[test]
+fn still_tank_reaches_hydrostatic_pressure_with_the_dynamic_boundary() {
+    hydrostatic_with("dynamic");
+}
+
+#[test]
+fn still_tank_reaches_hydrostatic_pressure_with_the_repulsive_boundary() {
+    hydrostatic_with("repulsive");
+}
+
+#[test]
+fn pair_forces_conserve_momentum() {
+    // A block of water far from every wall, no gravity: only fluid pairs act.
+    let text = r#"
+fluid water { density = 1000 kg/m^3  viscosity = 0.01 Pa*s  sound_speed = 20 m/s  eos = tait }
+tank { min = (0, 0, 0) m  max = (0.5, 0.5, 0.5) m }
+water blob { min = (0.2, 0.2, 0.2) m  max = (0.3, 0.3, 0.3) m }
+solver { spacing = 10 mm  end_time = 1 s  gravity = (0, 0, 0) m/s^2  boundary = dynamic }
+"#;
+    let (_, mut sim) = simulation(text, &[]);
+    // Random velocities and densities, so pressure and viscosity both act.
+    let mut seed = 0x9e3779b97f4a7c15u64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2001) as f64 / 1000.0 - 1.0
+    };
+    for i in 0..sim.fluid.len() {
+        sim.fluid.vel[i] = Vector3::new(rnd(), rnd(), rnd()) * 0.1;
+        sim.fluid.rho[i] = 1000.0 * (1.0 + 0.002 * rnd());
+    }
+    let before = sim.fluid_momentum();
+    let mut scale = 0.0;
+    for _ in 0..20 {
+        sim.step().expect("stable");
+        scale += sim.fluid.acc.iter().map(|a| a.norm()).sum::<f64>() * sim.physics.mass * sim.dt;
+    }
+    let change = (sim.fluid_momentum() - before).norm();
+    assert!(change < 1e-12 * scale, "momentum changed by {change:e} against a scale of {scale:e}");
+    assert!(scale > 0.0);
+}
+
+#[test]
+fn a_plugin_built_out_of_tree_runs_a_scene() {
+    let dir = common::build_out_of_tree_plugin();
+    let mut dirs = vec![dir];
+    dirs.extend(PluginSearch::from_env().dirs().iter().cloned());
+    let search = PluginSearch::with_dirs(dirs);
+    let text = still_tank(0.1).replace("eos = tait", "eos = stiffened");
+    let (scene, mut sim) = simulation_with(&text, &[], &search);
+    assert_eq!(scene.fluid.eos.name, "stiffened");
+    while sim.time < 0.2 {
+        sim.step().expect("stable with the out-of-tree equation of state");
+    }
+    let p = pressure_at(&sim, Vector3::new(0.1, 0.05, 0.05));
+    let expected = 1000.0 * 9.81 * 0.05;
+    // The stiffened gas adds a background pressure (zero by default): hydrostatic within 10%.
+    assert!((p / expected - 1.0).abs() < 0.1, "p = {p}, ρ g h = {expected}");
+}
