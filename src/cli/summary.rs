@@ -121,7 +121,11 @@ fn print_particles(scene: &Scene, report: &FillReport, layers: usize) {
             BodyKind::Obstacle { .. } => "obstacle",
             BodyKind::Gate(_) => "gate",
         };
-        println!("  {:<14} {:>10}   ({kind} boundary)", body.name, c.count);
+        let note = match &body.kind {
+            BodyKind::Gate(g) if g.motion == GateMotion::Instant => "gate removed at t = 0: no particles".to_string(),
+            _ => format!("{kind} boundary"),
+        };
+        println!("  {:<14} {:>10}   ({note})", body.name, c.count);
         boundary += c.count;
     }
     let total = report.fluid_count + boundary;
