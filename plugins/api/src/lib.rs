@@ -21,16 +21,25 @@
 //!   caller's [`ErrorBuf`].
 //! - **Never unloaded.** A library, once loaded by the host, stays loaded until the process exits.
 //!
+//! A plugin declares itself from plain Rust: implement [`EquationOfState`] or [`BoundaryModel`]
+//! for its state and call [`eos_plugin!`] or [`boundary_plugin!`] once; the macro writes every
+//! `extern "C"` function, the descriptor and the entry symbols.
+//!
 //! `docs/plugins.md` in the sphwave repository walks through writing a plugin out of tree.
 
 mod abi;
 mod export;
 mod guard;
+mod plugin;
 mod settings;
 
 pub use abi::*;
 pub use export::{destroy_handle, handle_ref, into_handle, read_prefix};
 pub use guard::{guard, input, output, ErrorBuf, Failure, ERROR_CAPACITY};
+pub use plugin::{
+    boundary_create, boundary_layout, boundary_wall_acceleration, eos_create, eos_pressure, plugin_destroy,
+    BoundaryModel, EquationOfState,
+};
 pub use settings::{create, SettingValue, Settings};
 
 /// ABI version; a plugin built against another version is refused before any other symbol is read.

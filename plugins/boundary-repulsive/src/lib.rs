@@ -15,15 +15,7 @@
 //! `b` (default 1). S is capped at q = 1e-3 · s b / (s+2) so that a fluid particle sitting on a
 //! boundary particle still gets a finite push.
 
-use std::ffi::c_void;
-
-use sphwave_plugin_api::{
-    create, destroy_handle, guard, handle_ref, input, output, BoundaryLayoutC, Environment, ErrorBuf, Failure,
-    PairBatch, PluginDescriptor, Setting, Settings, StrRef, ROLE_BOUNDARY,
-};
-
-const NAME: &str = "repulsive";
-const KEYS: &[&str] = &["s", "b"];
+use sphwave_plugin_api::{BoundaryLayoutC, BoundaryModel, Environment, Failure, Settings};
 
 /// The repulsive force law with its constants resolved.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,25 +33,6 @@ pub struct Repulsive {
 }
 
 impl Repulsive {
-    /// From the settings and the host's environment.
-    pub fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure> {
-        let s = settings.number("s", 8.0)?;
-        let b = settings.number("b", 1.0)?;
-        if s <= 0.0 {
-            return Err(settings.error(format!("`s` must be positive, got {s}")));
-        }
-        if b <= 0.0 {
-            return Err(settings.error(format!("`b` must be positive, got {b}")));
-        }
-        let (c, h, dp) = (env.sound_speed, env.smoothing_length, env.spacing);
-        if !(c > 0.0 && c.is_finite() && h > 0.0 && h.is_finite() && dp > 0.0 && dp.is_finite()) {
-            return Err(Failure::failed(format!(
-                "needs a positive sound speed, smoothing length and spacing, got c_s = {c}, h = {h}, Δp = {dp}"
-            )));
-        }
-        Ok(Repulsive { s, b, scale: 0.01 * c * c / h, smoothing_length: h, spacing: dp })
-    }
-
     /// S(q) of eq. (9), capped near q = 0.
     pub fn s_of_q(&self, q: f64) -> f64 {
         let knee = self.s * self.b / (self.s + 2.0);
@@ -88,68 +61,44 @@ impl Repulsive {
     }
 }
 
-unsafe extern "C" fn repulsive_create(
-    settings: *const Setting,
-    n_settings: usize,
-    env: *const Environment,
-    handle_out: *mut *mut c_void,
-    err: *mut ErrorBuf,
-) -> i32 {
-    unsafe { create(NAME, KEYS, settings, n_settings, env, handle_out, err, Repulsive::new) }
-}
+impl BoundaryModel for Repulsive {
+    const PAIR_FORCES: bool = true;
 
-unsafe extern "C" fn repulsive_destroy(handle: *mut c_void) {
-    unsafe { destroy_handle::<Repulsive>(handle) }
-}
+    /// From the settings and the host's environment.
+    fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure> {
+        let s = settings.number("s", 8.0)?;
+        let b = settings.number("b", 1.0)?;
+        if s <= 0.0 {
+            return Err(settings.error(format!("`s` must be positive, got {s}")));
+        }
+        if b <= 0.0 {
+            return Err(settings.error(format!("`b` must be positive, got {b}")));
+        }
+        let (c, h, dp) = (env.sound_speed, env.smoothing_length, env.spacing);
+        if !(c > 0.0 && c.is_finite() && h > 0.0 && h.is_finite() && dp > 0.0 && dp.is_finite()) {
+            return Err(Failure::failed(format!(
+                "needs a positive sound speed, smoothing length and spacing, got c_s = {c}, h = {h}, Δp = {dp}"
+            )));
+        }
+        Ok(Repulsive { s, b, scale: 0.01 * c * c / h, smoothing_length: h, spacing: dp })
+    }
 
-unsafe extern "C" fn repulsive_layout(handle: *const c_void, out: *mut BoundaryLayoutC, err: *mut ErrorBuf) -> i32 {
-    unsafe {
-        guard(err, || {
-            let model = handle_ref::<Repulsive>(handle)?;
-            let out = out.as_mut().ok_or_else(|| Failure::failed("null layout pointer"))?;
-            // One line of particles (seed §3), the fluid lattice continued through the wall.
-            *out = BoundaryLayoutC {
-                layers: 1,
-                first_layer_depth: 0.5,
-                joins_sums: 0,
-                pair_forces: 1,
-                force_range: model.b,
-            };
-            Ok(())
-        })
+    fn layout(&self) -> BoundaryLayoutC {
+        // One line of particles (seed §3), the fluid lattice continued through the wall.
+        BoundaryLayoutC { layers: 1, first_layer_depth: 0.5, joins_sums: 0, pair_forces: 1, force_range: self.b }
+    }
+
+    fn wall_acceleration(&self, perpendicular: &[f64], tangential: &[f64], out: &mut [f64]) -> Result<(), Failure> {
+        for ((a, &r), &x) in out.iter_mut().zip(perpendicular).zip(tangential) {
+            *a = self.acceleration(r, x);
+        }
+        Ok(())
     }
 }
 
-unsafe extern "C" fn repulsive_wall_acceleration(
-    handle: *const c_void,
-    batch: *const PairBatch,
-    accel_out: *mut f64,
-    err: *mut ErrorBuf,
-) -> i32 {
-    unsafe {
-        guard(err, || {
-            let model = handle_ref::<Repulsive>(handle)?;
-            let batch = batch.as_ref().ok_or_else(|| Failure::failed("null pair batch"))?;
-            let perpendicular = input(batch.perpendicular, batch.n)?;
-            let tangential = input(batch.tangential, batch.n)?;
-            for ((a, &r), &x) in output(accel_out, batch.n)?.iter_mut().zip(perpendicular).zip(tangential) {
-                *a = model.acceleration(r, x);
-            }
-            Ok(())
-        })
-    }
-}
-
-/// This plugin's descriptor.
-pub static DESCRIPTOR: PluginDescriptor = PluginDescriptor {
-    role: ROLE_BOUNDARY,
-    name: StrRef::new(NAME),
-    description: StrRef::new("Monaghan's repulsive boundary force on one line of particles (seed eqs. 8-10)"),
-    create: Some(repulsive_create),
-    destroy: Some(repulsive_destroy),
-    layout: Some(repulsive_layout),
-    wall_acceleration: Some(repulsive_wall_acceleration),
-    ..PluginDescriptor::EMPTY
-};
-
-sphwave_plugin_api::export_plugin!(DESCRIPTOR);
+sphwave_plugin_api::boundary_plugin!(
+    Repulsive,
+    name = "repulsive",
+    keys = ["s", "b"],
+    description = "Monaghan's repulsive boundary force on one line of particles (seed eqs. 8-10)",
+);

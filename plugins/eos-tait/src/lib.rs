@@ -3,15 +3,7 @@
 //!
 //! Settings: `gamma` (default 7, must be > 1).
 
-use std::ffi::c_void;
-
-use sphwave_plugin_api::{
-    create, destroy_handle, guard, handle_ref, input, output, Environment, ErrorBuf, Failure, PluginDescriptor,
-    Setting, Settings, StrRef, ROLE_EOS,
-};
-
-const NAME: &str = "tait";
-const KEYS: &[&str] = &["gamma"];
+use sphwave_plugin_api::{Environment, EquationOfState, Failure, Settings};
 
 /// The Tait equation with its constants resolved.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,9 +16,9 @@ pub struct Tait {
     pub p0: f64,
 }
 
-impl Tait {
+impl EquationOfState for Tait {
     /// From the settings and the host's environment.
-    pub fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure> {
+    fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure> {
         let gamma = settings.number("gamma", 7.0)?;
         if gamma <= 1.0 {
             return Err(settings.error(format!("`gamma` must be greater than 1, got {gamma}")));
@@ -36,7 +28,7 @@ impl Tait {
     }
 
     /// Seed eq. (7).
-    pub fn pressure(&self, density: f64) -> f64 {
+    fn pressure(&self, density: f64) -> f64 {
         self.p0 * ((density / self.density).powf(self.gamma) - 1.0)
     }
 }
@@ -51,47 +43,9 @@ fn check_environment(env: &Environment) -> Result<(), Failure> {
     Ok(())
 }
 
-unsafe extern "C" fn tait_create(
-    settings: *const Setting,
-    n_settings: usize,
-    env: *const Environment,
-    handle_out: *mut *mut c_void,
-    err: *mut ErrorBuf,
-) -> i32 {
-    unsafe { create(NAME, KEYS, settings, n_settings, env, handle_out, err, Tait::new) }
-}
-
-unsafe extern "C" fn tait_destroy(handle: *mut c_void) {
-    unsafe { destroy_handle::<Tait>(handle) }
-}
-
-unsafe extern "C" fn tait_pressure(
-    handle: *const c_void,
-    density: *const f64,
-    pressure_out: *mut f64,
-    n: usize,
-    err: *mut ErrorBuf,
-) -> i32 {
-    unsafe {
-        guard(err, || {
-            let tait = handle_ref::<Tait>(handle)?;
-            for (p, &rho) in output(pressure_out, n)?.iter_mut().zip(input(density, n)?) {
-                *p = tait.pressure(rho);
-            }
-            Ok(())
-        })
-    }
-}
-
-/// This plugin's descriptor.
-pub static DESCRIPTOR: PluginDescriptor = PluginDescriptor {
-    role: ROLE_EOS,
-    name: StrRef::new(NAME),
-    description: StrRef::new("Tait equation of state, P = P0 [(rho/rho0)^gamma - 1] (seed eq. 7)"),
-    create: Some(tait_create),
-    destroy: Some(tait_destroy),
-    pressure: Some(tait_pressure),
-    ..PluginDescriptor::EMPTY
-};
-
-sphwave_plugin_api::export_plugin!(DESCRIPTOR);
+sphwave_plugin_api::eos_plugin!(
+    Tait,
+    name = "tait",
+    keys = ["gamma"],
+    description = "Tait equation of state, P = P0 [(rho/rho0)^gamma - 1] (seed eq. 7)",
+);

@@ -4,20 +4,10 @@
 //!
 //! Settings: `gamma` (default 7, > 1) and `background` [Pa] (default 0, finite).
 //!
-//! Every exported function is one call of an API helper: `create` (settings, environment,
-//! handle, panic guard), `destroy_handle`, and `guard` around the batch loop.
+//! The plugin is plain Rust: the state implements `EquationOfState`, and one `eos_plugin!` call
+//! writes the exported functions (each under the API's panic guard) and the descriptor.
 
-use std::ffi::c_void;
-
-use sphwave_plugin_api::{
-    create, destroy_handle, guard, handle_ref, input, output, Environment, ErrorBuf, Failure, PluginDescriptor,
-    Setting, Settings, StrRef, ROLE_EOS,
-};
-
-/// The name scenarios use (`eos = stiffened`); it matches the file name `sphwave_eos_stiffened`.
-const NAME: &str = "stiffened";
-/// Every setting key this plugin accepts; any other is refused with this list.
-const KEYS: &[&str] = &["gamma", "background"];
+use sphwave_plugin_api::{Environment, EquationOfState, Failure, Settings};
 
 /// Immutable state made once by `create`; the host may call `pressure` from many threads.
 struct Stiffened {
@@ -27,7 +17,7 @@ struct Stiffened {
     background: f64,
 }
 
-impl Stiffened {
+impl EquationOfState for Stiffened {
     fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure> {
         let gamma = settings.number("gamma", 7.0)?;
         if gamma <= 1.0 {
@@ -46,47 +36,11 @@ impl Stiffened {
     }
 }
 
-unsafe extern "C" fn stiffened_create(
-    settings: *const Setting,
-    n_settings: usize,
-    env: *const Environment,
-    handle_out: *mut *mut c_void,
-    err: *mut ErrorBuf,
-) -> i32 {
-    unsafe { create(NAME, KEYS, settings, n_settings, env, handle_out, err, Stiffened::new) }
-}
-
-unsafe extern "C" fn stiffened_destroy(handle: *mut c_void) {
-    unsafe { destroy_handle::<Stiffened>(handle) }
-}
-
-unsafe extern "C" fn stiffened_pressure(
-    handle: *const c_void,
-    density: *const f64,
-    pressure_out: *mut f64,
-    n: usize,
-    err: *mut ErrorBuf,
-) -> i32 {
-    unsafe {
-        guard(err, || {
-            let eos = handle_ref::<Stiffened>(handle)?;
-            for (p, &rho) in output(pressure_out, n)?.iter_mut().zip(input(density, n)?) {
-                *p = eos.pressure(rho);
-            }
-            Ok(())
-        })
-    }
-}
-
-/// What the host reads after the version check; fields this build does not set stay absent.
-static DESCRIPTOR: PluginDescriptor = PluginDescriptor {
-    role: ROLE_EOS,
-    name: StrRef::new(NAME),
-    description: StrRef::new("Tait equation of state with a background pressure"),
-    create: Some(stiffened_create),
-    destroy: Some(stiffened_destroy),
-    pressure: Some(stiffened_pressure),
-    ..PluginDescriptor::EMPTY
-};
-
-sphwave_plugin_api::export_plugin!(DESCRIPTOR);
+// The name scenarios use (`eos = stiffened`) matches the file name `sphwave_eos_stiffened`; any
+// setting key not in `keys` is refused with that list.
+sphwave_plugin_api::eos_plugin!(
+    Stiffened,
+    name = "stiffened",
+    keys = ["gamma", "background"],
+    description = "Tait equation of state with a background pressure",
+);

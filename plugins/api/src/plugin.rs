@@ -1,0 +1,386 @@
+//! Declaring a plugin from plain Rust: implement [`EquationOfState`] or [`BoundaryModel`] for the
+//! plugin's immutable state and call [`eos_plugin!`](crate::eos_plugin) or
+//! [`boundary_plugin!`](crate::boundary_plugin) once. The macro writes the `extern "C"` functions
+//! (each one call of a generic helper below, under the panic [`guard`]), the `DESCRIPTOR` static
+//! and the two entry symbols ([`export_plugin!`](crate::export_plugin)).
+//!
+//! The helpers are public so that the macros can name them; a plugin has no need to call them.
+
+use std::ffi::c_void;
+
+use crate::abi::{BoundaryLayoutC, Environment, PairBatch, Setting};
+use crate::export::{destroy_handle, handle_ref};
+use crate::guard::{guard, input, output, ErrorBuf, Failure};
+use crate::settings::{create, Settings};
+
+/// The state of an equation-of-state plugin, immutable once built.
+pub trait EquationOfState: Sized + Send + Sync + 'static {
+    /// Builds the state from the scenario's settings and the host's environment.
+    fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure>;
+
+    /// The pressure [Pa] at `density` [kg/m³].
+    fn pressure(&self, density: f64) -> f64;
+
+    /// The pressures of a batch: `out[i]` for `density[i]` (the slices have the same length).
+    /// By default [`pressure`](Self::pressure) of each density.
+    fn pressure_batch(&self, density: &[f64], out: &mut [f64]) {
+        for (p, &rho) in out.iter_mut().zip(density) {
+            *p = self.pressure(rho);
+        }
+    }
+}
+
+/// The state of a boundary-model plugin, immutable once built.
+pub trait BoundaryModel: Sized + Send + Sync + 'static {
+    /// Whether the model exports `wall_acceleration` (and so overrides
+    /// [`wall_acceleration`](Self::wall_acceleration)); `false` by default.
+    const PAIR_FORCES: bool = false;
+
+    /// Builds the state from the scenario's settings and the host's environment.
+    fn new(settings: &Settings, env: &Environment) -> Result<Self, Failure>;
+
+    /// How the model wants its particles laid out and which terms it contributes.
+    fn layout(&self) -> BoundaryLayoutC;
+
+    /// The accelerations [m/s²] along n̂_k of a batch of fluid–boundary pairs, `out[i]` for
+    /// `perpendicular[i]` = |r⊥| and `tangential[i]` = |x| [m] (the slices have the same length).
+    /// Called only when [`PAIR_FORCES`](Self::PAIR_FORCES) is `true`.
+    fn wall_acceleration(&self, perpendicular: &[f64], tangential: &[f64], out: &mut [f64]) -> Result<(), Failure> {
+        let _ = (perpendicular, tangential, out);
+        Err(Failure::failed("this boundary model applies no pair forces"))
+    }
+}
+
+/// `create` of an equation of state `T`.
+///
+/// # Safety
+/// The pointers are those the host passed to `create`, valid as the ABI describes.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn eos_create<T: EquationOfState>(
+    plugin: &str,
+    allowed: &[&str],
+    settings: *const Setting,
+    n_settings: usize,
+    env: *const Environment,
+    handle_out: *mut *mut c_void,
+    err: *mut ErrorBuf,
+) -> i32 {
+    // SAFETY: the caller passes the host's pointers on, valid for this call.
+    unsafe { create(plugin, allowed, settings, n_settings, env, handle_out, err, T::new) }
+}
+
+/// `create` of a boundary model `T`.
+///
+/// # Safety
+/// The pointers are those the host passed to `create`, valid as the ABI describes.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn boundary_create<T: BoundaryModel>(
+    plugin: &str,
+    allowed: &[&str],
+    settings: *const Setting,
+    n_settings: usize,
+    env: *const Environment,
+    handle_out: *mut *mut c_void,
+    err: *mut ErrorBuf,
+) -> i32 {
+    // SAFETY: the caller passes the host's pointers on, valid for this call.
+    unsafe { create(plugin, allowed, settings, n_settings, env, handle_out, err, T::new) }
+}
+
+/// `destroy` of a plugin whose state is `T`.
+///
+/// # Safety
+/// `handle` is null or came from the `create` of the same plugin, and is not used again.
+pub unsafe fn plugin_destroy<T>(handle: *mut c_void) {
+    // SAFETY: the caller vouches for the handle, used for the last time.
+    unsafe { destroy_handle::<T>(handle) }
+}
+
+/// `pressure` of an equation of state `T`.
+///
+/// # Safety
+/// The pointers are those the host passed to `pressure`, valid as the ABI describes.
+pub unsafe fn eos_pressure<T: EquationOfState>(
+    handle: *const c_void,
+    density: *const f64,
+    pressure_out: *mut f64,
+    n: usize,
+    err: *mut ErrorBuf,
+) -> i32 {
+    let body = || {
+        // SAFETY: the host's handle from `create`, its `n` densities and `n` pressures to write.
+        let (eos, out, density) = unsafe { (handle_ref::<T>(handle)?, output(pressure_out, n)?, input(density, n)?) };
+        eos.pressure_batch(density, out);
+        Ok(())
+    };
+    // SAFETY: `err` is the host's buffer for this call.
+    unsafe { guard(err, body) }
+}
+
+/// `layout` of a boundary model `T`.
+///
+/// # Safety
+/// The pointers are those the host passed to `layout`, valid as the ABI describes.
+pub unsafe fn boundary_layout<T: BoundaryModel>(
+    handle: *const c_void,
+    out: *mut BoundaryLayoutC,
+    err: *mut ErrorBuf,
+) -> i32 {
+    let body = || {
+        // SAFETY: the host's handle from `create`.
+        let model = unsafe { handle_ref::<T>(handle) }?;
+        // SAFETY: the host's layout to write, null or valid and unshared.
+        let out = unsafe { out.as_mut() }.ok_or_else(|| Failure::failed("null layout pointer"))?;
+        *out = model.layout();
+        Ok(())
+    };
+    // SAFETY: `err` is the host's buffer for this call.
+    unsafe { guard(err, body) }
+}
+
+/// `wall_acceleration` of a boundary model `T`.
+///
+/// # Safety
+/// The pointers are those the host passed to `wall_acceleration`, valid as the ABI describes.
+pub unsafe fn boundary_wall_acceleration<T: BoundaryModel>(
+    handle: *const c_void,
+    batch: *const PairBatch,
+    accel_out: *mut f64,
+    err: *mut ErrorBuf,
+) -> i32 {
+    let body = || {
+        // SAFETY: the host's handle from `create`.
+        let model = unsafe { handle_ref::<T>(handle) }?;
+        // SAFETY: the host's batch, null or valid for this call.
+        let batch = unsafe { batch.as_ref() }.ok_or_else(|| Failure::failed("null pair batch"))?;
+        // SAFETY: the batch's `n` distances of each kind and the host's `n` accelerations to write.
+        let (perpendicular, tangential, out) = unsafe {
+            (input(batch.perpendicular, batch.n)?, input(batch.tangential, batch.n)?, output(accel_out, batch.n)?)
+        };
+        model.wall_acceleration(perpendicular, tangential, out)
+    };
+    // SAFETY: `err` is the host's buffer for this call.
+    unsafe { guard(err, body) }
+}
+
+/// Declares an equation-of-state plugin whose state is `$state` (an [`EquationOfState`]): writes
+/// its `extern "C"` functions, `pub static DESCRIPTOR` and the two entry symbols.
+///
+/// ```ignore
+/// sphwave_plugin_api::eos_plugin!(Tait, name = "tait", keys = ["gamma"], description = "Tait's equation");
+/// ```
+#[macro_export]
+macro_rules! eos_plugin {
+    ($state:ty, name = $name:expr, keys = [$($key:expr),* $(,)?], description = $description:expr $(,)?) => {
+        $crate::eos_plugin!(@descriptor $state, $name, [$($key),*], $description);
+        $crate::export_plugin!(DESCRIPTOR);
+    };
+    // The descriptor alone, without the entry symbols (which a crate can define only once).
+    (@descriptor $state:ty, $name:expr, [$($key:expr),*], $description:expr) => {
+        /// This plugin's descriptor (made by `sphwave_plugin_api::eos_plugin!`).
+        pub static DESCRIPTOR: $crate::PluginDescriptor = {
+            const NAME: &str = $name;
+            const KEYS: &[&str] = &[$($key),*];
+
+            unsafe extern "C" fn create(
+                settings: *const $crate::Setting,
+                n_settings: usize,
+                env: *const $crate::Environment,
+                handle_out: *mut *mut ::std::ffi::c_void,
+                err: *mut $crate::ErrorBuf,
+            ) -> i32 {
+                // SAFETY: the host's pointers, passed on as the ABI describes.
+                unsafe { $crate::eos_create::<$state>(NAME, KEYS, settings, n_settings, env, handle_out, err) }
+            }
+
+            unsafe extern "C" fn destroy(handle: *mut ::std::ffi::c_void) {
+                // SAFETY: the host's handle from `create`, used for the last time.
+                unsafe { $crate::plugin_destroy::<$state>(handle) }
+            }
+
+            unsafe extern "C" fn pressure(
+                handle: *const ::std::ffi::c_void,
+                density: *const f64,
+                pressure_out: *mut f64,
+                n: usize,
+                err: *mut $crate::ErrorBuf,
+            ) -> i32 {
+                // SAFETY: the host's pointers, passed on as the ABI describes.
+                unsafe { $crate::eos_pressure::<$state>(handle, density, pressure_out, n, err) }
+            }
+
+            $crate::PluginDescriptor {
+                role: $crate::ROLE_EOS,
+                name: $crate::StrRef::new(NAME),
+                description: $crate::StrRef::new($description),
+                create: Some(create),
+                destroy: Some(destroy),
+                pressure: Some(pressure),
+                ..$crate::PluginDescriptor::EMPTY
+            }
+        };
+    };
+}
+
+/// Declares a boundary-model plugin whose state is `$state` (a [`BoundaryModel`]): writes its
+/// `extern "C"` functions, `pub static DESCRIPTOR` and the two entry symbols. `wall_acceleration`
+/// is exported only when `$state::PAIR_FORCES` is `true`.
+///
+/// ```ignore
+/// sphwave_plugin_api::boundary_plugin!(Dynamic, name = "dynamic", keys = ["layers"], description = "…");
+/// ```
+#[macro_export]
+macro_rules! boundary_plugin {
+    ($state:ty, name = $name:expr, keys = [$($key:expr),* $(,)?], description = $description:expr $(,)?) => {
+        $crate::boundary_plugin!(@descriptor $state, $name, [$($key),*], $description);
+        $crate::export_plugin!(DESCRIPTOR);
+    };
+    // The descriptor alone, without the entry symbols (which a crate can define only once).
+    (@descriptor $state:ty, $name:expr, [$($key:expr),*], $description:expr) => {
+        /// This plugin's descriptor (made by `sphwave_plugin_api::boundary_plugin!`).
+        pub static DESCRIPTOR: $crate::PluginDescriptor = {
+            const NAME: &str = $name;
+            const KEYS: &[&str] = &[$($key),*];
+
+            unsafe extern "C" fn create(
+                settings: *const $crate::Setting,
+                n_settings: usize,
+                env: *const $crate::Environment,
+                handle_out: *mut *mut ::std::ffi::c_void,
+                err: *mut $crate::ErrorBuf,
+            ) -> i32 {
+                // SAFETY: the host's pointers, passed on as the ABI describes.
+                unsafe { $crate::boundary_create::<$state>(NAME, KEYS, settings, n_settings, env, handle_out, err) }
+            }
+
+            unsafe extern "C" fn destroy(handle: *mut ::std::ffi::c_void) {
+                // SAFETY: the host's handle from `create`, used for the last time.
+                unsafe { $crate::plugin_destroy::<$state>(handle) }
+            }
+
+            unsafe extern "C" fn layout(
+                handle: *const ::std::ffi::c_void,
+                out: *mut $crate::BoundaryLayoutC,
+                err: *mut $crate::ErrorBuf,
+            ) -> i32 {
+                // SAFETY: the host's pointers, passed on as the ABI describes.
+                unsafe { $crate::boundary_layout::<$state>(handle, out, err) }
+            }
+
+            unsafe extern "C" fn wall_acceleration(
+                handle: *const ::std::ffi::c_void,
+                batch: *const $crate::PairBatch,
+                accel_out: *mut f64,
+                err: *mut $crate::ErrorBuf,
+            ) -> i32 {
+                // SAFETY: the host's pointers, passed on as the ABI describes.
+                unsafe { $crate::boundary_wall_acceleration::<$state>(handle, batch, accel_out, err) }
+            }
+
+            $crate::PluginDescriptor {
+                role: $crate::ROLE_BOUNDARY,
+                name: $crate::StrRef::new(NAME),
+                description: $crate::StrRef::new($description),
+                create: Some(create),
+                destroy: Some(destroy),
+                layout: Some(layout),
+                wall_acceleration: if <$state as $crate::BoundaryModel>::PAIR_FORCES {
+                    Some(wall_acceleration)
+                } else {
+                    None
+                },
+                ..$crate::PluginDescriptor::EMPTY
+            }
+        };
+    };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{PluginDescriptor, ROLE_BOUNDARY, ROLE_EOS, STATUS_BAD_SETTINGS, STATUS_FAILED, STATUS_OK};
+
+    struct Doubling {
+        offset: f64,
+    }
+
+    impl EquationOfState for Doubling {
+        fn new(settings: &Settings, _env: &Environment) -> Result<Self, Failure> {
+            Ok(Doubling { offset: settings.number("offset", 0.0)? })
+        }
+
+        fn pressure(&self, density: f64) -> f64 {
+            2.0 * density + self.offset
+        }
+    }
+
+    struct Wall;
+
+    impl BoundaryModel for Wall {
+        fn new(_settings: &Settings, _env: &Environment) -> Result<Self, Failure> {
+            Ok(Wall)
+        }
+
+        fn layout(&self) -> BoundaryLayoutC {
+            BoundaryLayoutC { layers: 3, first_layer_depth: 0.5, joins_sums: 1, pair_forces: 0, force_range: 0.0 }
+        }
+    }
+
+    mod eos {
+        crate::eos_plugin!(super::Doubling, name = "doubling", keys = ["offset"], description = "P = 2 rho");
+    }
+
+    mod wall {
+        // Only one set of entry symbols per crate: the descriptor alone.
+        crate::boundary_plugin!(@descriptor super::Wall, "wall", [], "layers only");
+    }
+
+    fn make(descriptor: &PluginDescriptor, settings: &[Setting]) -> (i32, *mut c_void, ErrorBuf) {
+        let mut handle = std::ptr::null_mut();
+        let mut err = ErrorBuf::new();
+        let create = descriptor.create.unwrap();
+        let status = unsafe { create(settings.as_ptr(), settings.len(), &Environment::EMPTY, &mut handle, &mut err) };
+        (status, handle, err)
+    }
+
+    #[test]
+    fn an_eos_macro_exports_its_batch_function() {
+        let d = &eos::DESCRIPTOR;
+        assert_eq!((d.role, unsafe { d.name.as_str() }), (ROLE_EOS, Some("doubling")));
+        assert!(d.layout.is_none() && d.wall_acceleration.is_none());
+        let offset = Setting {
+            key: crate::StrRef::new("offset"),
+            kind: crate::SETTING_NUMBER,
+            number: 1.0,
+            word: crate::StrRef::EMPTY,
+        };
+        let (status, handle, _) = make(d, &[offset]);
+        assert_eq!(status, STATUS_OK);
+        let (density, mut out, mut err) = ([1.0, 2.0], [0.0; 2], ErrorBuf::new());
+        let status = unsafe { d.pressure.unwrap()(handle, density.as_ptr(), out.as_mut_ptr(), 2, &mut err) };
+        assert_eq!((status, out), (STATUS_OK, [3.0, 5.0]));
+        let status = unsafe { d.pressure.unwrap()(handle, std::ptr::null(), out.as_mut_ptr(), 2, &mut err) };
+        assert_eq!((status, err.message()), (STATUS_FAILED, "null input array for 2 values".to_string()));
+        unsafe { d.destroy.unwrap()(handle) };
+
+        let bad = Setting { key: crate::StrRef::new("ofset"), ..offset };
+        let (status, _, err) = make(d, &[bad]);
+        assert_eq!(status, STATUS_BAD_SETTINGS);
+        assert_eq!(err.message(), "unknown setting `ofset` (plugin `doubling`; allowed keys: offset)");
+    }
+
+    #[test]
+    fn a_boundary_macro_leaves_out_pair_forces_unless_asked() {
+        let d = &wall::DESCRIPTOR;
+        assert_eq!(d.role, ROLE_BOUNDARY);
+        assert!(d.pressure.is_none() && d.wall_acceleration.is_none());
+        let (status, handle, _) = make(d, &[]);
+        assert_eq!(status, STATUS_OK);
+        let mut layout =
+            BoundaryLayoutC { layers: 0, first_layer_depth: 0.0, joins_sums: 0, pair_forces: 0, force_range: 0.0 };
+        let mut err = ErrorBuf::new();
+        assert_eq!(unsafe { d.layout.unwrap()(handle, &mut layout, &mut err) }, STATUS_OK);
+        assert_eq!(layout.layers, 3);
+        unsafe { d.destroy.unwrap()(handle) };
+    }
+}
