@@ -1,5 +1,5 @@
 //! `sphwave run FILE`: check, fill, load the plugins, step to the end time, and write the run
-//! folder (scenario copy, manifest, probe CSVs). Ctrl-C and failures stop cleanly and keep
+//! folder (scenario copy, manifest, probe CSVs, VTK frames). Ctrl-C and failures stop cleanly and keep
 //! everything written so far.
 
 use super::args::RunArgs;
@@ -7,6 +7,7 @@ use super::load::load;
 use super::progress::Progress;
 use super::summary::print_summary;
 use super::Exit;
+use crate::output::vtk::VtkWriter;
 use crate::output::{Manifest, RunFolder, RunStatus};
 use crate::particles::fill;
 use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginSearch};
@@ -78,6 +79,13 @@ pub fn run(args: &RunArgs) -> Exit {
             return Exit::RunFailed;
         }
     };
+    let mut vtk = match VtkWriter::new(scene, folder.root()) {
+        Ok(w) => w,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Exit::Usage;
+        }
+    };
 
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
@@ -89,6 +97,9 @@ pub fn run(args: &RunArgs) -> Exit {
     let mut progress = Progress::new(end, particle_count);
     let started = Instant::now();
     let status = loop {
+        if let Err(e) = vtk.write_frame(&sim) {
+            break RunStatus::Failed(format!("writing VTK output: {e}"));
+        }
         if sim.time >= end - 1e-12 {
             break RunStatus::Completed;
         }
@@ -102,6 +113,11 @@ pub fn run(args: &RunArgs) -> Exit {
             break RunStatus::Failed(format!("writing probes: {e}"));
         }
         progress.update(sim.time, sim.steps, sim.dt, sim.dt_limit);
+    };
+    // A stopped or failed run ends with a frame of the state it stopped in.
+    let last_frame = match status {
+        RunStatus::Completed => Ok(()),
+        _ => vtk.write_last_frame(&sim),
     };
     let wall = started.elapsed().as_secs_f64();
     let summaries = probes.finish();
@@ -121,6 +137,12 @@ pub fn run(args: &RunArgs) -> Exit {
         rate
     );
     println!("output    {}", folder.root().display());
+    if let Some(pvd) = vtk.collection_path() {
+        println!("paraview  {}", pvd.display());
+    }
+    if let Err(e) = last_frame {
+        eprintln!("error: writing the last VTK frame: {e}");
+    }
     if let Err(e) = summaries {
         eprintln!("error: writing the probe files: {e}");
         return Exit::RunFailed;

@@ -1,5 +1,5 @@
-//! Everything a run writes to disk: the run folder, its manifest, and the CSV writer the probes
-//! use. No other module creates files.
+//! Everything a run writes to disk: the run folder, its manifest, the CSV writer the probes use,
+//! and the VTK files for ParaView (`vtk/`). No other module creates files.
 
 mod atomic;
 pub mod csv;
@@ -7,6 +7,7 @@ mod error;
 pub mod hash;
 mod manifest;
 mod run_folder;
+pub mod vtk;
 
 pub use atomic::write_atomically;
 pub use error::OutputError;
