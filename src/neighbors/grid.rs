@@ -152,11 +152,12 @@ pub fn permute<T: Copy>(values: &mut Vec<T>, order: &[u32]) {
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_query_finds_exactly_the_particles_within_the_radius() {
+    /// 3000 random particles in a 1 × 0.5 × 0.7 m domain plus `outsider`, sorted into a grid
+    /// of 0.1 m cells.
+    fn sorted_cloud(seed: u64, outsider: Vec3) -> (CellGrid, Vec<Vec3>) {
         let domain = Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.7));
         let mut grid = CellGrid::new(&domain, 0.1);
-        let mut rng = 12345u64;
+        let mut rng = seed;
         let mut next = || {
             rng ^= rng << 13;
             rng ^= rng >> 7;
@@ -164,9 +165,16 @@ mod tests {
             (rng % 10_000) as Real / 10_000.0
         };
         let mut pos: Vec<Vec3> = (0..3000).map(|_| Vec3::new(next(), 0.5 * next(), 0.7 * next())).collect();
-        pos.push(Vec3::new(-0.3, 2.0, 0.1)); // outside: clamped, still found
+        pos.push(outsider);
         let order = grid.sort(&pos);
         permute(&mut pos, &order);
+        (grid, pos)
+    }
+
+    #[test]
+    fn a_query_finds_exactly_the_particles_within_the_radius() {
+        // The outsider is clamped into a border cell, and still found.
+        let (grid, pos) = sorted_cloud(12345, Vec3::new(-0.3, 2.0, 0.1));
         for probe in [Vec3::new(0.5, 0.25, 0.35), Vec3::new(0.0, 0.0, 0.0), Vec3::new(-0.25, 1.95, 0.1)] {
             let mut found = Vec::new();
             grid.for_each_within(&pos, &probe, 0.1, |j, _| found.push(j));
@@ -178,19 +186,8 @@ mod tests {
 
     #[test]
     fn a_column_query_finds_exactly_the_particles_within_the_cylinder() {
-        let domain = Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.7));
-        let mut grid = CellGrid::new(&domain, 0.1);
-        let mut rng = 987u64;
-        let mut next = || {
-            rng ^= rng << 13;
-            rng ^= rng >> 7;
-            rng ^= rng << 17;
-            (rng % 10_000) as Real / 10_000.0
-        };
-        let mut pos: Vec<Vec3> = (0..3000).map(|_| Vec3::new(next(), 0.5 * next(), 0.7 * next())).collect();
-        pos.push(Vec3::new(0.5, 0.25, 3.0)); // far above the domain: clamped, still found
-        let order = grid.sort(&pos);
-        permute(&mut pos, &order);
+        // The outsider is far above the domain: clamped, still found.
+        let (grid, pos) = sorted_cloud(987, Vec3::new(0.5, 0.25, 3.0));
         // A radius wider than a cell, one at a corner, one straddling the domain's edge.
         for (x, y, radius) in [(0.5, 0.25, 0.15), (0.0, 0.0, 0.05), (0.98, 0.49, 0.04)] {
             let mut found = Vec::new();
