@@ -6,6 +6,7 @@ mod load;
 mod progress;
 mod render;
 mod run;
+mod run_summary;
 mod summary;
 
 pub use args::{Cli, Command};

@@ -5,6 +5,7 @@
 use super::args::RunArgs;
 use super::load::load;
 use super::progress::Progress;
+use super::run_summary::{summary_of_run, RunReport};
 use super::summary::print_summary;
 use super::Exit;
 use crate::output::vtk::VtkWriter;
@@ -114,6 +115,7 @@ pub fn run(args: &RunArgs) -> Exit {
         }
         progress.update(sim.time, sim.steps, sim.dt, sim.dt_limit);
     };
+    progress.finish();
     // A stopped or failed run ends with a frame of the state it stopped in.
     let last_frame = match status {
         RunStatus::Completed => Ok(()),
@@ -127,19 +129,20 @@ pub fn run(args: &RunArgs) -> Exit {
     manifest.finish(status.clone(), wall, sim.steps, sim.time);
     let manifest_written = folder.write_manifest(&manifest);
 
-    let rate = particle_count as f64 * sim.steps as f64 / wall.max(1e-9);
-    println!(
-        "run       {}: {} steps to t = {:.4} s in {:.1} s wall, {:.3e} particle-steps/s",
-        String::from(status.clone()),
-        sim.steps,
-        sim.time,
-        wall,
-        rate
-    );
-    println!("output    {}", folder.root().display());
-    if let Some(pvd) = vtk.collection_path() {
-        println!("paraview  {}", pvd.display());
-    }
+    let mut outputs = vec![("run folder", folder.root().to_path_buf()), ("manifest", folder.manifest_path())];
+    outputs.extend(probes.files().into_iter().map(|p| ("probe", p)));
+    outputs.extend(vtk.collection_path().map(|p| ("paraview", p.to_path_buf())));
+    let report = RunReport {
+        status: status.clone(),
+        wall_s: wall,
+        steps: sim.steps,
+        time: sim.time,
+        end,
+        particles: particle_count,
+        interactions: sim.interactions,
+        outputs,
+    };
+    print!("{}", summary_of_run(&report));
     if let Err(e) = last_frame {
         eprintln!("error: writing the last VTK frame: {e}");
     }

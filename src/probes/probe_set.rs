@@ -116,13 +116,23 @@ impl ProbeSet {
     pub fn flush_derived(&mut self) -> io::Result<()> {
         self.flush()?;
         for r in &self.recorders {
-            if let (Gauge::Force { filter, .. }, Some(dir)) = (&r.gauge, &r.dir) {
+            if let (Gauge::Force { filter, .. }, Some(path)) = (&r.gauge, r.derived_path()) {
                 let (header, rows) = force::derived(&r.table, *filter);
-                let suffix = if filter.is_some() { "filtered" } else { "impulse" };
-                csv::write_table(&dir.join(format!("{}.{suffix}.csv", r.name)), header, rows.into_iter())?;
+                csv::write_table(&path, header, rows.into_iter())?;
             }
         }
         Ok(())
+    }
+
+    /// The files the probes write, in declaration order: each raw CSV, then its derived file
+    /// if it has one. Empty when the scene writes no CSV.
+    pub fn files(&self) -> Vec<PathBuf> {
+        let mut files = Vec::new();
+        for r in &self.recorders {
+            files.extend(r.csv.as_ref().map(|c| c.path().to_path_buf()));
+            files.extend(r.derived_path());
+        }
+        files
     }
 
     /// Write the derived files and return one summary per probe, in declaration order.
@@ -175,6 +185,14 @@ impl Gauge {
 }
 
 impl Recorder {
+    /// `probes/<name>.filtered.csv` (or `.impulse.csv` without a filter) for a force probe that
+    /// writes CSV; other probes derive no file.
+    fn derived_path(&self) -> Option<PathBuf> {
+        let (Gauge::Force { filter, .. }, Some(dir)) = (&self.gauge, &self.dir) else { return None };
+        let suffix = if filter.is_some() { "filtered" } else { "impulse" };
+        Some(dir.join(format!("{}.{suffix}.csv", self.name)))
+    }
+
     fn summary(&self) -> ProbeSummary {
         let t = &self.table;
         let figures = match &self.gauge {
