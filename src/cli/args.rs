@@ -16,6 +16,8 @@ pub enum Command {
     Check(ScenarioArgs),
     /// Run a scenario: step it to its end time, writing probes and a manifest into a run folder.
     Run(RunArgs),
+    /// Redraw a run folder's plots (`probes/*.png`) from its probe CSV files.
+    Plot(PlotArgs),
 }
 
 /// A scenario file and what the command line changes in it.
@@ -47,4 +49,18 @@ pub struct RunArgs {
     /// Stop at this simulated time instead of the scenario's end time (e.g. `0.5s`).
     #[arg(long, value_name = "TIME")]
     pub until: Option<String>,
+    /// Experimental data to draw next to the probes (a folder like `data/spheric-test1/`).
+    /// Default: `data/spheric-test1/` when the scenario file name starts with `spheric_test1`.
+    #[arg(long, value_name = "DIR")]
+    pub experiment: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct PlotArgs {
+    /// The run folder (it holds `probes/`).
+    pub run_dir: PathBuf,
+    /// Experimental data to draw next to the probes (a folder like `data/spheric-test1/`).
+    /// Default: `data/spheric-test1/` when the run folder holds a `spheric_test1*.wave` scenario.
+    #[arg(long, value_name = "DIR")]
+    pub experiment: Option<PathBuf>,
 }

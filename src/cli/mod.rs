@@ -1,8 +1,9 @@
-//! The command line: `check` and `run`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run` and `plot`. `main.rs` only calls [`main`].
 
 mod args;
 mod check;
 mod load;
+mod plot;
 mod progress;
 mod render;
 mod run;
@@ -53,6 +54,7 @@ pub fn main() -> ExitCode {
     let exit = std::panic::catch_unwind(|| match &cli.command {
         Command::Check(a) => check::check(a),
         Command::Run(a) => run::run(a),
+        Command::Plot(a) => plot::plot(a),
     })
     .unwrap_or(Exit::Internal);
     ExitCode::from(exit.code())

@@ -1,9 +1,10 @@
 //! `sphwave run FILE`: check, fill, load the plugins, step to the end time, and write the run
-//! folder (scenario copy, manifest, probe CSVs, VTK frames). Ctrl-C and failures stop cleanly and keep
+//! folder (scenario copy, manifest, probe CSVs, VTK frames, probe plots). Ctrl-C and failures stop cleanly and keep
 //! everything written so far.
 
 use super::args::RunArgs;
 use super::load::load;
+use super::plot::plot_after_run;
 use super::progress::Progress;
 use super::summary::print_summary;
 use super::Exit;
@@ -139,6 +140,10 @@ pub fn run(args: &RunArgs) -> Exit {
     println!("output    {}", folder.root().display());
     if let Some(pvd) = vtk.collection_path() {
         println!("paraview  {}", pvd.display());
+    }
+    // Drawn from the CSV files just written, whatever the status: a stopped run is worth a look too.
+    if summaries.is_ok() && scene.output.probe_csv && !scene.probes.is_empty() {
+        plot_after_run(folder.root(), args.experiment.as_deref(), &args.scenario.file);
     }
     if let Err(e) = last_frame {
         eprintln!("error: writing the last VTK frame: {e}");

@@ -1,11 +1,13 @@
 //! Everything a run writes to disk: the run folder, its manifest, the CSV writer the probes use,
-//! and the VTK files for ParaView (`vtk/`). No other module creates files.
+//! the VTK files for ParaView (`vtk/`) and the PNG plots of the probes (`plots/`). No other module
+//! creates files.
 
 mod atomic;
 pub mod csv;
 mod error;
 pub mod hash;
 mod manifest;
+pub mod plots;
 mod run_folder;
 pub mod vtk;
 
