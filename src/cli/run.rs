@@ -1,9 +1,10 @@
 //! `sphwave run FILE`: check, fill, load the plugins, step to the end time, and write the run
-//! folder (scenario copy, manifest, probe CSVs, VTK frames). Ctrl-C and failures stop cleanly and keep
+//! folder (scenario copy, manifest, probe CSVs, VTK frames, probe plots). Ctrl-C and failures stop cleanly and keep
 //! everything written so far.
 
 use super::args::RunArgs;
 use super::load::load;
+use super::plot::plot_after_run;
 use super::progress::Progress;
 use super::run_summary::{summary_of_run, RunReport};
 use super::summary::print_summary;
@@ -129,6 +130,10 @@ pub fn run(args: &RunArgs) -> Exit {
     manifest.finish(status.clone(), wall, sim.steps, sim.time);
     let manifest_written = folder.write_manifest(&manifest);
 
+    // Drawn from the CSV files just written, whatever the status: a stopped run is worth a look too.
+    if summaries.is_ok() && scene.output.probe_csv && !scene.probes.is_empty() {
+        plot_after_run(folder.root(), args.experiment.as_deref(), &args.scenario.file);
+    }
     let mut outputs = vec![("run folder", folder.root().to_path_buf()), ("manifest", folder.manifest_path())];
     outputs.extend(probes.files().into_iter().map(|p| ("probe", p)));
     outputs.extend(vtk.collection_path().map(|p| ("paraview", p.to_path_buf())));
