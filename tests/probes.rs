@@ -58,7 +58,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             boundary: plugin("repulsive"),
         },
         probes,
-        output: OutputSettings { vtk: None, probe_csv: csv },
+        output: OutputSettings { vtk: None, probe_csv: csv, experiment: None },
         variants: vec![],
     }
 }

@@ -225,3 +225,10 @@ fn every_shipped_scenario_is_valid() {
         assert!(c.scene.is_some(), "{}: {:?}", path.display(), c.diagnostics);
     }
 }
+
+#[test]
+fn the_experiment_folder_is_text_in_quotes() {
+    assert_edit(r#"experiment = "../data/spheric-test1""#, "experiment = data", K::WrongValueType, "data   #");
+    let checked = check_scenario("s.wave", BASE.as_bytes(), &options(), &catalog());
+    assert_eq!(checked.scene.unwrap().output.experiment.as_deref(), Some("../data/spheric-test1"));
+}

@@ -188,3 +188,49 @@ fn without_vtk_output_nothing_is_written() {
     assert!(!dir.join("vtk").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_lifting_gate_is_drawn_where_it_stands_in_every_frame() {
+    let dir = temp_dir("gate");
+    let text = r#"
+fluid water { density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 10 x max_speed  eos = tait }
+tank { min = (0, 0, 0) m  max = (0.4, 0.2, 0.3) m  top = open }
+water pool { min = (0, 0, 0) m  max = (0.2, 0.2, 0.15) m }
+gate gate { x = 0.2 m  top = 0.2 m  motion = lift { speed = 2 m/s } }
+solver { spacing = 25 mm  end_time = 1 s  boundary = dynamic }
+output { vtk { every = 2 ms  fields = [pressure] } }
+"#;
+    let (scene, mut sim) = simulation(text, &[]);
+    let mut writer = VtkWriter::new(&scene, &dir).unwrap();
+    let mut times = Vec::new();
+    while times.len() < 3 {
+        let before = collection_entries_or_empty(&dir.join("vtk/gates.pvd")).len();
+        writer.write_frame(&sim).unwrap();
+        if collection_entries_or_empty(&dir.join("vtk/gates.pvd")).len() > before {
+            times.push(sim.time);
+        } else {
+            sim.step().unwrap();
+        }
+    }
+    // The fixed solids leave the gate out; each gate frame has its plate raised by 2 m/s × t.
+    assert_eq!(poly_piece(&dir.join("vtk/geometry.vtp")).num_polys(), 5, "the open tank only");
+    for (k, t) in times.iter().enumerate() {
+        let plate = poly_piece(&dir.join(format!("vtk/gate_{k:05}.vtp")));
+        assert_eq!(plate.num_polys(), 1);
+        let z: Vec<f32> = plate.points.cast_into::<f32>().unwrap().chunks(3).map(|p| p[2]).collect();
+        let bottom = z.iter().copied().fold(f32::MAX, f32::min) as f64;
+        let top = z.iter().copied().fold(f32::MIN, f32::max) as f64;
+        assert!((bottom - 2.0 * t).abs() < 1e-6, "frame {k} at t = {t}: plate bottom at {bottom}");
+        assert!((top - (0.2 + 2.0 * t)).abs() < 1e-6, "frame {k}: plate top at {top}");
+    }
+    assert_eq!(collection_entries(&dir.join("vtk/gates.pvd")).len(), 3);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn collection_entries_or_empty(path: &Path) -> Vec<(f64, String)> {
+    if path.exists() {
+        collection_entries(path)
+    } else {
+        Vec::new()
+    }
+}

@@ -132,7 +132,11 @@ pub fn run(args: &RunArgs) -> Exit {
 
     // Drawn from the CSV files just written, whatever the status: a stopped run is worth a look too.
     if summaries.is_ok() && scene.output.probe_csv && !scene.probes.is_empty() {
-        plot_after_run(folder.root(), args.experiment.as_deref(), &args.scenario.file);
+        // The command line's folder wins over the scenario's, which is relative to its file.
+        let scenario_dir = args.scenario.file.parent().unwrap_or(std::path::Path::new(""));
+        let experiment =
+            args.experiment.clone().or_else(|| scene.output.experiment.as_ref().map(|p| scenario_dir.join(p)));
+        plot_after_run(folder.root(), experiment.as_deref(), &args.scenario.file);
     }
     let mut outputs = vec![("run folder", folder.root().to_path_buf()), ("manifest", folder.manifest_path())];
     outputs.extend(probes.files().into_iter().map(|p| ("probe", p)));

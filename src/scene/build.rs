@@ -218,7 +218,7 @@ fn lower_entities(
     }
     let output = match output_e {
         Some(e) => output::lower_output(cx, e)?,
-        None => OutputSettings { vtk: None, probe_csv: true },
+        None => OutputSettings { vtk: None, probe_csv: true, experiment: None },
     };
     let name = doc
         .items

@@ -232,6 +232,9 @@ pub struct OutputSettings {
     pub vtk: Option<VtkOutput>,
     /// Write each probe's time series as CSV (on unless `csv = false`).
     pub probe_csv: bool,
+    /// Folder of measured data to plot the probes against, as written in the scenario
+    /// (relative to the scenario file's folder).
+    pub experiment: Option<String>,
 }
 
 #[derive(Debug, Clone)]

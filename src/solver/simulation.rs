@@ -26,6 +26,8 @@ struct MovingGate {
     motion: GateMotion,
     /// Lift at which the gate has cleared the tank and stops.
     max_lift: Real,
+    /// Lift [m] at the boundary particles' current positions.
+    lift: Real,
 }
 
 pub struct Simulation {
@@ -75,6 +77,7 @@ impl Simulation {
                 body: id.0 as u32,
                 motion: g.motion.clone(),
                 max_lift: (tank.max.z - tank.min.z) + 2.0 * cell,
+                lift: 0.0,
             })
             .collect();
         let mut sim = Simulation {
@@ -187,8 +190,9 @@ impl Simulation {
             return;
         }
         let b = &mut self.boundary;
-        for gate in &self.gates {
+        for gate in &mut self.gates {
             let (lift, speed) = lift_at(&gate.motion, t, gate.max_lift);
+            gate.lift = lift;
             for k in 0..b.pos.len() {
                 if b.body[k] == gate.body {
                     b.pos[k] = b.pos0[k] + Vec3::new(0.0, 0.0, lift);
@@ -224,6 +228,11 @@ impl Simulation {
             body_forces: &self.body_forces,
             boundary_positions: &self.boundary.pos,
         }
+    }
+
+    /// (body index, lift [m]) of every gate that moves, where its particles now stand.
+    pub fn gate_lifts(&self) -> Vec<(usize, Real)> {
+        self.gates.iter().map(|g| (g.body as usize, g.lift)).collect()
     }
 
     /// Total mass of the fluid [kg].

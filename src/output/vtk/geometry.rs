@@ -1,7 +1,7 @@
-//! The solids and the probe points as VTK PolyData, written once when the run starts: the tank's
-//! faces (the open top left out), each obstacle's six faces and each gate's plate where it
-//! stands at t = 0 (a lifting gate is not followed: its particles in the frames show where it
-//! is), each polygon carrying the index of its body; and the points where probes sample.
+//! The solids and the probe points as VTK PolyData: the tank's faces (the open top left out) and
+//! each obstacle's six faces, written once when the run starts; each moving gate's plate at its
+//! current lift, written with every frame; each polygon carrying the index of its body; and the
+//! points where probes sample.
 
 use vtkio::model::{Attribute, Attributes, ByteOrder, DataSet, PolyDataPiece, Version, VertexNumbers, Vtk};
 
@@ -26,16 +26,32 @@ impl Surfaces {
     }
 }
 
-/// Every solid of `scene` as polygons with a cell field `body` (the body's index).
+/// The fixed solids of `scene` (tank and obstacles) as polygons with a cell field `body` (the
+/// body's index). Gates move: see [`gate_surfaces`].
 pub fn solid_surfaces(scene: &Scene) -> Vtk {
     let mut s = Surfaces::default();
     for (index, body) in scene.bodies.iter().enumerate() {
         match &body.kind {
             BodyKind::Tank => box_faces(&mut s, &scene.tank.shape, index, scene.tank.open_top),
             BodyKind::Obstacle { shape } => box_faces(&mut s, shape, index, false),
-            BodyKind::Gate(gate) => gate_plate(&mut s, gate, &scene.tank.shape, index),
+            BodyKind::Gate(_) => {}
         }
     }
+    surfaces_data(s)
+}
+
+/// The plates of the gates that exist (an instant gate has none), each raised by its lift in
+/// `lifts` (body index, lift [m]); `None` when the scene has no such gate.
+pub fn gate_surfaces(scene: &Scene, lifts: &[(usize, f64)]) -> Option<Vtk> {
+    let mut s = Surfaces::default();
+    for (index, gate) in scene.gates().map(|(id, g)| (id.0, g)) {
+        let lift = lifts.iter().find(|(b, _)| *b == index).map_or(0.0, |(_, l)| *l);
+        gate_plate(&mut s, gate, &scene.tank.shape, index, lift);
+    }
+    (!s.polygons.is_empty()).then(|| surfaces_data(s))
+}
+
+fn surfaces_data(s: Surfaces) -> Vtk {
     let (connectivity, offsets) = vertex_numbers(&s.polygons);
     poly_data(PolyDataPiece {
         points: flatten(&s.points).into(),
@@ -97,9 +113,9 @@ fn box_faces(s: &mut Surfaces, b: &Aabb, body: usize, open_top: bool) {
     }
 }
 
-/// A gate's plate: the tank's cross-section at the gate's position, from the floor to its top.
-/// An instant gate is gone at t = 0 and has none.
-fn gate_plate(s: &mut Surfaces, gate: &Gate, tank: &Aabb, body: usize) {
+/// A gate's plate: the tank's cross-section at the gate's position, from the floor to its top,
+/// raised by `lift`. An instant gate is gone at t = 0 and has none.
+fn gate_plate(s: &mut Surfaces, gate: &Gate, tank: &Aabb, body: usize, lift: f64) {
     if gate.motion == GateMotion::Instant {
         return;
     }
@@ -111,7 +127,8 @@ fn gate_plate(s: &mut Surfaces, gate: &Gate, tank: &Aabb, body: usize) {
         p
     };
     let (lo, hi) = (tank.min[across], tank.max[across]);
-    s.push(&[at(lo, tank.min.z), at(hi, tank.min.z), at(hi, gate.top), at(lo, gate.top)], body);
+    let (bottom, top) = (tank.min.z + lift, gate.top + lift);
+    s.push(&[at(lo, bottom), at(hi, bottom), at(hi, top), at(lo, top)], body);
 }
 
 /// XML topology: every cell's corners in a row, and the end of each cell in that row.

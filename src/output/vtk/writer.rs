@@ -1,13 +1,14 @@
 //! The VTK output of a run: `vtk/geometry.vtp` and `vtk/probes.vtp` once at the start, then a
 //! `vtk/particles_NNNNN.vtu` at every multiple of the scene's interval, each followed by a
-//! rewrite of `vtk/particles.pvd`. Holds one frame in memory at a time, while it is written.
+//! rewrite of `vtk/particles.pvd`; with a moving gate, its plate too (`vtk/gate_NNNNN.vtp`,
+//! listed in `vtk/gates.pvd`). Holds one frame in memory at a time, while it is written.
 
 use std::path::{Path, PathBuf};
 
 use crate::math::Real;
 use crate::output::vtk::collection::Collection;
 use crate::output::vtk::frames::particle_frame;
-use crate::output::vtk::geometry::{probe_points, solid_surfaces};
+use crate::output::vtk::geometry::{gate_surfaces, probe_points, solid_surfaces};
 use crate::output::vtk::xml_file::write_vtk_xml;
 use crate::output::OutputError;
 use crate::probes::SampleClock;
@@ -24,6 +25,8 @@ struct Active {
     fields: Vec<Field>,
     clock: SampleClock,
     collection: Collection,
+    /// The scene, for the gates' plates; with the collection of their frames, when a gate moves.
+    gates: Option<(Scene, Collection)>,
     /// Time of the last frame written, so a closing frame is not a copy of it.
     last_time: Option<Real>,
 }
@@ -40,8 +43,15 @@ impl VtkWriter {
             write_vtk_xml(&dir.join("probes.vtp"), points)?;
         }
         let collection = Collection::new(dir.join("particles.pvd"));
-        let active =
-            Active { dir, fields: vtk.fields.clone(), clock: SampleClock::new(vtk.every), collection, last_time: None };
+        let gates = gate_surfaces(scene, &[]).map(|_| (scene.clone(), Collection::new(dir.join("gates.pvd"))));
+        let active = Active {
+            dir,
+            fields: vtk.fields.clone(),
+            clock: SampleClock::new(vtk.every),
+            collection,
+            gates,
+            last_time: None,
+        };
         Ok(VtkWriter { active: Some(active) })
     }
 
@@ -73,6 +83,13 @@ impl Active {
         let file = format!("particles_{:05}.vtu", self.collection.len());
         write_vtk_xml(&self.dir.join(&file), particle_frame(sim, &self.fields))?;
         self.collection.add(sim.time, file)?;
+        if let Some((scene, plates)) = &mut self.gates {
+            if let Some(vtk) = gate_surfaces(scene, &sim.gate_lifts()) {
+                let file = format!("gate_{:05}.vtp", plates.len());
+                write_vtk_xml(&self.dir.join(&file), vtk)?;
+                plates.add(sim.time, file)?;
+            }
+        }
         self.clock.advance(sim.time);
         self.last_time = Some(sim.time);
         Ok(())

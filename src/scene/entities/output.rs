@@ -8,7 +8,7 @@ use crate::scene::model::{Field, OutputSettings, VtkOutput};
 use crate::units::Dim;
 
 pub fn lower_output(cx: &mut Cx, e: &Entity) -> Option<OutputSettings> {
-    let f = Fields::new(cx, &e.body, "the output", e.keyword.span, &["vtk", "csv"]);
+    let f = Fields::new(cx, &e.body, "the output", e.keyword.span, &["vtk", "csv", "experiment"]);
     let probe_csv = match f.get("csv") {
         Some(v) => cx.boolean(v, "csv")?,
         None => true,
@@ -17,7 +17,17 @@ pub fn lower_output(cx: &mut Cx, e: &Entity) -> Option<OutputSettings> {
         Some(v) => Some(lower_vtk(cx, v)?),
         None => None,
     };
-    Some(OutputSettings { vtk, probe_csv })
+    let experiment = match f.get("experiment") {
+        Some(Value { kind: ValueKind::Text(path), .. }) => Some(path.clone()),
+        Some(v) => {
+            return cx.fail(
+                Diagnostic::error(DiagnosticKind::WrongValueType, v.span, "`experiment` needs a folder in quotes")
+                    .with_hint("write `experiment = \"../data/spheric-test1\"` (relative to this scenario file)"),
+            )
+        }
+        None => None,
+    };
+    Some(OutputSettings { vtk, probe_csv, experiment })
 }
 
 fn lower_vtk(cx: &mut Cx, v: &Value) -> Option<VtkOutput> {
