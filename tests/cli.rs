@@ -1,14 +1,9 @@
 //! The command line as a user meets it: exit statuses, summaries and rendered errors.
 
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn sphwave(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sphwave"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::sphwave;
 
 fn text(o: &Output) -> (String, String) {
     (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())

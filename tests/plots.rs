@@ -3,7 +3,9 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+mod common;
+use common::sphwave;
 
 use sphwave::output::plots::{HEIGHT, WIDTH};
 
@@ -13,14 +15,6 @@ const SIMULATION: [u8; 3] = [20, 60, 170];
 const EXPERIMENT: [u8; 3] = [200, 50, 30];
 /// More pixels than a legend sample holds (28 × 3 px): only a drawn curve has this many.
 const CURVE_PIXELS: usize = 500;
-
-fn sphwave(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sphwave"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
 
 /// A fresh run folder with a force probe `f` (raw and filtered) and a velocity probe `v`.
 fn synthetic_run(name: &str) -> PathBuf {

@@ -5,6 +5,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
+use common::frames::step_until_frames;
 use common::scenes::simulation;
 use quick_xml::events::Event;
 use sphwave::output::vtk::VtkWriter;
@@ -81,16 +82,7 @@ fn frames_hold_every_particle_with_the_requested_fields_and_the_solver_values() 
     let dir = temp_dir("frames");
     let (scene, mut sim) = simulation(&scene_text("closed", "pressure, kind, body, velocity"), &[]);
     let mut writer = VtkWriter::new(&scene, &dir).unwrap();
-    let mut times = Vec::new();
-    while times.len() < 3 {
-        let before = std::fs::read_dir(dir.join("vtk")).unwrap().count();
-        writer.write_frame(&sim).unwrap();
-        if std::fs::read_dir(dir.join("vtk")).unwrap().count() > before {
-            times.push(sim.time);
-        } else {
-            sim.step().unwrap();
-        }
-    }
+    let times = step_until_frames(&mut writer, &mut sim, &dir.join("vtk"), 3);
     assert_eq!(times[0], 0.0, "the first frame is at t = 0");
     assert!(times[1] >= 0.002 && times[2] >= 0.004, "frames at multiples of every: {times:?}");
 
@@ -202,16 +194,7 @@ output { vtk { every = 2 ms  fields = [pressure] } }
 "#;
     let (scene, mut sim) = simulation(text, &[]);
     let mut writer = VtkWriter::new(&scene, &dir).unwrap();
-    let mut times = Vec::new();
-    while times.len() < 3 {
-        let before = collection_entries_or_empty(&dir.join("vtk/gates.pvd")).len();
-        writer.write_frame(&sim).unwrap();
-        if collection_entries_or_empty(&dir.join("vtk/gates.pvd")).len() > before {
-            times.push(sim.time);
-        } else {
-            sim.step().unwrap();
-        }
-    }
+    let times = step_until_frames(&mut writer, &mut sim, &dir.join("vtk"), 3);
     // The fixed solids leave the gate out; each gate frame has its plate raised by 2 m/s × t.
     assert_eq!(poly_piece(&dir.join("vtk/geometry.vtp")).num_polys(), 5, "the open tank only");
     for (k, t) in times.iter().enumerate() {
@@ -225,12 +208,4 @@ output { vtk { every = 2 ms  fields = [pressure] } }
     }
     assert_eq!(collection_entries(&dir.join("vtk/gates.pvd")).len(), 3);
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-fn collection_entries_or_empty(path: &Path) -> Vec<(f64, String)> {
-    if path.exists() {
-        collection_entries(path)
-    } else {
-        Vec::new()
-    }
 }

@@ -6,6 +6,7 @@
 
 mod common;
 
+use common::frames::step_until_frames;
 use common::scenes::simulation;
 use sphwave::output::vtk::VtkWriter;
 use std::process::Command;
@@ -30,16 +31,7 @@ fn the_reference_vtk_reader_sees_what_the_solver_held() {
     std::fs::create_dir_all(&dir).unwrap();
     let (scene, mut sim) = simulation(SCENE, &[]);
     let mut writer = VtkWriter::new(&scene, &dir).unwrap();
-    let mut times = Vec::new();
-    while times.len() < 3 {
-        let before = std::fs::read_dir(dir.join("vtk")).unwrap().count();
-        writer.write_frame(&sim).unwrap();
-        if std::fs::read_dir(dir.join("vtk")).unwrap().count() > before {
-            times.push(sim.time);
-        } else {
-            sim.step().unwrap();
-        }
-    }
+    let times = step_until_frames(&mut writer, &mut sim, &dir.join("vtk"), 3);
     let view = sim.view();
     let (nf, nb) = (sim.fluid.len(), sim.boundary.len());
     let picks = [0, nf / 2, nf - 1];

@@ -57,4 +57,15 @@ pub fn build_out_of_tree_plugin() -> PathBuf {
     })
     .clone()
 }
+pub mod frames;
 pub mod scenes;
+
+/// Run the `sphwave` binary of this build in the repository root and collect its output.
+#[allow(dead_code)] // not every test binary uses every helper
+pub fn sphwave(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
