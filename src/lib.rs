@@ -15,5 +15,6 @@ pub mod plugin;
 pub mod probes;
 pub mod scenario;
 pub mod scene;
+pub mod signal;
 pub mod solver;
 pub mod units;

@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use sphwave::kernel::CubicSpline;
 use sphwave::math::{Aabb, Real, Vec3};
 use sphwave::neighbors::{permute, CellGrid};
-use sphwave::probes::{filter, impulse, ProbeSet};
+use sphwave::probes::ProbeSet;
 use sphwave::scene::*;
+use sphwave::signal::{filter, impulse};
 use sphwave::solver::StepView;
 
 const DP: Real = 0.01;

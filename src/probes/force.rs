@@ -4,8 +4,9 @@
 use std::collections::BTreeMap;
 
 use crate::math::{Real, Vec3};
-use crate::probes::{filter, impulse, SampleTable};
+use crate::probes::SampleTable;
 use crate::scene::Filter;
+use crate::signal::{filter, impulse};
 
 /// Header of the raw force file; the checker reads the first `t*` and the first `fx*` column.
 pub const RAW_HEADER: &[&str] = &["t", "fx", "fy", "fz"];

@@ -1,9 +1,8 @@
 //! Probes: force on a body, velocity and pressure at a point, free-surface height, sampled after
-//! every step; the seed's triangular filter and cumulative impulse applied to force histories.
+//! every step; the seed's triangular filter and cumulative impulse (`crate::signal`) applied to
+//! force histories.
 
-pub mod filter;
 pub mod force;
-pub mod impulse;
 mod point;
 mod probe_set;
 mod schedule;

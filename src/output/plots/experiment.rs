@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use super::PlotError;
 use crate::math::Real;
-use crate::probes::{filter, impulse};
+use crate::signal::{filter, impulse};
 
 /// Where the repository keeps its copy of the data, relative to the working directory.
 pub const DEFAULT_DIR: &str = "data/spheric-test1";

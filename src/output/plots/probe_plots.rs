@@ -8,7 +8,7 @@ use super::experiment::{Experiment, Series};
 use super::figure::{Figure, Line, EXPERIMENT, LIGHT, SIMULATION};
 use super::{PlotError, Table};
 use crate::math::Real;
-use crate::probes::impulse;
+use crate::signal::impulse;
 
 const FORCE_HEADER: &[&str] = &["t", "fx", "fy", "fz"];
 const VELOCITY_HEADER: &[&str] = &["t", "u", "v", "w", "kernel_sum"];
