@@ -18,6 +18,8 @@ pub enum Command {
     Run(RunArgs),
     /// Redraw a run folder's plots (`probes/*.png`) from its probe CSV files.
     Plot(PlotArgs),
+    /// Time the solver on a scenario: a fixed number of steps, no output, time per stage.
+    Bench(BenchArgs),
 }
 
 /// A scenario file and what the command line changes in it.
@@ -25,6 +27,13 @@ pub enum Command {
 pub struct ScenarioArgs {
     /// The scenario file (`*.wave`).
     pub file: PathBuf,
+    #[command(flatten)]
+    pub changes: ScenarioChanges,
+}
+
+/// What the command line changes in a scenario.
+#[derive(Args, Debug, Clone)]
+pub struct ScenarioChanges {
     /// Override a declared parameter, with units: `--set dp=10mm`. Repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -53,6 +62,34 @@ pub struct RunArgs {
     /// Default: `data/spheric-test1/` when the scenario file name starts with `spheric_test1`.
     #[arg(long, value_name = "DIR")]
     pub experiment: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// The scenario file (`*.wave`).
+    #[arg(default_value = "scenarios/spheric_test1.wave")]
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub changes: ScenarioChanges,
+    /// Steps to time, after the warm-up.
+    #[arg(long, value_name = "N", default_value_t = 200)]
+    pub steps: u64,
+    /// Steps taken before the counters start (caches, thread pool, first-touch memory).
+    #[arg(long, value_name = "N", default_value_t = 20)]
+    pub warmup: u64,
+    /// Worker threads for the particle loops (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Print the results as JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl BenchArgs {
+    /// The scenario part, as `check` and `run` take it.
+    pub fn scenario(&self) -> ScenarioArgs {
+        ScenarioArgs { file: self.file.clone(), changes: self.changes.clone() }
+    }
 }
 
 #[derive(Args, Debug)]

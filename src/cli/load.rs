@@ -28,18 +28,18 @@ pub fn load(args: &ScenarioArgs) -> Result<Loaded, Exit> {
     })?;
     let mut overrides = Vec::new();
     let mut bad = Vec::new();
-    for (i, text) in args.set.iter().enumerate() {
+    for (i, text) in args.changes.set.iter().enumerate() {
         match Override::parse(text, i) {
             Ok(o) => overrides.push(o),
             Err(d) => bad.push(d),
         }
     }
     let name = args.file.file_stem().map_or_else(|| "scenario".into(), |s| s.to_string_lossy().into_owned());
-    let options = BuildOptions { name, variant: args.variant.clone(), overrides };
+    let options = BuildOptions { name, variant: args.changes.variant.clone(), overrides };
     let checked = check_scenario(&shown, &bytes, &options, &HostCatalog::from_env());
     let diagnostics: Vec<&Diagnostic> = bad.iter().chain(&checked.diagnostics).collect();
     for d in &diagnostics {
-        eprint!("{}", render(d, &checked.source, &args.set));
+        eprint!("{}", render(d, &checked.source, &args.changes.set));
     }
     let errors = diagnostics.iter().filter(|d| d.is_error()).count();
     let warnings = diagnostics.len() - errors;

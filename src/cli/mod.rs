@@ -1,6 +1,8 @@
-//! The command line: `check`, `run` and `plot`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot` and `bench`. `main.rs` only calls [`main`].
 
 mod args;
+mod bench;
+mod bench_report;
 mod check;
 mod load;
 mod plot;
@@ -8,6 +10,7 @@ mod progress;
 mod render;
 mod run;
 mod run_summary;
+mod setup;
 mod summary;
 
 pub use args::{Cli, Command};
@@ -56,6 +59,7 @@ pub fn main() -> ExitCode {
         Command::Check(a) => check::check(a),
         Command::Run(a) => run::run(a),
         Command::Plot(a) => plot::plot(a),
+        Command::Bench(a) => bench::bench(a),
     })
     .unwrap_or(Exit::Internal);
     ExitCode::from(exit.code())

@@ -7,25 +7,20 @@ use super::load::load;
 use super::plot::plot_after_run;
 use super::progress::Progress;
 use super::run_summary::{summary_of_run, RunReport};
+use super::setup::{load_plugins, set_threads, start_simulation};
 use super::summary::print_summary;
 use super::Exit;
 use crate::output::vtk::VtkWriter;
 use crate::output::{Manifest, RunFolder, RunStatus};
 use crate::particles::fill;
-use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginSearch};
 use crate::probes::ProbeSet;
-use crate::solver::Simulation;
 use crate::units::{parse_unit, Dim};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
 pub fn run(args: &RunArgs) -> Exit {
-    if let Some(n) = args.threads {
-        if rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global().is_err() {
-            eprintln!("warning: the thread pool was already set up; --threads ignored");
-        }
-    }
+    set_threads(args.threads);
     let until = match args.until.as_deref().map(parse_time) {
         Some(Err(e)) => {
             eprintln!("error: --until {e}");
@@ -50,19 +45,17 @@ pub fn run(args: &RunArgs) -> Exit {
         }
     };
     let particles = fill(scene, &loaded.layout);
-    let search = PluginSearch::from_env();
-    let env = plugin_env(scene);
-    let plugins = EosPlugin::load(&search, &scene.fluid.eos, &env)
-        .and_then(|eos| BoundaryPlugin::load(&search, &scene.solver.boundary, &env).map(|wall| (eos, wall)));
-    let (eos, wall) = match plugins {
+    let plugins = match load_plugins(scene) {
         Ok(p) => p,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Exit::RunFailed;
-        }
+        Err(exit) => return exit,
     };
-    let mut manifest =
-        Manifest::new(scene, &loaded.source.name, &loaded.bytes, args.scenario.variant.as_deref(), &particles.report);
+    let mut manifest = Manifest::new(
+        scene,
+        &loaded.source.name,
+        &loaded.bytes,
+        args.scenario.changes.variant.as_deref(),
+        &particles.report,
+    );
     let mut probes = match ProbeSet::new(scene, folder.root()) {
         Ok(p) => p,
         Err(e) => {
@@ -74,12 +67,9 @@ pub fn run(args: &RunArgs) -> Exit {
         eprintln!("error: {e}");
         return Exit::Usage;
     }
-    let mut sim = match Simulation::new(scene, &particles, Box::new(eos), Box::new(wall)) {
+    let mut sim = match start_simulation(scene, &particles, plugins) {
         Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: the simulation could not start: {e}");
-            return Exit::RunFailed;
-        }
+        Err(exit) => return exit,
     };
     let mut vtk = match VtkWriter::new(scene, folder.root()) {
         Ok(w) => w,

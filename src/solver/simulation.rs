@@ -3,7 +3,8 @@
 //! A step, as data flowing through stages:
 //! predict (eq. 11) → move gates → sort by cell → pressure from density (EOS plugin, batches)
 //! → rates at the predicted state (eqs. 3, 5, 6; wall plugin, batches; body forces)
-//! → correct (eq. 12) → next time step.
+//! → correct (eq. 12) → next time step. Each stage's wall time is added to a named counter
+//! ([`StageTimes`]).
 
 use super::gate_motion::lift_at;
 use super::integrate::{correct, correct_boundary, predict, predict_boundary};
@@ -11,6 +12,7 @@ use super::models::{EquationOfState, WallModel, WallTraits};
 use super::physics::Physics;
 use super::rates::{boundary_density_rates, fluid_rates, RateInputs};
 use super::setup::{initial_boundary, initial_fluid};
+use super::stage_times::StageTimes;
 use super::state::{BoundaryState, FluidState};
 use super::timestep::{time_step, StepLimit};
 use super::{SolverError, StepView};
@@ -19,6 +21,7 @@ use crate::neighbors::CellGrid;
 use crate::particles::FilledParticles;
 use crate::scene::{BodyKind, GateMotion, Scene};
 use rayon::prelude::*;
+use std::time::Instant;
 
 /// A gate body and its prescribed motion.
 struct MovingGate {
@@ -52,6 +55,7 @@ pub struct Simulation {
     pub body_forces: Vec<Vec3>,
     /// Neighbour interactions counted in the last evaluation.
     pub interactions: u64,
+    times: StageTimes,
 }
 
 impl Simulation {
@@ -98,6 +102,7 @@ impl Simulation {
             dt_limit: StepLimit::Acoustic,
             body_forces: vec![Vec3::zeros(); scene.bodies.len()],
             interactions: 0,
+            times: StageTimes::default(),
         };
         sim.sort_boundary();
         // The rates at t = 0 feed the first predictor.
@@ -109,16 +114,22 @@ impl Simulation {
     /// Advance by `self.dt`.
     pub fn step(&mut self) -> Result<(), SolverError> {
         let dt = self.dt;
+        let t = Instant::now();
         predict(&mut self.fluid, dt);
         if self.wall_traits.joins_sums {
             predict_boundary(&mut self.boundary, dt);
         }
+        self.times.integration += t.elapsed();
+        let t = Instant::now();
         self.move_gates(self.time + dt);
+        self.times.gates += t.elapsed();
         self.evaluate()?;
+        let t = Instant::now();
         correct(&mut self.fluid, dt);
         if self.wall_traits.joins_sums {
             correct_boundary(&mut self.boundary, dt);
         }
+        self.times.integration += t.elapsed();
         self.time += dt;
         self.steps += 1;
         self.choose_dt();
@@ -127,9 +138,14 @@ impl Simulation {
 
     /// Sort by the predicted positions, then pressures and rates at the predicted state.
     fn evaluate(&mut self) -> Result<(), SolverError> {
+        let t = Instant::now();
         let order = self.fluid_grid.sort(&self.fluid.pos_pred);
         self.fluid.permute(&order);
+        self.times.neighbour_search += t.elapsed();
+        let t = Instant::now();
         self.pressures()?;
+        self.times.pressure += t.elapsed();
+        let t = Instant::now();
         let inputs = RateInputs {
             physics: &self.physics,
             fluid_grid: &self.fluid_grid,
@@ -139,12 +155,18 @@ impl Simulation {
             wall_traits: self.wall_traits,
             body_count: self.body_count,
         };
-        let summary = fluid_rates(&mut self.fluid, &inputs).map_err(|m| self.error(m, None))?;
+        let summary = fluid_rates(&mut self.fluid, &inputs);
+        self.times.rates += t.elapsed();
+        let summary = summary.map_err(|m| self.error(m, None))?;
         if self.wall_traits.joins_sums {
+            let t = Instant::now();
             boundary_density_rates(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics);
+            self.times.boundary_density += t.elapsed();
         }
         self.body_forces = summary.body_forces;
         self.interactions = summary.interactions;
+        self.times.evaluations += 1;
+        self.times.interactions += summary.interactions;
         if !summary.max_acceleration.is_finite() {
             let bad = self.fluid.acc.iter().position(|a| !a.norm().is_finite()).unwrap_or(0);
             let who = (self.fluid.id[bad], self.fluid.pos_pred[bad]);
@@ -177,11 +199,13 @@ impl Simulation {
     }
 
     fn choose_dt(&mut self) {
+        let t = Instant::now();
         let max_speed = self.fluid.vel.par_iter().map(|v| v.norm()).reduce(|| 0.0, Real::max);
         let max_acc = self.fluid.acc.par_iter().map(|a| a.norm()).reduce(|| 0.0, Real::max);
         let (dt, limit) = time_step(&self.physics, self.cfl, max_speed, max_acc);
         self.dt = dt;
         self.dt_limit = limit;
+        self.times.time_step += t.elapsed();
     }
 
     /// Put every moving gate's particles where its motion says at time `t`.
@@ -228,6 +252,17 @@ impl Simulation {
             body_forces: &self.body_forces,
             boundary_positions: &self.boundary.pos,
         }
+    }
+
+    /// Wall time spent in each stage, and the neighbour work done, since the start or the last
+    /// [`Simulation::reset_stage_times`].
+    pub fn stage_times(&self) -> &StageTimes {
+        &self.times
+    }
+
+    /// Zero the stage counters, e.g. after warm-up steps.
+    pub fn reset_stage_times(&mut self) {
+        self.times.reset();
     }
 
     /// (body index, lift [m]) of every gate that moves, where its particles now stand.

@@ -1,0 +1,69 @@
+//! `sphwave bench [FILE]`: load and fill as `run` does, take warm-up steps, then time a fixed
+//! number of steps with no probes or output and report where the time went, stage by stage.
+
+use super::args::BenchArgs;
+use super::bench_report::{peak_rss_from_status, BenchReport};
+use super::load::load;
+use super::setup::{load_plugins, set_threads, start_simulation};
+use super::Exit;
+use crate::particles::fill;
+use crate::solver::Simulation;
+use std::time::Instant;
+
+pub fn bench(args: &BenchArgs) -> Exit {
+    set_threads(args.threads);
+    let scenario = args.scenario();
+    let loaded = match load(&scenario) {
+        Ok(l) => l,
+        Err(exit) => return exit,
+    };
+    let scene = &loaded.scene;
+    let particles = fill(scene, &loaded.layout);
+    let mut sim = match load_plugins(scene).and_then(|p| start_simulation(scene, &particles, p)) {
+        Ok(s) => s,
+        Err(exit) => return exit,
+    };
+    drop(particles);
+    if let Err(exit) = take_steps(&mut sim, args.warmup) {
+        return exit;
+    }
+    sim.reset_stage_times();
+    let started = Instant::now();
+    if let Err(exit) = take_steps(&mut sim, args.steps) {
+        return exit;
+    }
+    let wall_s = started.elapsed().as_secs_f64();
+    let peak = std::fs::read_to_string("/proc/self/status").ok().and_then(|s| peak_rss_from_status(&s));
+    let report = BenchReport::new(
+        args.file.display().to_string(),
+        rayon::current_num_threads(),
+        (sim.fluid.len(), sim.boundary.len()),
+        (args.steps, args.warmup),
+        wall_s,
+        sim.stage_times(),
+        peak,
+    );
+    if args.json {
+        match serde_json::to_string_pretty(&report) {
+            Ok(text) => println!("{text}"),
+            Err(e) => {
+                eprintln!("error: cannot encode the report: {e}");
+                return Exit::Internal;
+            }
+        }
+    } else {
+        print!("{}", report.table());
+    }
+    Exit::Success
+}
+
+/// `n` steps past the scenario's end time if need be: a bench times the solver, not the story.
+fn take_steps(sim: &mut Simulation, n: u64) -> Result<(), Exit> {
+    for _ in 0..n {
+        sim.step().map_err(|e| {
+            eprintln!("error: the run failed: {e}");
+            Exit::RunFailed
+        })?;
+    }
+    Ok(())
+}
