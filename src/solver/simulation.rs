@@ -29,8 +29,9 @@ struct MovingGate {
     motion: GateMotion,
     /// Lift at which the gate has cleared the tank and stops.
     max_lift: Real,
-    /// Lift [m] at the boundary particles' current positions.
+    /// Lift [m] and vertical speed [m/s] at the boundary particles' current positions.
     lift: Real,
+    speed: Real,
 }
 
 pub struct Simulation {
@@ -55,6 +56,8 @@ pub struct Simulation {
     pub body_forces: Vec<Vec3>,
     /// Neighbour interactions counted in the last evaluation.
     pub interactions: u64,
+    /// Largest |Dv/Dt| of a fluid particle in the last evaluation (for the next time step).
+    max_acceleration: Real,
     times: StageTimes,
 }
 
@@ -82,6 +85,7 @@ impl Simulation {
                 motion: g.motion.clone(),
                 max_lift: (tank.max.z - tank.min.z) + 2.0 * cell,
                 lift: 0.0,
+                speed: 0.0,
             })
             .collect();
         let mut sim = Simulation {
@@ -102,6 +106,7 @@ impl Simulation {
             dt_limit: StepLimit::Acoustic,
             body_forces: vec![Vec3::zeros(); scene.bodies.len()],
             interactions: 0,
+            max_acceleration: 0.0,
             times: StageTimes::default(),
         };
         sim.sort_boundary();
@@ -165,6 +170,7 @@ impl Simulation {
         }
         self.body_forces = summary.body_forces;
         self.interactions = summary.interactions;
+        self.max_acceleration = summary.max_acceleration;
         self.times.evaluations += 1;
         self.times.interactions += summary.interactions;
         if !summary.max_acceleration.is_finite() {
@@ -201,8 +207,8 @@ impl Simulation {
     fn choose_dt(&mut self) {
         let t = Instant::now();
         let max_speed = self.fluid.vel.par_iter().map(|v| v.norm()).reduce(|| 0.0, Real::max);
-        let max_acc = self.fluid.acc.par_iter().map(|a| a.norm()).reduce(|| 0.0, Real::max);
-        let (dt, limit) = time_step(&self.physics, self.cfl, max_speed, max_acc);
+        // The rates already found the largest acceleration; only the speed is new.
+        let (dt, limit) = time_step(&self.physics, self.cfl, max_speed, self.max_acceleration);
         self.dt = dt;
         self.dt_limit = limit;
         self.times.time_step += t.elapsed();
@@ -214,9 +220,15 @@ impl Simulation {
             return;
         }
         let b = &mut self.boundary;
+        let mut moved = false;
         for gate in &mut self.gates {
             let (lift, speed) = lift_at(&gate.motion, t, gate.max_lift);
-            gate.lift = lift;
+            // A gate at rest (before its start, or cleared and stopped) leaves the walls as
+            // they are: no update, no re-sort.
+            if (lift, speed) == (gate.lift, gate.speed) {
+                continue;
+            }
+            (gate.lift, gate.speed, moved) = (lift, speed, true);
             for k in 0..b.pos.len() {
                 if b.body[k] == gate.body {
                     b.pos[k] = b.pos0[k] + Vec3::new(0.0, 0.0, lift);
@@ -224,7 +236,9 @@ impl Simulation {
                 }
             }
         }
-        self.sort_boundary();
+        if moved {
+            self.sort_boundary();
+        }
     }
 
     fn sort_boundary(&mut self) {
