@@ -1,17 +1,37 @@
-//! A cell grid over a fixed domain. `sort` orders particles by cell (a counting sort, O(N)), so
-//! the particles of cell c are the contiguous range `cell_start[c]..cell_start[c + 1]` and a
-//! neighbour query walks at most 27 ranges. Particles outside the domain are clamped into the
-//! border cells: still found, only slower, never lost.
+//! A cell grid over a fixed domain. `sort` orders particles by cell (a counting sort, O(N)), with
+//! x the slowest index and z the fastest, so
+//! - the particles of cell c are the contiguous range `cell_start[c]..cell_start[c + 1]`;
+//! - a column of cells along z is one contiguous range (a neighbour query walks at most 9);
+//! - a block of cells, one cell thick in x and a few rows in y, is one contiguous range (the unit
+//!   of parallel work in the symmetric pair loop, see `solver::fluid_pairs`).
+//!
+//! Particles outside the domain are clamped into the border cells: still found, only slower,
+//! never lost.
 
 use crate::math::{Aabb, Real, Vec3};
+use rayon::prelude::*;
+use std::ops::Range;
+
+/// Rows of cells along y in a block of work. At least 2, so that the forward pairs of two blocks
+/// two apart in y (which reach one row beyond each side) never touch the same particles.
+pub const BLOCK_ROWS: usize = 2;
 
 #[derive(Debug, Clone)]
 pub struct CellGrid {
     origin: Vec3,
+    cell: Real,
     inv_cell: Real,
     dims: [usize; 3],
     /// Start of each cell's range in sorted order; `len = cells + 1`.
     cell_start: Vec<u32>,
+}
+
+/// Where a point sits in the grid: its cell and its distances to the cell's lower and upper
+/// faces, the lower bounds of its distance to any particle in the neighbouring cells.
+struct Placement {
+    cell: [usize; 3],
+    below: [Real; 3],
+    above: [Real; 3],
 }
 
 impl CellGrid {
@@ -24,6 +44,7 @@ impl CellGrid {
         let dims = [0, 1, 2].map(|i| ((size[i] / cell).ceil() as usize).max(1));
         CellGrid {
             origin: domain.min,
+            cell,
             inv_cell: 1.0 / cell,
             dims,
             cell_start: vec![0; dims[0] * dims[1] * dims[2] + 1],
@@ -43,8 +64,16 @@ impl CellGrid {
     }
 
     #[inline(always)]
+    fn place(&self, p: &Vec3) -> Placement {
+        let cell = self.coords(p);
+        let below = [0, 1, 2].map(|i| (p[i] - (self.origin[i] + cell[i] as Real * self.cell)).max(0.0));
+        let above = [0, 1, 2].map(|i| (self.origin[i] + (cell[i] + 1) as Real * self.cell - p[i]).max(0.0));
+        Placement { cell, below, above }
+    }
+
+    #[inline(always)]
     fn index(&self, c: [usize; 3]) -> usize {
-        (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]
+        (c[0] * self.dims[1] + c[1]) * self.dims[2] + c[2]
     }
 
     /// The cell of a point.
@@ -55,7 +84,7 @@ impl CellGrid {
     /// Sort `positions` by cell: returns `order` such that `order[k]` is the old index of the
     /// particle that goes to place k. The caller applies it to every per-particle array.
     pub fn sort(&mut self, positions: &[Vec3]) -> Vec<u32> {
-        let keys: Vec<u32> = positions.iter().map(|p| self.cell_of(p) as u32).collect();
+        let keys: Vec<u32> = positions.par_iter().map(|p| self.cell_of(p) as u32).collect();
         self.cell_start.iter_mut().for_each(|c| *c = 0);
         for &k in &keys {
             self.cell_start[k as usize + 1] += 1;
@@ -63,6 +92,7 @@ impl CellGrid {
         for c in 0..self.cell_count() {
             self.cell_start[c + 1] += self.cell_start[c];
         }
+        // Scatter with a cursor per cell: stable, so particles keep their relative order.
         let mut next = self.cell_start.clone();
         let mut order = vec![0u32; positions.len()];
         for (i, &k) in keys.iter().enumerate() {
@@ -72,30 +102,108 @@ impl CellGrid {
         order
     }
 
-    /// The sorted-index ranges of the up to 27 cells around `p` (its own and the adjacent ones).
+    /// The sorted range of the cells in column (x, y) from z-cell `z0` to `z1` inclusive.
+    #[inline(always)]
+    fn column(&self, x: usize, y: usize, z0: usize, z1: usize) -> Range<usize> {
+        self.cell_start[self.index([x, y, z0])] as usize..self.cell_start[self.index([x, y, z1]) + 1] as usize
+    }
+
+    /// The part of column (x, y) next to placement `at` that can hold particles within
+    /// `radius` (squared: `r2`), given the lower bound `gap2` of the squared distance across x
+    /// and y; `None` if the whole column is out of reach.
+    #[inline(always)]
+    fn column_in_reach(&self, at: &Placement, x: usize, y: usize, gap2: Real, r2: Real) -> Option<Range<usize>> {
+        if gap2 >= r2 {
+            return None;
+        }
+        let cz = at.cell[2];
+        let z0 = if cz > 0 && at.below[2] * at.below[2] + gap2 < r2 { cz - 1 } else { cz };
+        let z1 = if cz + 1 < self.dims[2] && at.above[2] * at.above[2] + gap2 < r2 { cz + 1 } else { cz };
+        let range = self.column(x, y, z0, z1);
+        (!range.is_empty()).then_some(range)
+    }
+
+    /// Squared lower bound of the distance across one axis from `at` to the cells at offset
+    /// `d` (-1, 0, 1) along it.
+    #[inline(always)]
+    fn gap2(at: &Placement, axis: usize, d: isize) -> Real {
+        match d {
+            -1 => at.below[axis] * at.below[axis],
+            1 => at.above[axis] * at.above[axis],
+            _ => 0.0,
+        }
+    }
+
+    /// The sorted-index ranges that can hold particles within `radius` of `p` (at most nine
+    /// column pieces of the 27 cells around it; `radius` must not exceed the cell size). Pieces
+    /// that lie wholly out of reach are skipped.
     #[inline]
-    pub fn neighbour_ranges(&self, p: &Vec3, mut visit: impl FnMut(std::ops::Range<usize>)) {
-        let c = self.coords(p);
-        let lo = c.map(|x| x.saturating_sub(1));
-        let hi = [0, 1, 2].map(|i| (c[i] + 1).min(self.dims[i] - 1));
-        for z in lo[2]..=hi[2] {
-            for y in lo[1]..=hi[1] {
-                // Cells adjacent in x are contiguous in the sorted order: one range per row.
-                let first = self.index([lo[0], y, z]);
-                let last = self.index([hi[0], y, z]);
-                let range = self.cell_start[first] as usize..self.cell_start[last + 1] as usize;
-                if !range.is_empty() {
+    pub fn neighbour_ranges(&self, p: &Vec3, radius: Real, mut visit: impl FnMut(Range<usize>)) {
+        let at = self.place(p);
+        let r2 = radius * radius;
+        let [cx, cy, _] = at.cell;
+        for dx in -1isize..=1 {
+            let Some(x) = cx.checked_add_signed(dx).filter(|&x| x < self.dims[0]) else { continue };
+            let gx = Self::gap2(&at, 0, dx);
+            for dy in -1isize..=1 {
+                let Some(y) = cy.checked_add_signed(dy).filter(|&y| y < self.dims[1]) else { continue };
+                if let Some(range) = self.column_in_reach(&at, x, y, gx + Self::gap2(&at, 1, dy), r2) {
                     visit(range);
                 }
             }
         }
     }
 
+    /// The forward half of [`CellGrid::neighbour_ranges`] for the sorted particle `i` at `p`:
+    /// only particles j > i, so every pair is visited once. They lie in i's own column above i,
+    /// in the column at y + 1, and in the three columns at x + 1: i's slab and the next one.
+    #[inline]
+    pub fn forward_ranges(&self, p: &Vec3, i: usize, radius: Real, mut visit: impl FnMut(Range<usize>)) {
+        let at = self.place(p);
+        let r2 = radius * radius;
+        let [cx, cy, cz] = at.cell;
+        // Own column: i's own cell after i, and the cell above it if in reach.
+        let z1 = if cz + 1 < self.dims[2] && at.above[2] * at.above[2] < r2 { cz + 1 } else { cz };
+        let own = i + 1..self.cell_start[self.index([cx, cy, z1]) + 1] as usize;
+        if !own.is_empty() {
+            visit(own);
+        }
+        if cy + 1 < self.dims[1] {
+            if let Some(range) = self.column_in_reach(&at, cx, cy + 1, Self::gap2(&at, 1, 1), r2) {
+                visit(range);
+            }
+        }
+        if cx + 1 < self.dims[0] {
+            let gx = Self::gap2(&at, 0, 1);
+            for dy in -1isize..=1 {
+                let Some(y) = cy.checked_add_signed(dy).filter(|&y| y < self.dims[1]) else { continue };
+                if let Some(range) = self.column_in_reach(&at, cx + 1, y, gx + Self::gap2(&at, 1, dy), r2) {
+                    visit(range);
+                }
+            }
+        }
+    }
+
+    /// The grid's blocks of work: (count along x, count along y). A block is the cells of one x
+    /// slab (one cell thick) and [`BLOCK_ROWS`] consecutive y rows, at every z: one contiguous
+    /// range of sorted particles.
+    pub fn block_counts(&self) -> (usize, usize) {
+        (self.dims[0], self.dims[1].div_ceil(BLOCK_ROWS))
+    }
+
+    /// The sorted range of the particles in block (`bx`, `by`).
+    pub fn block(&self, bx: usize, by: usize) -> Range<usize> {
+        let y0 = by * BLOCK_ROWS;
+        let y1 = (y0 + BLOCK_ROWS).min(self.dims[1]);
+        self.cell_start[self.index([bx, y0, 0])] as usize
+            ..self.cell_start[self.index([bx, y1 - 1, self.dims[2] - 1]) + 1] as usize
+    }
+
     /// Call `f(index, r²)` for every sorted particle within `radius` of `point`
     /// (`radius` must not exceed the cell size).
     pub fn for_each_within(&self, positions: &[Vec3], point: &Vec3, radius: Real, mut f: impl FnMut(usize, Real)) {
         let r2max = radius * radius;
-        self.neighbour_ranges(point, |range| {
+        self.neighbour_ranges(point, radius, |range| {
             for j in range {
                 let r2 = (positions[j] - point).norm_squared();
                 if r2 < r2max {
@@ -107,7 +215,7 @@ impl CellGrid {
 
     /// Call `f(index, d²)` for every sorted particle whose horizontal distance `d` from the
     /// vertical line through `(x, y)` is below `radius`, at any height: the cylinder a
-    /// surface-height probe looks down. Walks one range of cells per (y, z) row of the column.
+    /// surface-height probe looks down. Walks one whole column of cells per (x, y) cell.
     pub fn for_each_in_column(
         &self,
         positions: &[Vec3],
@@ -119,13 +227,11 @@ impl CellGrid {
         let r2max = radius * radius;
         let lo = self.coords(&Vec3::new(x - radius, y - radius, self.origin.z));
         let hi = self.coords(&Vec3::new(x + radius, y + radius, self.origin.z));
-        for z in 0..self.dims[2] {
+        for cx in lo[0]..=hi[0] {
             for cy in lo[1]..=hi[1] {
-                let first = self.index([lo[0], cy, z]);
-                let last = self.index([hi[0], cy, z]);
-                let start = self.cell_start[first] as usize;
-                let row = &positions[start..self.cell_start[last + 1] as usize];
-                for (k, p) in row.iter().enumerate() {
+                let range = self.column(cx, cy, 0, self.dims[2] - 1);
+                let start = range.start;
+                for (k, p) in positions[range].iter().enumerate() {
                     let (dx, dy) = (p.x - x, p.y - y);
                     let d2 = dx * dx + dy * dy;
                     if d2 < r2max {
@@ -138,13 +244,13 @@ impl CellGrid {
 
     /// The cell edge length.
     pub fn cell_size(&self) -> Real {
-        1.0 / self.inv_cell
+        self.cell
     }
 }
 
 /// Reorder `values` so that place k holds the old `values[order[k]]`.
-pub fn permute<T: Copy>(values: &mut Vec<T>, order: &[u32]) {
-    let sorted: Vec<T> = order.iter().map(|&i| values[i as usize]).collect();
+pub fn permute<T: Copy + Send + Sync>(values: &mut Vec<T>, order: &[u32]) {
+    let sorted: Vec<T> = order.par_iter().map(|&i| values[i as usize]).collect();
     *values = sorted;
 }
 
@@ -196,6 +302,61 @@ mod tests {
             let brute: Vec<usize> =
                 (0..pos.len()).filter(|&j| (pos[j].x - x).powi(2) + (pos[j].y - y).powi(2) < radius * radius).collect();
             assert_eq!(found, brute);
+        }
+    }
+
+    #[test]
+    fn forward_ranges_visit_every_pair_within_the_radius_exactly_once() {
+        let (grid, pos) = sorted_cloud(4242, Vec3::new(1.3, -0.2, 0.35));
+        let radius = 0.1;
+        let mut forward = Vec::new();
+        for (i, p) in pos.iter().enumerate() {
+            grid.forward_ranges(p, i, radius, |range| {
+                for j in range {
+                    if (pos[j] - p).norm() < radius {
+                        forward.push((i, j));
+                    }
+                }
+            });
+        }
+        let n = forward.len();
+        forward.sort();
+        forward.dedup();
+        assert_eq!(forward.len(), n, "a pair was visited twice");
+        let brute: Vec<(usize, usize)> = (0..pos.len())
+            .flat_map(|i| (i + 1..pos.len()).map(move |j| (i, j)))
+            .filter(|&(i, j)| (pos[i] - pos[j]).norm() < radius)
+            .collect();
+        assert_eq!(forward, brute);
+    }
+
+    #[test]
+    fn blocks_partition_the_sorted_particles_and_forward_pairs_reach_only_the_blocks_they_may_write() {
+        let (grid, pos) = sorted_cloud(77, Vec3::new(0.5, 0.25, 0.35));
+        let (nx, ny) = grid.block_counts();
+        let blocks: Vec<_> = (0..nx).flat_map(|bx| (0..ny).map(move |by| (bx, by))).collect();
+        let ranges: Vec<_> = blocks.iter().map(|&(bx, by)| grid.block(bx, by)).collect();
+        assert_eq!(ranges.first().map(|r| r.start), Some(0));
+        assert_eq!(ranges.last().map(|r| r.end), Some(pos.len()));
+        for pair in ranges.windows(2) {
+            assert_eq!(pair[0].end, pair[1].start);
+        }
+        // A block's forward pairs stay within its own block, its y-neighbours and the three
+        // blocks in the next slab (the write set the colouring of fluid_pairs relies on).
+        for &(bx, by) in &blocks {
+            let allowed: Vec<_> =
+                [(bx, by), (bx, by + 1), (bx + 1, by.wrapping_sub(1)), (bx + 1, by), (bx + 1, by + 1)]
+                    .into_iter()
+                    .filter(|&(x, y)| x < nx && y < ny)
+                    .map(|(x, y)| grid.block(x, y))
+                    .collect();
+            for i in grid.block(bx, by) {
+                grid.forward_ranges(&pos[i], i, 0.1, |range| {
+                    for j in range {
+                        assert!(allowed.iter().any(|r| r.contains(&j)), "pair ({i}, {j}) leaves the write set");
+                    }
+                });
+            }
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The weakly compressible SPH solver of the seed paper: stages of a step, time step, integrator.
 
 mod error;
+mod fluid_pairs;
 mod gate_motion;
 mod integrate;
 mod models;

@@ -2,10 +2,12 @@
 //! fluid particle, with the viscous term (eq. 6) between fluid pairs and against the walls, the
 //! wall model's terms, gravity, and the reaction of every wall term summed per body.
 //!
-//! Each fluid particle gathers from its neighbours (pairs are visited from both sides), so the
-//! loop is parallel over chunks without atomics; chunk results are reduced in chunk order, so
-//! the sums are the same whatever the number of threads.
+//! Two passes: the fluid–fluid sums, each pair once (`fluid_pairs`), then the walls, where each
+//! fluid particle gathers from its boundary neighbours, parallel over chunks without atomics.
+//! Chunk results are reduced in chunk order, so the sums are the same whatever the number of
+//! threads.
 
+use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
@@ -23,7 +25,8 @@ pub struct RateSummary {
     pub body_forces: Vec<Vec3>,
     /// Largest |Dv/Dt| of a fluid particle.
     pub max_acceleration: Real,
-    /// Neighbour interactions counted from both sides (fluid–fluid and fluid–boundary).
+    /// Neighbour interactions: fluid–fluid pairs counted from both sides, plus fluid–boundary
+    /// pairs.
     pub interactions: u64,
 }
 
@@ -58,16 +61,28 @@ pub struct RateInputs<'a> {
 
 /// Fill `fluid.acc` and `fluid.drho` from the predicted state.
 pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSummary, String> {
-    let (pos, vel, rho, p) = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure);
+    let pair_inputs = PairInputs {
+        pos: &fluid.pos_pred,
+        vel: &fluid.vel_pred,
+        rho: &fluid.rho_pred,
+        pressure_term: &fluid.pressure_term,
+        grid: inputs.fluid_grid,
+        physics: inputs.physics,
+    };
+    let pairs = fluid_pair_sums(&pair_inputs, &mut fluid.acc, &mut fluid.drho);
+    let (pos, vel, rho, pterm) = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure_term);
     let outs: Vec<Result<ChunkOut, String>> = fluid
         .acc
         .par_chunks_mut(CHUNK)
         .zip(fluid.drho.par_chunks_mut(CHUNK))
         .enumerate()
-        .map(|(c, (acc, drho))| chunk_rates(c * CHUNK, acc, drho, pos, vel, rho, p, inputs))
+        .map(|(c, (acc, drho))| chunk_wall_rates(c * CHUNK, acc, drho, pos, vel, rho, pterm, inputs))
         .collect();
-    let mut summary =
-        RateSummary { body_forces: vec![Vec3::zeros(); inputs.body_count], max_acceleration: 0.0, interactions: 0 };
+    let mut summary = RateSummary {
+        body_forces: vec![Vec3::zeros(); inputs.body_count],
+        max_acceleration: 0.0,
+        interactions: 2 * pairs,
+    };
     for out in outs {
         let out = out?;
         for (total, f) in summary.body_forces.iter_mut().zip(&out.body_forces) {
@@ -79,20 +94,22 @@ pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSu
     Ok(summary)
 }
 
+/// Add the wall terms and gravity to the fluid–fluid sums of one chunk of fluid particles.
 #[allow(clippy::too_many_arguments)]
-fn chunk_rates(
+fn chunk_wall_rates(
     start: usize,
     acc: &mut [Vec3],
     drho: &mut [Real],
     pos: &[Vec3],
     vel: &[Vec3],
     rho: &[Real],
-    p: &[Real],
+    pressure_term: &[Real],
     inputs: &RateInputs,
 ) -> Result<ChunkOut, String> {
     let ph = inputs.physics;
     let kernel = &ph.kernel;
-    let radius2 = kernel.radius() * kernel.radius();
+    let radius = kernel.radius();
+    let radius2 = radius * radius;
     let m = ph.mass;
     let b = inputs.boundary;
     let traits = inputs.wall_traits;
@@ -103,34 +120,13 @@ fn chunk_rates(
 
     for (local, (acc_a, drho_a)) in acc.iter_mut().zip(drho.iter_mut()).enumerate() {
         let a = start + local;
-        let (ra, va, rho_a) = (pos[a], vel[a], rho[a]);
-        let p_over_rho2_a = p[a] / (rho_a * rho_a);
+        let (ra, va, rho_a, pterm_a) = (pos[a], vel[a], rho[a], pressure_term[a]);
         let mut f = Vec3::zeros();
         let mut d = 0.0;
         let mut count = 0u64;
 
-        // Fluid neighbours: eq. (3) and the first sum of eq. (5) with Π_ab of eq. (6).
-        inputs.fluid_grid.neighbour_ranges(&ra, |range| {
-            for j in range {
-                let rab = ra - pos[j];
-                let r2 = rab.norm_squared();
-                if r2 >= radius2 || j == a {
-                    continue;
-                }
-                count += 1;
-                let g = kernel.grad_over_r(r2.sqrt());
-                let vab = va - vel[j];
-                let v_dot_r = vab.dot(&rab);
-                d += m * v_dot_r * g;
-                let rho_b = rho[j];
-                // Π_ab ≥ 0 for approaching particles (v·r < 0), so the term dissipates.
-                let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho_b * (r2 + ph.eta2));
-                f -= rab * (m * (p_over_rho2_a + p[j] / (rho_b * rho_b) + pi) * g);
-            }
-        });
-
         // Boundary neighbours: the viscous wall term of eq. (5), and the model's own terms.
-        inputs.boundary_grid.neighbour_ranges(&ra, |range| {
+        inputs.boundary_grid.neighbour_ranges(&ra, radius, |range| {
             for k in range {
                 let rak = ra - b.pos[k];
                 let r2 = rak.norm_squared();
@@ -146,7 +142,7 @@ fn chunk_rates(
                 let mut coef = pi;
                 if traits.joins_sums {
                     d += m * v_dot_r * g;
-                    coef += p_over_rho2_a + b.pressure[k] / (rho_k * rho_k);
+                    coef += pterm_a + b.pressure[k] / (rho_k * rho_k);
                 }
                 let fa = rak * (-m * coef * g);
                 f += fa;
@@ -163,8 +159,8 @@ fn chunk_rates(
                 }
             }
         });
-        *acc_a = f + ph.gravity;
-        *drho_a = d;
+        *acc_a += f + ph.gravity;
+        *drho_a += d;
         out.interactions += count;
     }
 

@@ -64,6 +64,7 @@ pub fn initial_fluid(scene: &Scene, filled: &FilledParticles, eos: &dyn Equation
         rho_pred: rho.clone(),
         rho,
         pressure: vec![0.0; n],
+        pressure_term: vec![0.0; n],
         acc: vec![Vec3::zeros(); n],
         drho: vec![0.0; n],
         pos,

@@ -192,6 +192,9 @@ impl Simulation {
             .zip(fluid.pressure.par_chunks_mut(CHUNK))
             .try_for_each(|(rho, p)| eos.pressure(rho, p));
         r.map_err(|m| self.error(m, None))?;
+        let fluid = &mut self.fluid;
+        let (rho, p) = (&fluid.rho_pred, &fluid.pressure);
+        fluid.pressure_term.par_iter_mut().enumerate().for_each(|(i, t)| *t = p[i] / (rho[i] * rho[i]));
         if self.wall_traits.joins_sums {
             let b = &mut self.boundary;
             let r: Result<(), String> = b

@@ -17,6 +17,8 @@ pub struct FluidState {
     pub rho_pred: Vec<Real>,
     /// Pressure at the predicted density.
     pub pressure: Vec<Real>,
+    /// P / ρ² at the predicted state, the per-particle factor of the pressure term of eq. (5).
+    pub pressure_term: Vec<Real>,
     /// Dv/Dt (eq. 5) at the predicted state.
     pub acc: Vec<Vec3>,
     /// Dρ/Dt (eq. 3) at the predicted state.
@@ -44,8 +46,9 @@ impl FluidState {
         permute(&mut self.rho_pred, order);
         permute(&mut self.acc, order);
         permute(&mut self.drho, order);
-        // Pressure is recomputed from the predicted density after every sort.
+        // Pressure (and its term) is recomputed from the predicted density after every sort.
         self.pressure.resize(self.pos.len(), 0.0);
+        self.pressure_term.resize(self.pos.len(), 0.0);
     }
 }
 

@@ -1,0 +1,241 @@
+//! The fluid–fluid sums of continuity (eq. 3) and momentum (eq. 5, with Π_ab of eq. 6), each
+//! pair computed once and applied to both particles: the continuity term of a pair is the same
+//! for a and b, the momentum term opposite (∇_a W_ab = −∇_b W_ab), so half the work of visiting
+//! every pair from both sides.
+//!
+//! Why the writes to the second particle are safe in parallel: particles are sorted by cell with
+//! x slowest, then y, so a block of cells (one x slab, `BLOCK_ROWS` ≥ 2 rows in y, all z) is a
+//! contiguous range, and the forward neighbours (j > i) of its particles lie in the block, the
+//! next block in y, or the three blocks at y − 1, y, y + 1 of the next slab. Blocks of one colour
+//! (x mod 2, y mod 2) therefore write disjoint particles; the four colours run one after another.
+//! Many blocks per colour keep both threads busy even when the water fills few slabs (Test 1's
+//! reservoir is 13 cells long). The order of the additions is fixed by the blocks, not by the
+//! threads: the sums do not depend on the thread count.
+
+use super::physics::Physics;
+use crate::math::{Real, Vec3};
+use crate::neighbors::CellGrid;
+use rayon::prelude::*;
+
+/// The predicted fluid state the pair sums read, in the grid's sorted order.
+pub struct PairInputs<'a> {
+    pub pos: &'a [Vec3],
+    pub vel: &'a [Vec3],
+    pub rho: &'a [Real],
+    /// P / ρ² of every particle.
+    pub pressure_term: &'a [Real],
+    pub grid: &'a CellGrid,
+    pub physics: &'a Physics,
+}
+
+/// The sums being written: `acc[i]` and `drho[i]` of every fluid particle.
+struct Sums {
+    acc: *mut Vec3,
+    drho: *mut Real,
+    len: usize,
+}
+
+// SAFETY: the slab colouring (module docs) guarantees that tasks running at the same time write
+// disjoint index ranges; every index is checked against `len`.
+unsafe impl Sync for Sums {}
+
+impl Sums {
+    /// Add to particle `j`'s sums. Only a task whose block may write `j` (module docs) calls this.
+    #[inline(always)]
+    fn add(&self, j: usize, acc: Vec3, drho: Real) {
+        assert!(j < self.len);
+        // SAFETY: in bounds (checked above); no other task touches j at this time (colouring).
+        unsafe {
+            *self.acc.add(j) += acc;
+            *self.drho.add(j) += drho;
+        }
+    }
+}
+
+/// Overwrite `acc` and `drho` with the fluid–fluid sums; returns the number of pairs within the
+/// kernel support (each pair once).
+pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [Vec3], drho: &mut [Real]) -> u64 {
+    acc.par_iter_mut().for_each(|a| *a = Vec3::zeros());
+    drho.par_iter_mut().for_each(|d| *d = 0.0);
+    let sums = Sums { acc: acc.as_mut_ptr(), drho: drho.as_mut_ptr(), len: acc.len().min(drho.len()) };
+    let (nx, ny) = input.grid.block_counts();
+    let mut pairs = 0;
+    for (cx, cy) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+        let (kx, ky) = ((nx + 1 - cx) / 2, (ny + 1 - cy) / 2);
+        pairs += (0..kx * ky)
+            .into_par_iter()
+            .map(|k| block_pairs(input, input.grid.block(2 * (k / ky) + cx, 2 * (k % ky) + cy), &sums))
+            .sum::<u64>();
+    }
+    pairs
+}
+
+/// All forward pairs of the particles in one block (a sorted range).
+fn block_pairs(input: &PairInputs, block: std::ops::Range<usize>, sums: &Sums) -> u64 {
+    let ph = input.physics;
+    let kernel = &ph.kernel;
+    let radius = kernel.radius();
+    let radius2 = radius * radius;
+    let m = ph.mass;
+    let (pos, vel, rho, pterm) = (input.pos, input.vel, input.rho, input.pressure_term);
+    let mut pairs = 0u64;
+    // Neighbours within the support are collected first without branching on the distance test
+    // (whose outcome no branch predictor can guess), then computed in a tight loop.
+    let mut near: Vec<u32> = Vec::with_capacity(256);
+    for i in block {
+        let (ra, va, rho_a, pterm_a) = (pos[i], vel[i], rho[i], pterm[i]);
+        near.clear();
+        input.grid.forward_ranges(&ra, i, radius, |range| {
+            let base = near.len();
+            near.resize(base + range.len(), 0);
+            let mut n = base;
+            for j in range {
+                near[n] = j as u32;
+                n += ((ra - pos[j]).norm_squared() < radius2) as usize;
+            }
+            near.truncate(n);
+        });
+        let mut f = Vec3::zeros();
+        let mut d = 0.0;
+        for &j in &near {
+            let j = j as usize;
+            let rab = ra - pos[j];
+            let r2 = rab.norm_squared();
+            let g = kernel.grad_over_r(r2.sqrt());
+            let vab = va - vel[j];
+            let v_dot_r = vab.dot(&rab);
+            let dd = m * v_dot_r * g;
+            // Π_ab ≥ 0 for approaching particles (v·r < 0), so the term dissipates.
+            let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho[j] * (r2 + ph.eta2));
+            let fa = rab * (m * (pterm_a + pterm[j] + pi) * g);
+            f -= fa;
+            d += dd;
+            sums.add(j, fa, dd);
+        }
+        pairs += near.len() as u64;
+        sums.add(i, f, d);
+    }
+    pairs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::CubicSpline;
+    use crate::math::Aabb;
+
+    /// A jittered lattice of 20 × 12 × 10 particles with random velocities and densities (and
+    /// one far outside the grid's domain, clamped into a border cell), sorted into its grid.
+    struct Cloud {
+        pos: Vec<Vec3>,
+        vel: Vec<Vec3>,
+        rho: Vec<Real>,
+        pterm: Vec<Real>,
+        grid: CellGrid,
+        physics: Physics,
+    }
+
+    fn cloud() -> Cloud {
+        let dp = 0.01;
+        let h = 1.3 * dp;
+        let mut seed = 0x2545f4914f6cdd1du64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % 20001) as Real / 10000.0 - 1.0
+        };
+        let mut pos = Vec::new();
+        for i in 0..20 {
+            for j in 0..12 {
+                for k in 0..10 {
+                    let jitter = Vec3::new(rnd(), rnd(), rnd()) * 0.2 * dp;
+                    pos.push(Vec3::new(i as Real, j as Real, k as Real) * dp + jitter);
+                }
+            }
+        }
+        pos.push(Vec3::new(0.25, 0.05, -0.3));
+        let n = pos.len();
+        let vel: Vec<Vec3> = (0..n).map(|_| Vec3::new(rnd(), rnd(), rnd())).collect();
+        let rho: Vec<Real> = (0..n).map(|_| 1000.0 * (1.0 + 0.01 * rnd())).collect();
+        let pterm: Vec<Real> = rho.iter().map(|r| 2000.0 * (r / 1000.0 - 0.99) / (r * r)).collect();
+        let domain = Aabb::new(Vec3::zeros(), Vec3::new(0.2, 0.12, 0.1));
+        let mut grid = CellGrid::new(&domain, 2.0 * h);
+        let order = grid.sort(&pos);
+        let pick = |v: &Vec<Vec3>| order.iter().map(|&i| v[i as usize]).collect::<Vec<_>>();
+        let (pos, vel) = (pick(&pos), pick(&vel));
+        let rho: Vec<Real> = order.iter().map(|&i| rho[i as usize]).collect();
+        let pterm: Vec<Real> = order.iter().map(|&i| pterm[i as usize]).collect();
+        let physics = Physics {
+            mass: 1000.0 * dp * dp * dp,
+            rho0: 1000.0,
+            sound_speed: 20.0,
+            spacing: dp,
+            kernel: CubicSpline::new(h, 3),
+            gravity: Vec3::zeros(),
+            viscous_coefficient: 5.0 * 2.0 * 0.01,
+            eta2: 0.01 * h * h,
+            viscosity: 0.01,
+            dimension: 3,
+        };
+        Cloud { pos, vel, rho, pterm, grid, physics }
+    }
+
+    fn pair_sums(c: &Cloud) -> (Vec<Vec3>, Vec<Real>, u64) {
+        let input = PairInputs {
+            pos: &c.pos,
+            vel: &c.vel,
+            rho: &c.rho,
+            pressure_term: &c.pterm,
+            grid: &c.grid,
+            physics: &c.physics,
+        };
+        let mut acc = vec![Vec3::new(1.0, 2.0, 3.0); c.pos.len()];
+        let mut drho = vec![7.0; c.pos.len()];
+        let pairs = fluid_pair_sums(&input, &mut acc, &mut drho);
+        (acc, drho, pairs)
+    }
+
+    #[test]
+    fn pair_sums_equal_eqs_3_and_5_summed_over_every_neighbour_of_every_particle() {
+        let c = cloud();
+        let (acc, drho, pairs) = pair_sums(&c);
+        let ph = &c.physics;
+        let (m, radius) = (ph.mass, ph.kernel.radius());
+        let mut brute_pairs = 0;
+        for a in 0..c.pos.len() {
+            let (mut f, mut d) = (Vec3::zeros(), 0.0);
+            for b in (0..c.pos.len()).filter(|&b| b != a) {
+                let rab = c.pos[a] - c.pos[b];
+                let r = rab.norm();
+                if r >= radius {
+                    continue;
+                }
+                brute_pairs += 1;
+                let g = ph.kernel.grad_over_r(r);
+                let v_dot_r = (c.vel[a] - c.vel[b]).dot(&rab);
+                d += m * v_dot_r * g;
+                let pi = -ph.viscous_coefficient * v_dot_r / (c.rho[a] * c.rho[b] * (r * r + ph.eta2));
+                f -= rab * (m * (c.pterm[a] + c.pterm[b] + pi) * g);
+            }
+            let scale = f.norm().max(1.0);
+            assert!((acc[a] - f).norm() < 1e-10 * scale, "particle {a}: {:?} against {:?}", acc[a], f);
+            assert!((drho[a] - d).abs() < 1e-10 * d.abs().max(1.0), "particle {a}: {} against {d}", drho[a]);
+        }
+        assert_eq!(2 * pairs, brute_pairs);
+        assert!(pairs > 1000);
+    }
+
+    #[test]
+    fn pair_sums_do_not_depend_on_the_thread_count() {
+        let c = cloud();
+        let on = |threads| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+            pool.install(|| pair_sums(&c))
+        };
+        let (one, two) = (on(1), on(2));
+        assert_eq!(one.2, two.2);
+        assert!(one.0.iter().zip(&two.0).all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)));
+        assert!(one.1.iter().zip(&two.1).all(|(a, b)| a.to_bits() == b.to_bits()));
+    }
+}
