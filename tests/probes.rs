@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use sphwave::kernel::CubicSpline;
-use sphwave::math::{Aabb, Real, Vec3};
+use sphwave::math::{narrow, Aabb, Real, Stored, StoredVec3, Vec3};
 use sphwave::neighbors::{permute, CellGrid};
 use sphwave::probes::ProbeSet;
 use sphwave::scene::*;
@@ -67,10 +67,10 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
 /// Still water on the lattice (i + ½) Δp filling the tank up to H, moving uniformly at U, with
 /// hydrostatic pressure, sorted by a real cell grid.
 struct Lattice {
-    positions: Vec<Vec3>,
-    velocities: Vec<Vec3>,
-    densities: Vec<Real>,
-    pressures: Vec<Real>,
+    positions: Vec<StoredVec3>,
+    velocities: Vec<StoredVec3>,
+    densities: Vec<Stored>,
+    pressures: Vec<Stored>,
     kernel: CubicSpline,
     grid: CellGrid,
     forces: Vec<Vec3>,
@@ -83,20 +83,20 @@ impl Lattice {
         for k in 0..n(H) {
             for j in 0..n(0.2) {
                 for i in 0..n(0.3) {
-                    positions.push(Vec3::new(i as Real + 0.5, j as Real + 0.5, k as Real + 0.5) * DP);
+                    positions.push(narrow(&(Vec3::new(i as Real + 0.5, j as Real + 0.5, k as Real + 0.5) * DP)));
                 }
             }
         }
         let kernel = CubicSpline::new(1.3 * DP, 3);
         let mut grid = CellGrid::new(&Aabb::new(Vec3::zeros(), Vec3::new(0.3, 0.2, 0.3)), kernel.radius());
-        let order = grid.sort(&positions);
+        let order = grid.sort(&positions).to_vec();
         permute(&mut positions, &order);
-        let pressures = positions.iter().map(|p| RHO * G * (H - p.z)).collect();
+        let pressures = positions.iter().map(|p| (RHO * G * (H - p.z as Real)) as Stored).collect();
         let count = positions.len();
         Lattice {
             positions,
-            velocities: vec![U; count],
-            densities: vec![RHO; count],
+            velocities: vec![narrow(&U); count],
+            densities: vec![RHO as Stored; count],
             pressures,
             kernel,
             grid,
@@ -187,8 +187,10 @@ fn the_surface_gauge_finds_the_top_of_the_lattice() {
     let mut set = ProbeSet::new(&scene(point_probes(), false), Path::new("/nonexistent")).unwrap();
     set.sample(&lattice.view(0.0, 0, 1e-4)).unwrap();
     let height = set.samples("level").unwrap().rows().next().unwrap()[1];
-    // Top row centres at H − Δp/2, plus half a spacing.
-    assert!((height - H).abs() < 1e-9, "height {height}");
+    // Top row centres at H − Δp/2, plus half a spacing; positions are stored to `Stored`
+    // precision (f32: about 0.02 µm at 0.2 m).
+    let tolerance = if std::mem::size_of::<Stored>() == 4 { 1e-7 } else { 1e-12 };
+    assert!((height - H).abs() < tolerance, "height {height}");
 }
 
 #[test]

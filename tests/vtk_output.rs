@@ -1,6 +1,8 @@
 //! VTK output reads back as what the solver holds: every particle, exactly the fields asked for,
 //! the solver's values; a collection listing each frame with its time; the solids as polygons.
 
+#![allow(clippy::unnecessary_cast)] // fields are stored as f32, or f64 with `f64-fields`: the casts serve both
+
 mod common;
 
 use std::path::{Path, PathBuf};
@@ -96,10 +98,10 @@ fn frames_hold_every_particle_with_the_requested_fields_and_the_solver_values() 
 
     let pressure: Vec<f32> = array(&piece.data.point, "pressure");
     for (i, (&written, &p)) in pressure.iter().zip(&sim.fluid.pressure).enumerate() {
-        assert!((written as f64 - p).abs() <= 1e-6 * p.abs().max(1.0), "pressure {i}: {written} vs {p}");
+        assert_eq!(written, p as f32, "pressure {i}");
     }
     for k in 0..nb {
-        assert_eq!(pressure[nf + k], sim.boundary.pressure[k] as f32);
+        assert_eq!(pressure[nf + k], sim.boundary.pressure_of(k) as f32);
     }
     let kind: Vec<u8> = array(&piece.data.point, "kind");
     assert!(kind[..nf].iter().all(|&k| k == 0) && kind[nf..].iter().all(|&k| k == 1));

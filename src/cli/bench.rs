@@ -19,11 +19,10 @@ pub fn bench(args: &BenchArgs) -> Exit {
     };
     let scene = &loaded.scene;
     let particles = fill(scene, &loaded.layout);
-    let mut sim = match load_plugins(scene).and_then(|p| start_simulation(scene, &particles, p)) {
+    let mut sim = match load_plugins(scene).and_then(|p| start_simulation(scene, particles, p)) {
         Ok(s) => s,
         Err(exit) => return exit,
     };
-    drop(particles);
     if let Err(exit) = take_steps(&mut sim, args.warmup) {
         return exit;
     }

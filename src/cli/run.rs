@@ -67,7 +67,7 @@ pub fn run(args: &RunArgs) -> Exit {
         eprintln!("error: {e}");
         return Exit::Usage;
     }
-    let mut sim = match start_simulation(scene, &particles, plugins) {
+    let mut sim = match start_simulation(scene, particles, plugins) {
         Ok(s) => s,
         Err(exit) => return exit,
     };
@@ -98,6 +98,7 @@ pub fn run(args: &RunArgs) -> Exit {
         if stop.load(Ordering::SeqCst) {
             break RunStatus::Interrupted;
         }
+        sim.land_on(end);
         if let Err(e) = sim.step() {
             break RunStatus::Failed(e.to_string());
         }

@@ -30,7 +30,7 @@ pub fn load_plugins(scene: &Scene) -> Result<(EosPlugin, BoundaryPlugin), Exit> 
 /// The simulation at t = 0 (first evaluation and time step done); a failure is printed (exit 4).
 pub fn start_simulation(
     scene: &Scene,
-    particles: &FilledParticles,
+    particles: FilledParticles,
     (eos, wall): (EosPlugin, BoundaryPlugin),
 ) -> Result<Simulation, Exit> {
     Simulation::new(scene, particles, Box::new(eos), Box::new(wall)).map_err(|e| {

@@ -8,7 +8,7 @@
 //! Particles outside the domain are clamped into the border cells: still found, only slower,
 //! never lost.
 
-use crate::math::{Aabb, Real, Vec3};
+use crate::math::{widen, Aabb, Real, StoredVec3, Vec3};
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -24,6 +24,9 @@ pub struct CellGrid {
     dims: [usize; 3],
     /// Start of each cell's range in sorted order; `len = cells + 1`.
     cell_start: Vec<u32>,
+    /// Scratch of `sort`: the cell of each particle, and the order it returns.
+    keys: Vec<u32>,
+    order: Vec<u32>,
 }
 
 /// Where a point sits in the grid: its cell and its distances to the cell's lower and upper
@@ -48,6 +51,8 @@ impl CellGrid {
             inv_cell: 1.0 / cell,
             dims,
             cell_start: vec![0; dims[0] * dims[1] * dims[2] + 1],
+            keys: Vec::new(),
+            order: Vec::new(),
         }
     }
 
@@ -82,24 +87,41 @@ impl CellGrid {
     }
 
     /// Sort `positions` by cell: returns `order` such that `order[k]` is the old index of the
-    /// particle that goes to place k. The caller applies it to every per-particle array.
-    pub fn sort(&mut self, positions: &[Vec3]) -> Vec<u32> {
-        let keys: Vec<u32> = positions.par_iter().map(|p| self.cell_of(p) as u32).collect();
-        self.cell_start.iter_mut().for_each(|c| *c = 0);
+    /// particle that goes to place k. The caller applies it to every per-particle array. The
+    /// key and order buffers are kept from one sort to the next, so a step allocates nothing.
+    pub fn sort(&mut self, positions: &[StoredVec3]) -> &[u32] {
+        let mut keys = std::mem::take(&mut self.keys);
+        keys.clear();
+        keys.par_extend(positions.par_iter().map(|p| self.cell_of(&widen(p)) as u32));
+        let starts = &mut self.cell_start;
+        starts.iter_mut().for_each(|c| *c = 0);
         for &k in &keys {
-            self.cell_start[k as usize + 1] += 1;
+            starts[k as usize + 1] += 1;
         }
-        for c in 0..self.cell_count() {
-            self.cell_start[c + 1] += self.cell_start[c];
+        for c in 1..starts.len() {
+            starts[c] += starts[c - 1];
         }
-        // Scatter with a cursor per cell: stable, so particles keep their relative order.
-        let mut next = self.cell_start.clone();
-        let mut order = vec![0u32; positions.len()];
+        // Scatter, stable (particles keep their relative order), using each cell's start as its
+        // cursor: afterwards starts[c] holds the end of cell c, so shift them back by one cell.
+        self.order.clear();
+        self.order.resize(positions.len(), 0);
         for (i, &k) in keys.iter().enumerate() {
-            order[next[k as usize] as usize] = i as u32;
-            next[k as usize] += 1;
+            let place = &mut starts[k as usize];
+            self.order[*place as usize] = i as u32;
+            *place += 1;
         }
-        order
+        let cells = starts.len() - 1;
+        starts.copy_within(..cells, 1);
+        starts[0] = 0;
+        self.keys = keys;
+        &self.order
+    }
+
+    /// Free the buffers `sort` keeps, for a grid sorted rarely (the walls: only while a gate
+    /// moves), whose scratch would otherwise stay as large as its particle arrays.
+    pub fn release_scratch(&mut self) {
+        self.keys = Vec::new();
+        self.order = Vec::new();
     }
 
     /// The sorted range of the cells in column (x, y) from z-cell `z0` to `z1` inclusive.
@@ -201,11 +223,17 @@ impl CellGrid {
 
     /// Call `f(index, r²)` for every sorted particle within `radius` of `point`
     /// (`radius` must not exceed the cell size).
-    pub fn for_each_within(&self, positions: &[Vec3], point: &Vec3, radius: Real, mut f: impl FnMut(usize, Real)) {
+    pub fn for_each_within(
+        &self,
+        positions: &[StoredVec3],
+        point: &Vec3,
+        radius: Real,
+        mut f: impl FnMut(usize, Real),
+    ) {
         let r2max = radius * radius;
         self.neighbour_ranges(point, radius, |range| {
             for j in range {
-                let r2 = (positions[j] - point).norm_squared();
+                let r2 = (widen(&positions[j]) - point).norm_squared();
                 if r2 < r2max {
                     f(j, r2);
                 }
@@ -218,7 +246,7 @@ impl CellGrid {
     /// surface-height probe looks down. Walks one whole column of cells per (x, y) cell.
     pub fn for_each_in_column(
         &self,
-        positions: &[Vec3],
+        positions: &[StoredVec3],
         x: Real,
         y: Real,
         radius: Real,
@@ -232,7 +260,7 @@ impl CellGrid {
                 let range = self.column(cx, cy, 0, self.dims[2] - 1);
                 let start = range.start;
                 for (k, p) in positions[range].iter().enumerate() {
-                    let (dx, dy) = (p.x - x, p.y - y);
+                    let (dx, dy) = (p.x as Real - x, p.y as Real - y);
                     let d2 = dx * dx + dy * dy;
                     if d2 < r2max {
                         f(start + k, d2);
@@ -248,10 +276,34 @@ impl CellGrid {
     }
 }
 
-/// Reorder `values` so that place k holds the old `values[order[k]]`.
-pub fn permute<T: Copy + Send + Sync>(values: &mut Vec<T>, order: &[u32]) {
-    let sorted: Vec<T> = order.par_iter().map(|&i| values[i as usize]).collect();
-    *values = sorted;
+/// Reorder `values` in place so that place k holds the old `values[order[k]]`, following the
+/// permutation's cycles: no second copy of the array, only one bit per element. After a step the
+/// particles have barely moved, so the cycles are short and local and this runs at memory speed.
+/// An empty array (a field the scene does not use) stays empty.
+pub fn permute<T: Copy>(values: &mut [T], order: &[u32]) {
+    if values.is_empty() {
+        return;
+    }
+    assert_eq!(values.len(), order.len(), "one place per element");
+    let mut placed = vec![0u64; values.len().div_ceil(64)];
+    let is_placed = |placed: &[u64], k: usize| placed[k / 64] >> (k % 64) & 1 == 1;
+    for start in 0..values.len() {
+        if is_placed(&placed, start) {
+            continue;
+        }
+        let first = values[start];
+        let mut k = start;
+        loop {
+            placed[k / 64] |= 1 << (k % 64);
+            let from = order[k] as usize;
+            if from == start {
+                values[k] = first;
+                break;
+            }
+            values[k] = values[from];
+            k = from;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -261,6 +313,12 @@ mod tests {
     /// 3000 random particles in a 1 × 0.5 × 0.7 m domain plus `outsider`, sorted into a grid
     /// of 0.1 m cells.
     fn sorted_cloud(seed: u64, outsider: Vec3) -> (CellGrid, Vec<Vec3>) {
+        let (grid, pos) = sorted_field_cloud(seed, outsider);
+        (grid, pos.iter().map(widen).collect())
+    }
+
+    /// The same cloud as stored (`Stored` precision), for the queries that take stored positions.
+    fn sorted_field_cloud(seed: u64, outsider: Vec3) -> (CellGrid, Vec<StoredVec3>) {
         let domain = Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.7));
         let mut grid = CellGrid::new(&domain, 0.1);
         let mut rng = seed;
@@ -270,9 +328,10 @@ mod tests {
             rng ^= rng << 17;
             (rng % 10_000) as Real / 10_000.0
         };
-        let mut pos: Vec<Vec3> = (0..3000).map(|_| Vec3::new(next(), 0.5 * next(), 0.7 * next())).collect();
-        pos.push(outsider);
-        let order = grid.sort(&pos);
+        let mut pos: Vec<StoredVec3> =
+            (0..3000).map(|_| crate::math::narrow(&Vec3::new(next(), 0.5 * next(), 0.7 * next()))).collect();
+        pos.push(crate::math::narrow(&outsider));
+        let order = grid.sort(&pos).to_vec();
         permute(&mut pos, &order);
         (grid, pos)
     }
@@ -280,10 +339,11 @@ mod tests {
     #[test]
     fn a_query_finds_exactly_the_particles_within_the_radius() {
         // The outsider is clamped into a border cell, and still found.
-        let (grid, pos) = sorted_cloud(12345, Vec3::new(-0.3, 2.0, 0.1));
+        let (grid, stored) = sorted_field_cloud(12345, Vec3::new(-0.3, 2.0, 0.1));
+        let pos: Vec<Vec3> = stored.iter().map(widen).collect();
         for probe in [Vec3::new(0.5, 0.25, 0.35), Vec3::new(0.0, 0.0, 0.0), Vec3::new(-0.25, 1.95, 0.1)] {
             let mut found = Vec::new();
-            grid.for_each_within(&pos, &probe, 0.1, |j, _| found.push(j));
+            grid.for_each_within(&stored, &probe, 0.1, |j, _| found.push(j));
             found.sort();
             let brute: Vec<usize> = (0..pos.len()).filter(|&j| (pos[j] - probe).norm() < 0.1).collect();
             assert_eq!(found, brute);
@@ -293,11 +353,12 @@ mod tests {
     #[test]
     fn a_column_query_finds_exactly_the_particles_within_the_cylinder() {
         // The outsider is far above the domain: clamped, still found.
-        let (grid, pos) = sorted_cloud(987, Vec3::new(0.5, 0.25, 3.0));
+        let (grid, stored) = sorted_field_cloud(987, Vec3::new(0.5, 0.25, 3.0));
+        let pos: Vec<Vec3> = stored.iter().map(widen).collect();
         // A radius wider than a cell, one at a corner, one straddling the domain's edge.
         for (x, y, radius) in [(0.5, 0.25, 0.15), (0.0, 0.0, 0.05), (0.98, 0.49, 0.04)] {
             let mut found = Vec::new();
-            grid.for_each_in_column(&pos, x, y, radius, |j, _| found.push(j));
+            grid.for_each_in_column(&stored, x, y, radius, |j, _| found.push(j));
             found.sort();
             let brute: Vec<usize> =
                 (0..pos.len()).filter(|&j| (pos[j].x - x).powi(2) + (pos[j].y - y).powi(2) < radius * radius).collect();

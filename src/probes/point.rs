@@ -4,7 +4,7 @@
 //! The normalisation keeps a point near the free surface from reading low just because its
 //! kernel is only partly filled.
 
-use crate::math::{Real, Vec3};
+use crate::math::{widen, Real, Vec3};
 use crate::solver::StepView;
 
 /// What the fluid looks like at a point.
@@ -22,11 +22,11 @@ pub struct PointSample {
 /// Interpolate velocity and pressure at `point`.
 pub fn shepard_at(view: &StepView, point: &Vec3) -> PointSample {
     let kernel = view.kernel;
-    let (mut u, mut p, mut sum) = (Vec3::zeros(), 0.0, 0.0);
+    let (mut u, mut p, mut sum): (Vec3, Real, Real) = (Vec3::zeros(), 0.0, 0.0);
     view.grid.for_each_within(view.positions, point, kernel.radius(), |b, r2| {
-        let vw = view.particle_mass / view.densities[b] * kernel.w(r2.sqrt());
-        u += view.velocities[b] * vw;
-        p += view.pressures[b] * vw;
+        let vw = view.particle_mass / view.densities[b] as Real * kernel.w(r2.sqrt());
+        u += widen(&view.velocities[b]) * vw;
+        p += view.pressures[b] as Real * vw;
         sum += vw;
     });
     if sum > 0.0 {

@@ -23,7 +23,7 @@ impl SurfaceGauge {
     pub fn height(&self, view: &StepView) -> Real {
         let mut top = Real::NEG_INFINITY;
         view.grid.for_each_in_column(view.positions, self.x, self.y, self.spacing, |b, _| {
-            top = top.max(view.positions[b].z);
+            top = top.max(view.positions[b].z as Real);
         });
         if top.is_finite() {
             (top + 0.5 * self.spacing - self.floor).max(0.0)

@@ -13,25 +13,25 @@
 //! threads: the sums do not depend on the thread count.
 
 use super::physics::Physics;
-use crate::math::{Real, Vec3};
+use crate::math::{widen, Stored, StoredVec3};
 use crate::neighbors::CellGrid;
 use rayon::prelude::*;
 
 /// The predicted fluid state the pair sums read, in the grid's sorted order.
 pub struct PairInputs<'a> {
-    pub pos: &'a [Vec3],
-    pub vel: &'a [Vec3],
-    pub rho: &'a [Real],
+    pub pos: &'a [StoredVec3],
+    pub vel: &'a [StoredVec3],
+    pub rho: &'a [Stored],
     /// P / ρ² of every particle.
-    pub pressure_term: &'a [Real],
+    pub pressure_term: &'a [Stored],
     pub grid: &'a CellGrid,
     pub physics: &'a Physics,
 }
 
 /// The sums being written: `acc[i]` and `drho[i]` of every fluid particle.
 struct Sums {
-    acc: *mut Vec3,
-    drho: *mut Real,
+    acc: *mut StoredVec3,
+    drho: *mut Stored,
     len: usize,
 }
 
@@ -42,7 +42,7 @@ unsafe impl Sync for Sums {}
 impl Sums {
     /// Add to particle `j`'s sums. Only a task whose block may write `j` (module docs) calls this.
     #[inline(always)]
-    fn add(&self, j: usize, acc: Vec3, drho: Real) {
+    fn add(&self, j: usize, acc: StoredVec3, drho: Stored) {
         assert!(j < self.len);
         // SAFETY: in bounds (checked above); no other task touches j at this time (colouring).
         unsafe {
@@ -54,8 +54,8 @@ impl Sums {
 
 /// Overwrite `acc` and `drho` with the fluid–fluid sums; returns the number of pairs within the
 /// kernel support (each pair once).
-pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [Vec3], drho: &mut [Real]) -> u64 {
-    acc.par_iter_mut().for_each(|a| *a = Vec3::zeros());
+pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [Stored]) -> u64 {
+    acc.par_iter_mut().for_each(|a| *a = StoredVec3::zeros());
     drho.par_iter_mut().for_each(|d| *d = 0.0);
     let sums = Sums { acc: acc.as_mut_ptr(), drho: drho.as_mut_ptr(), len: acc.len().min(drho.len()) };
     let (nx, ny) = input.grid.block_counts();
@@ -70,13 +70,46 @@ pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [Vec3], drho: &mut [Real]) 
     pairs
 }
 
-/// All forward pairs of the particles in one block (a sorted range).
+/// The kernel gradient of `CubicSpline::grad_over_r` with its constants in `Stored`: the pair loop
+/// runs in the storage type, so that it converts nothing.
+struct StoredKernel {
+    inv_h: Stored,
+    /// σ / h^(d+2).
+    scale: Stored,
+}
+
+impl StoredKernel {
+    fn new(ph: &Physics) -> Self {
+        let inv_h = 1.0 / ph.kernel.h();
+        // grad_over_r(q h) at q = 1/2 is scale · (−3 + 9/8): read the scale back from the kernel.
+        let scale = ph.kernel.grad_over_r(0.5 * ph.kernel.h()) / (-3.0 + 2.25 * 0.5);
+        StoredKernel { inv_h: inv_h as Stored, scale: scale as Stored }
+    }
+
+    #[inline(always)]
+    fn grad_over_r(&self, r: Stored) -> Stored {
+        let q = r * self.inv_h;
+        if q < 1.0 {
+            self.scale * (-3.0 + 2.25 * q)
+        } else if q < 2.0 {
+            let t = 2.0 - q;
+            self.scale * (-0.75 * t * t / q)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// All forward pairs of the particles in one block (a sorted range). Arithmetic in `Stored`: the
+/// operands are stored so, and a pair's terms need no more than its inputs carry (the pair test
+/// checks the sums against an f64 evaluation).
 fn block_pairs(input: &PairInputs, block: std::ops::Range<usize>, sums: &Sums) -> u64 {
     let ph = input.physics;
-    let kernel = &ph.kernel;
-    let radius = kernel.radius();
-    let radius2 = radius * radius;
-    let m = ph.mass;
+    let kernel = StoredKernel::new(ph);
+    let radius = ph.kernel.radius();
+    let radius2 = (radius * radius) as Stored;
+    let m = ph.mass as Stored;
+    let (viscous, eta2) = (ph.viscous_coefficient as Stored, ph.eta2 as Stored);
     let (pos, vel, rho, pterm) = (input.pos, input.vel, input.rho, input.pressure_term);
     let mut pairs = 0u64;
     // Neighbours within the support are collected first without branching on the distance test
@@ -85,7 +118,7 @@ fn block_pairs(input: &PairInputs, block: std::ops::Range<usize>, sums: &Sums) -
     for i in block {
         let (ra, va, rho_a, pterm_a) = (pos[i], vel[i], rho[i], pterm[i]);
         near.clear();
-        input.grid.forward_ranges(&ra, i, radius, |range| {
+        input.grid.forward_ranges(&widen(&ra), i, radius, |range| {
             let base = near.len();
             near.resize(base + range.len(), 0);
             let mut n = base;
@@ -95,18 +128,17 @@ fn block_pairs(input: &PairInputs, block: std::ops::Range<usize>, sums: &Sums) -
             }
             near.truncate(n);
         });
-        let mut f = Vec3::zeros();
-        let mut d = 0.0;
+        let mut f = StoredVec3::zeros();
+        let mut d: Stored = 0.0;
         for &j in &near {
             let j = j as usize;
             let rab = ra - pos[j];
             let r2 = rab.norm_squared();
             let g = kernel.grad_over_r(r2.sqrt());
-            let vab = va - vel[j];
-            let v_dot_r = vab.dot(&rab);
+            let v_dot_r = (va - vel[j]).dot(&rab);
             let dd = m * v_dot_r * g;
             // Π_ab ≥ 0 for approaching particles (v·r < 0), so the term dissipates.
-            let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho[j] * (r2 + ph.eta2));
+            let pi = -viscous * v_dot_r / (rho_a * rho[j] * (r2 + eta2));
             let fa = rab * (m * (pterm_a + pterm[j] + pi) * g);
             f -= fa;
             d += dd;
@@ -122,15 +154,15 @@ fn block_pairs(input: &PairInputs, block: std::ops::Range<usize>, sums: &Sums) -
 mod tests {
     use super::*;
     use crate::kernel::CubicSpline;
-    use crate::math::Aabb;
+    use crate::math::{narrow, Aabb, Real, Vec3};
 
     /// A jittered lattice of 20 × 12 × 10 particles with random velocities and densities (and
     /// one far outside the grid's domain, clamped into a border cell), sorted into its grid.
     struct Cloud {
-        pos: Vec<Vec3>,
-        vel: Vec<Vec3>,
-        rho: Vec<Real>,
-        pterm: Vec<Real>,
+        pos: Vec<StoredVec3>,
+        vel: Vec<StoredVec3>,
+        rho: Vec<Stored>,
+        pterm: Vec<Stored>,
         grid: CellGrid,
         physics: Physics,
     }
@@ -161,11 +193,12 @@ mod tests {
         let pterm: Vec<Real> = rho.iter().map(|r| 2000.0 * (r / 1000.0 - 0.99) / (r * r)).collect();
         let domain = Aabb::new(Vec3::zeros(), Vec3::new(0.2, 0.12, 0.1));
         let mut grid = CellGrid::new(&domain, 2.0 * h);
-        let order = grid.sort(&pos);
-        let pick = |v: &Vec<Vec3>| order.iter().map(|&i| v[i as usize]).collect::<Vec<_>>();
+        let stored: Vec<StoredVec3> = pos.iter().map(narrow).collect();
+        let order = grid.sort(&stored).to_vec();
+        let pick = |v: &Vec<Vec3>| order.iter().map(|&i| narrow(&v[i as usize])).collect::<Vec<_>>();
         let (pos, vel) = (pick(&pos), pick(&vel));
-        let rho: Vec<Real> = order.iter().map(|&i| rho[i as usize]).collect();
-        let pterm: Vec<Real> = order.iter().map(|&i| pterm[i as usize]).collect();
+        let rho: Vec<Stored> = order.iter().map(|&i| rho[i as usize] as Stored).collect();
+        let pterm: Vec<Stored> = order.iter().map(|&i| pterm[i as usize] as Stored).collect();
         let physics = Physics {
             mass: 1000.0 * dp * dp * dp,
             rho0: 1000.0,
@@ -181,7 +214,7 @@ mod tests {
         Cloud { pos, vel, rho, pterm, grid, physics }
     }
 
-    fn pair_sums(c: &Cloud) -> (Vec<Vec3>, Vec<Real>, u64) {
+    fn pair_sums(c: &Cloud) -> (Vec<StoredVec3>, Vec<Stored>, u64) {
         let input = PairInputs {
             pos: &c.pos,
             vel: &c.vel,
@@ -190,7 +223,7 @@ mod tests {
             grid: &c.grid,
             physics: &c.physics,
         };
-        let mut acc = vec![Vec3::new(1.0, 2.0, 3.0); c.pos.len()];
+        let mut acc = vec![StoredVec3::new(1.0, 2.0, 3.0); c.pos.len()];
         let mut drho = vec![7.0; c.pos.len()];
         let pairs = fluid_pair_sums(&input, &mut acc, &mut drho);
         (acc, drho, pairs)
@@ -203,24 +236,34 @@ mod tests {
         let ph = &c.physics;
         let (m, radius) = (ph.mass, ph.kernel.radius());
         let mut brute_pairs = 0;
-        for a in 0..c.pos.len() {
-            let (mut f, mut d) = (Vec3::zeros(), 0.0);
-            for b in (0..c.pos.len()).filter(|&b| b != a) {
-                let rab = c.pos[a] - c.pos[b];
-                let r = rab.norm();
-                if r >= radius {
+        let (pos, vel): (Vec<Vec3>, Vec<Vec3>) = (c.pos.iter().map(widen).collect(), c.vel.iter().map(widen).collect());
+        let (rho, pterm): (Vec<Real>, Vec<Real>) =
+            (c.rho.iter().map(|&r| r as Real).collect(), c.pterm.iter().map(|&p| p as Real).collect());
+        // The sums are stored as `Stored`: compare to its precision (f32: 1e-6 of the largest
+        // term added, as a pair term can be much larger than the sum).
+        let tolerance = if std::mem::size_of::<Stored>() == 4 { 1e-5 } else { 1e-10 };
+        for a in 0..pos.len() {
+            let (mut f, mut d, mut f_scale, mut d_scale) = (Vec3::zeros(), 0.0, 1e-3, 1e-3);
+            for b in (0..pos.len()).filter(|&b| b != a) {
+                // Which pairs are neighbours is decided as the pair loop decides it, in `Stored`.
+                if (c.pos[a] - c.pos[b]).norm_squared() >= (radius * radius) as Stored {
                     continue;
                 }
+                let rab = pos[a] - pos[b];
+                let r2 = rab.norm_squared();
                 brute_pairs += 1;
-                let g = ph.kernel.grad_over_r(r);
-                let v_dot_r = (c.vel[a] - c.vel[b]).dot(&rab);
+                let g = ph.kernel.grad_over_r(r2.sqrt());
+                let v_dot_r = (vel[a] - vel[b]).dot(&rab);
                 d += m * v_dot_r * g;
-                let pi = -ph.viscous_coefficient * v_dot_r / (c.rho[a] * c.rho[b] * (r * r + ph.eta2));
-                f -= rab * (m * (c.pterm[a] + c.pterm[b] + pi) * g);
+                let pi = -ph.viscous_coefficient * v_dot_r / (rho[a] * rho[b] * (r2 + ph.eta2));
+                let term = rab * (m * (pterm[a] + pterm[b] + pi) * g);
+                f -= term;
+                f_scale = Real::max(f_scale, term.norm());
+                d_scale = Real::max(d_scale, (m * v_dot_r * g).abs());
             }
-            let scale = f.norm().max(1.0);
-            assert!((acc[a] - f).norm() < 1e-10 * scale, "particle {a}: {:?} against {:?}", acc[a], f);
-            assert!((drho[a] - d).abs() < 1e-10 * d.abs().max(1.0), "particle {a}: {} against {d}", drho[a]);
+            let (got_f, got_d) = (widen(&acc[a]), drho[a] as Real);
+            assert!((got_f - f).norm() < tolerance * f_scale, "particle {a}: {got_f:?} against {f:?}");
+            assert!((got_d - d).abs() < tolerance * d_scale, "particle {a}: {got_d} against {d}");
         }
         assert_eq!(2 * pairs, brute_pairs);
         assert!(pairs > 1000);
@@ -235,7 +278,7 @@ mod tests {
         };
         let (one, two) = (on(1), on(2));
         assert_eq!(one.2, two.2);
-        assert!(one.0.iter().zip(&two.0).all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)));
+        assert!(one.0.iter().zip(&two.0).all(|(a, b)| a.map(Stored::to_bits) == b.map(Stored::to_bits)));
         assert!(one.1.iter().zip(&two.1).all(|(a, b)| a.to_bits() == b.to_bits()));
     }
 }

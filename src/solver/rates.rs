@@ -11,7 +11,7 @@ use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
-use crate::math::{Real, Vec3};
+use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use rayon::prelude::*;
 
@@ -98,12 +98,12 @@ pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSu
 #[allow(clippy::too_many_arguments)]
 fn chunk_wall_rates(
     start: usize,
-    acc: &mut [Vec3],
-    drho: &mut [Real],
-    pos: &[Vec3],
-    vel: &[Vec3],
-    rho: &[Real],
-    pressure_term: &[Real],
+    acc: &mut [StoredVec3],
+    drho: &mut [Stored],
+    pos: &[StoredVec3],
+    vel: &[StoredVec3],
+    rho: &[Stored],
+    pressure_term: &[Stored],
     inputs: &RateInputs,
 ) -> Result<ChunkOut, String> {
     let ph = inputs.physics;
@@ -120,7 +120,7 @@ fn chunk_wall_rates(
 
     for (local, (acc_a, drho_a)) in acc.iter_mut().zip(drho.iter_mut()).enumerate() {
         let a = start + local;
-        let (ra, va, rho_a, pterm_a) = (pos[a], vel[a], rho[a], pressure_term[a]);
+        let (ra, va, rho_a, pterm_a) = (widen(&pos[a]), widen(&vel[a]), rho[a] as Real, pressure_term[a] as Real);
         let mut f = Vec3::zeros();
         let mut d = 0.0;
         let mut count = 0u64;
@@ -128,21 +128,21 @@ fn chunk_wall_rates(
         // Boundary neighbours: the viscous wall term of eq. (5), and the model's own terms.
         inputs.boundary_grid.neighbour_ranges(&ra, radius, |range| {
             for k in range {
-                let rak = ra - b.pos[k];
+                let rak = ra - widen(&b.pos[k]);
                 let r2 = rak.norm_squared();
                 if r2 >= radius2 {
                     continue;
                 }
                 count += 1;
                 let g = kernel.grad_over_r(r2.sqrt());
-                let vak = va - b.vel[k];
+                let vak = va - widen(&b.velocity(k));
                 let v_dot_r = vak.dot(&rak);
-                let rho_k = b.rho_pred[k];
+                let rho_k = b.density(k);
                 let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho_k * (r2 + ph.eta2));
                 let mut coef = pi;
                 if traits.joins_sums {
                     d += m * v_dot_r * g;
-                    coef += pterm_a + b.pressure[k] / (rho_k * rho_k);
+                    coef += pterm_a + b.pressure_of(k) / (rho_k * rho_k);
                 }
                 let fa = rak * (-m * coef * g);
                 f += fa;
@@ -159,8 +159,8 @@ fn chunk_wall_rates(
                 }
             }
         });
-        *acc_a += f + ph.gravity;
-        *drho_a += d;
+        *acc_a = narrow(&(widen(acc_a) + f + ph.gravity));
+        *drho_a = (*drho_a as Real + d) as Stored;
         out.interactions += count;
     }
 
@@ -170,11 +170,12 @@ fn chunk_wall_rates(
         for ((&(local, k), &mag), push) in batch.pairs.iter().zip(&batch.accel).zip(&batch.push) {
             // Eq. (8): along the wall normal; its reaction acts on the wall's body.
             let fa = push * mag;
-            acc[local as usize] += fa;
+            let a = &mut acc[local as usize];
+            *a = narrow(&(widen(a) + fa));
             out.body_forces[b.body[k as usize] as usize] -= fa * m;
         }
     }
-    out.max_acceleration = acc.iter().map(|a| a.norm()).fold(0.0, Real::max);
+    out.max_acceleration = acc.iter().map(|a| widen(a).norm()).fold(0.0, Real::max);
     Ok(out)
 }
 
@@ -184,14 +185,18 @@ pub fn boundary_density_rates(boundary: &mut BoundaryState, fluid: &FluidState, 
     let kernel = &ph.kernel;
     let radius = kernel.radius();
     let m = ph.mass;
-    let (pos, vel) = (&boundary.pos, &boundary.vel);
-    boundary.drho.par_iter_mut().enumerate().for_each(|(k, dk)| {
+    // Taken out while the rest of the boundary state is read.
+    let mut drho = std::mem::take(&mut boundary.drho);
+    let b = &*boundary;
+    drho.par_iter_mut().enumerate().for_each(|(k, dk)| {
+        let (rk, vk) = (widen(&b.pos[k]), widen(&b.velocity(k)));
         let mut d = 0.0;
-        fluid_grid.for_each_within(&fluid.pos_pred, &pos[k], radius, |j, r2| {
-            let rkb = pos[k] - fluid.pos_pred[j];
+        fluid_grid.for_each_within(&fluid.pos_pred, &rk, radius, |j, r2| {
+            let rkb = rk - widen(&fluid.pos_pred[j]);
             let g = kernel.grad_over_r(r2.sqrt());
-            d += m * (vel[k] - fluid.vel_pred[j]).dot(&rkb) * g;
+            d += m * (vk - widen(&fluid.vel_pred[j])).dot(&rkb) * g;
         });
-        *dk = d;
+        *dk = d as Stored;
     });
+    boundary.drho = drho;
 }

@@ -4,9 +4,9 @@
 use super::models::EquationOfState;
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
-use crate::math::{Real, Vec3};
-use crate::particles::FilledParticles;
-use crate::scene::Scene;
+use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
+use crate::particles::{BoundarySet, FluidSet};
+use crate::scene::{GateMotion, Scene};
 
 /// The hydrostatic pressure ρ0 |g| (H − z) at `p`, H the top of the tallest water volume whose
 /// footprint covers p (0 where no water stands above).
@@ -29,43 +29,54 @@ fn hydrostatic_pressure(scene: &Scene, p: &Vec3, margin: Real) -> Real {
 }
 
 /// Densities whose pressures are `targets`, by bisection on the equation of state (called in
-/// batches, so it works for any plugin, not only those with a closed-form inverse).
+/// batches, so it works for any plugin, not only those with a closed-form inverse). Batches of
+/// a few thousand keep the scratch arrays small beside the particle state.
 fn invert_eos(eos: &dyn EquationOfState, rho0: Real, targets: &[Real]) -> Result<Vec<Real>, String> {
-    let mut lo = vec![0.8 * rho0; targets.len()];
-    let mut hi = vec![1.2 * rho0; targets.len()];
-    let mut mid = vec![rho0; targets.len()];
-    let mut p = vec![0.0; targets.len()];
-    for _ in 0..60 {
-        for i in 0..mid.len() {
-            mid[i] = 0.5 * (lo[i] + hi[i]);
-        }
-        eos.pressure(&mid, &mut p)?;
-        for i in 0..mid.len() {
-            if p[i] < targets[i] {
-                lo[i] = mid[i];
-            } else {
-                hi[i] = mid[i];
+    const BATCH: usize = 4096;
+    let mut densities = Vec::with_capacity(targets.len());
+    let (mut lo, mut hi, mut p) = (Vec::new(), Vec::new(), Vec::new());
+    for batch in targets.chunks(BATCH) {
+        lo.clear();
+        lo.resize(batch.len(), 0.8 * rho0);
+        hi.clear();
+        hi.resize(batch.len(), 1.2 * rho0);
+        let start = densities.len();
+        densities.resize(start + batch.len(), rho0);
+        let mid = &mut densities[start..];
+        p.resize(batch.len(), 0.0);
+        for _ in 0..60 {
+            for i in 0..mid.len() {
+                mid[i] = 0.5 * (lo[i] + hi[i]);
+            }
+            eos.pressure(mid, &mut p)?;
+            for i in 0..mid.len() {
+                if p[i] < batch[i] {
+                    lo[i] = mid[i];
+                } else {
+                    hi[i] = mid[i];
+                }
             }
         }
     }
-    Ok(mid)
+    Ok(densities)
 }
 
-pub fn initial_fluid(scene: &Scene, filled: &FilledParticles, eos: &dyn EquationOfState) -> Result<FluidState, String> {
-    let pos = filled.fluid.positions.clone();
+pub fn initial_fluid(scene: &Scene, filled: FluidSet, eos: &dyn EquationOfState) -> Result<FluidState, String> {
+    let pos = filled.positions;
     let n = pos.len();
     let targets: Vec<Real> = pos.iter().map(|p| hydrostatic_pressure(scene, p, 0.0)).collect();
     let rho = invert_eos(eos, scene.fluid.density, &targets)?;
+    drop(targets);
     Ok(FluidState {
         id: (0..n as u32).collect(),
-        pos_pred: pos.clone(),
-        vel: vec![Vec3::zeros(); n],
-        vel_pred: vec![Vec3::zeros(); n],
-        rho_pred: rho.clone(),
+        pos_pred: pos.iter().map(narrow).collect(),
+        vel: vec![StoredVec3::zeros(); n],
+        vel_pred: vec![StoredVec3::zeros(); n],
+        rho_pred: rho.iter().map(|&r| r as Stored).collect(),
         rho,
         pressure: vec![0.0; n],
         pressure_term: vec![0.0; n],
-        acc: vec![Vec3::zeros(); n],
+        acc: vec![StoredVec3::zeros(); n],
         drho: vec![0.0; n],
         pos,
     })
@@ -73,31 +84,35 @@ pub fn initial_fluid(scene: &Scene, filled: &FilledParticles, eos: &dyn Equation
 
 pub fn initial_boundary(
     scene: &Scene,
-    filled: &FilledParticles,
+    filled: BoundarySet,
     eos: &dyn EquationOfState,
     joins_sums: bool,
     ph: &Physics,
 ) -> Result<BoundaryState, String> {
-    let b = &filled.boundary;
-    let n = b.len();
+    let b = &filled;
+    // Densities only where the model evolves them; elsewhere every wall particle is at ρ0.
     let rho = if joins_sums {
         // Walls under water carry the pressure of the water above them.
         let margin = 4.0 * ph.spacing;
         let targets: Vec<Real> = b.positions.iter().map(|p| hydrostatic_pressure(scene, p, margin)).collect();
         invert_eos(eos, scene.fluid.density, &targets)?
     } else {
-        vec![scene.fluid.density; n]
+        Vec::new()
     };
+    let pos: Vec<StoredVec3> = b.positions.iter().map(narrow).collect();
+    let normal: Vec<StoredVec3> = b.normals.iter().map(narrow).collect();
+    let gates_move = scene.gates().any(|(_, g)| g.motion != GateMotion::Instant);
     Ok(BoundaryState {
-        pos0: b.positions.clone(),
-        pos: b.positions.clone(),
-        vel: vec![Vec3::zeros(); n],
-        normal: b.normals.clone(),
+        rest_z: if gates_move { pos.iter().map(|p| p.z).collect() } else { Vec::new() },
+        pos,
+        body_vel: vec![StoredVec3::zeros(); scene.bodies.len()],
+        site: normal.iter().map(WallSite::from_normal).collect(),
+        normal,
         body: b.body.iter().map(|id| id.0 as u32).collect(),
-        site: b.normals.iter().map(WallSite::from_normal).collect(),
-        rho_pred: rho.clone(),
+        rho_pred: rho.iter().map(|&r| r as Stored).collect(),
+        pressure: vec![0.0; rho.len()],
+        drho: vec![0.0; rho.len()],
         rho,
-        pressure: vec![0.0; n],
-        drho: vec![0.0; n],
+        rest_density: scene.fluid.density,
     })
 }

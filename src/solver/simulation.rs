@@ -16,7 +16,7 @@ use super::stage_times::StageTimes;
 use super::state::{BoundaryState, FluidState};
 use super::timestep::{time_step, StepLimit};
 use super::{SolverError, StepView};
-use crate::math::{Aabb, Real, Vec3};
+use crate::math::{widen, Aabb, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::FilledParticles;
 use crate::scene::{BodyKind, GateMotion, Scene};
@@ -64,16 +64,19 @@ pub struct Simulation {
 impl Simulation {
     pub fn new(
         scene: &Scene,
-        filled: &FilledParticles,
+        filled: FilledParticles,
         eos: Box<dyn EquationOfState>,
         wall: Box<dyn WallModel>,
     ) -> Result<Self, SolverError> {
         let at_start = |message: String| SolverError { message, step: 0, time: 0.0, particle: None };
         let physics = Physics::from_scene(scene, 3);
         let wall_traits = wall.traits();
-        let fluid = initial_fluid(scene, filled, eos.as_ref()).map_err(at_start)?;
-        let boundary =
-            initial_boundary(scene, filled, eos.as_ref(), wall_traits.joins_sums, &physics).map_err(at_start)?;
+        // The fill is used up here: its arrays become the state or are freed before the first
+        // evaluation, so the fill and the state never both stand at full size.
+        let FilledParticles { fluid, boundary, .. } = filled;
+        let boundary = initial_boundary(scene, boundary, eos.as_ref(), wall_traits.joins_sums, &physics);
+        let boundary = boundary.map_err(at_start)?;
+        let fluid = initial_fluid(scene, fluid, eos.as_ref()).map_err(at_start)?;
         let domain = grid_domain(scene, physics.spacing);
         let cell = physics.kernel.radius();
         let tank = scene.tank.shape;
@@ -141,11 +144,20 @@ impl Simulation {
         Ok(())
     }
 
+    /// Shorten the next step, if need be, so that it ends exactly at `end` instead of past it
+    /// (a run's last state and frame are then at its end time).
+    pub fn land_on(&mut self, end: Real) {
+        let left = end - self.time;
+        if left > 0.0 && left < self.dt {
+            self.dt = left;
+        }
+    }
+
     /// Sort by the predicted positions, then pressures and rates at the predicted state.
     fn evaluate(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
         let order = self.fluid_grid.sort(&self.fluid.pos_pred);
-        self.fluid.permute(&order);
+        self.fluid.permute(order);
         self.times.neighbour_search += t.elapsed();
         let t = Instant::now();
         self.pressures()?;
@@ -174,14 +186,14 @@ impl Simulation {
         self.times.evaluations += 1;
         self.times.interactions += summary.interactions;
         if !summary.max_acceleration.is_finite() {
-            let bad = self.fluid.acc.iter().position(|a| !a.norm().is_finite()).unwrap_or(0);
-            let who = (self.fluid.id[bad], self.fluid.pos_pred[bad]);
+            let bad = self.fluid.acc.iter().position(|a| !widen(a).norm().is_finite()).unwrap_or(0);
+            let who = (self.fluid.id[bad], widen(&self.fluid.pos_pred[bad]));
             return Err(self.error("the acceleration of a particle is not finite".into(), Some(who)));
         }
         Ok(())
     }
 
-    /// The EOS plugin on the predicted densities, in parallel chunks.
+    /// The EOS plugin on the predicted densities, in parallel chunks; for the fluid also P/ρ².
     fn pressures(&mut self) -> Result<(), SolverError> {
         const CHUNK: usize = 4096;
         let eos = self.eos.as_ref();
@@ -190,18 +202,23 @@ impl Simulation {
             .rho_pred
             .par_chunks(CHUNK)
             .zip(fluid.pressure.par_chunks_mut(CHUNK))
-            .try_for_each(|(rho, p)| eos.pressure(rho, p));
+            .zip(fluid.pressure_term.par_chunks_mut(CHUNK))
+            .try_for_each(|((rho, p), term)| {
+                pressures_of(eos, rho, p)?;
+                for ((t, &p), &rho) in term.iter_mut().zip(p.iter()).zip(rho) {
+                    let rho = rho as Real;
+                    *t = (p as Real / (rho * rho)) as Stored;
+                }
+                Ok(())
+            });
         r.map_err(|m| self.error(m, None))?;
-        let fluid = &mut self.fluid;
-        let (rho, p) = (&fluid.rho_pred, &fluid.pressure);
-        fluid.pressure_term.par_iter_mut().enumerate().for_each(|(i, t)| *t = p[i] / (rho[i] * rho[i]));
         if self.wall_traits.joins_sums {
             let b = &mut self.boundary;
             let r: Result<(), String> = b
                 .rho_pred
                 .par_chunks(CHUNK)
                 .zip(b.pressure.par_chunks_mut(CHUNK))
-                .try_for_each(|(rho, p)| eos.pressure(rho, p));
+                .try_for_each(|(rho, p)| pressures_of(eos, rho, p));
             r.map_err(|m| self.error(m, None))?;
         }
         Ok(())
@@ -209,7 +226,7 @@ impl Simulation {
 
     fn choose_dt(&mut self) {
         let t = Instant::now();
-        let max_speed = self.fluid.vel.par_iter().map(|v| v.norm()).reduce(|| 0.0, Real::max);
+        let max_speed = self.fluid.vel.par_iter().map(|v| widen(v).norm()).reduce(|| 0.0, Real::max);
         // The rates already found the largest acceleration; only the speed is new.
         let (dt, limit) = time_step(&self.physics, self.cfl, max_speed, self.max_acceleration);
         self.dt = dt;
@@ -232,10 +249,10 @@ impl Simulation {
                 continue;
             }
             (gate.lift, gate.speed, moved) = (lift, speed, true);
+            b.body_vel[gate.body as usize] = StoredVec3::new(0.0, 0.0, speed as Stored);
             for k in 0..b.pos.len() {
                 if b.body[k] == gate.body {
-                    b.pos[k] = b.pos0[k] + Vec3::new(0.0, 0.0, lift);
-                    b.vel[k] = Vec3::new(0.0, 0.0, speed);
+                    b.pos[k].z = (b.rest_z[k] as Real + lift) as Stored;
                 }
             }
         }
@@ -246,7 +263,8 @@ impl Simulation {
 
     fn sort_boundary(&mut self) {
         let order = self.boundary_grid.sort(&self.boundary.pos);
-        self.boundary.permute(&order);
+        self.boundary.permute(order);
+        self.boundary_grid.release_scratch();
     }
 
     fn error(&self, message: String, particle: Option<(u32, Vec3)>) -> SolverError {
@@ -294,7 +312,7 @@ impl Simulation {
 
     /// Total momentum of the fluid [kg m/s] at the end-of-step state.
     pub fn fluid_momentum(&self) -> Vec3 {
-        self.fluid.vel.iter().fold(Vec3::zeros(), |s, v| s + v) * self.physics.mass
+        self.fluid.vel.iter().fold(Vec3::zeros(), |s, v| s + widen(v)) * self.physics.mass
     }
 }
 
@@ -311,4 +329,15 @@ fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
         domain.max.z = domain.max.z.max(2.0 * tank.max.z - tank.min.z + 6.0 * dp);
     }
     domain
+}
+
+/// The plugin's pressures for one chunk of stored densities: the plugin ABI is f64.
+fn pressures_of(eos: &dyn EquationOfState, rho: &[Stored], p: &mut [Stored]) -> Result<(), String> {
+    let density: Vec<Real> = rho.iter().map(|&r| r as Real).collect();
+    let mut pressure = vec![0.0; rho.len()];
+    eos.pressure(&density, &mut pressure)?;
+    for (out, value) in p.iter_mut().zip(pressure) {
+        *out = value as Stored;
+    }
+    Ok(())
 }

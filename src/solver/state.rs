@@ -1,7 +1,9 @@
 //! Particle state as structures of arrays. Fluid arrays are kept in cell order (re-sorted every
-//! step); boundary arrays in their own cell order (re-sorted when a gate moves).
+//! step); boundary arrays in their own cell order (re-sorted when a gate moves). Accumulated
+//! quantities (start-of-step positions and densities) are `Real`, everything else `Stored`
+//! (see `math::Stored`).
 
-use crate::math::{Real, Vec3};
+use crate::math::{Real, Stored, StoredVec3, Vec3};
 
 /// Fluid particles: the state at the start of the step (`pos`, `vel`, `rho`), the predicted
 /// state the rates are evaluated at (`*_pred`, `pressure`), and the rates (`acc`, `drho`).
@@ -10,19 +12,19 @@ pub struct FluidState {
     /// Stable identity of each particle (its index in the initial fill).
     pub id: Vec<u32>,
     pub pos: Vec<Vec3>,
-    pub vel: Vec<Vec3>,
+    pub vel: Vec<StoredVec3>,
     pub rho: Vec<Real>,
-    pub pos_pred: Vec<Vec3>,
-    pub vel_pred: Vec<Vec3>,
-    pub rho_pred: Vec<Real>,
+    pub pos_pred: Vec<StoredVec3>,
+    pub vel_pred: Vec<StoredVec3>,
+    pub rho_pred: Vec<Stored>,
     /// Pressure at the predicted density.
-    pub pressure: Vec<Real>,
+    pub pressure: Vec<Stored>,
     /// P / ρ² at the predicted state, the per-particle factor of the pressure term of eq. (5).
-    pub pressure_term: Vec<Real>,
+    pub pressure_term: Vec<Stored>,
     /// Dv/Dt (eq. 5) at the predicted state.
-    pub acc: Vec<Vec3>,
+    pub acc: Vec<StoredVec3>,
     /// Dρ/Dt (eq. 3) at the predicted state.
-    pub drho: Vec<Real>,
+    pub drho: Vec<Stored>,
 }
 
 impl FluidState {
@@ -34,45 +36,71 @@ impl FluidState {
         self.pos.is_empty()
     }
 
-    /// Reorder every array by `order` (see `CellGrid::sort`).
+    /// Reorder the state by `order` (see `CellGrid::sort`), between the predictor and the
+    /// evaluation of the rates.
     pub fn permute(&mut self, order: &[u32]) {
         use crate::neighbors::permute;
-        permute(&mut self.id, order);
-        permute(&mut self.pos, order);
-        permute(&mut self.vel, order);
-        permute(&mut self.rho, order);
-        permute(&mut self.pos_pred, order);
-        permute(&mut self.vel_pred, order);
-        permute(&mut self.rho_pred, order);
-        permute(&mut self.acc, order);
-        permute(&mut self.drho, order);
-        // Pressure (and its term) is recomputed from the predicted density after every sort.
-        self.pressure.resize(self.pos.len(), 0.0);
-        self.pressure_term.resize(self.pos.len(), 0.0);
+        // Each array is reordered on its own, so the arrays go in parallel.
+        rayon::scope(|s| {
+            s.spawn(|_| permute(&mut self.id, order));
+            s.spawn(|_| permute(&mut self.pos, order));
+            s.spawn(|_| permute(&mut self.vel, order));
+            s.spawn(|_| permute(&mut self.rho, order));
+            s.spawn(|_| permute(&mut self.pos_pred, order));
+            s.spawn(|_| permute(&mut self.vel_pred, order));
+            s.spawn(|_| permute(&mut self.rho_pred, order));
+        });
+        // The rates (acc, drho) were used up by the predictor and are overwritten by the next
+        // evaluation; pressure and its term are recomputed from the predicted density after
+        // every sort. None of them needs moving.
     }
 }
 
-/// Boundary particles. Densities, pressures and rates are used only by models whose boundary
-/// particles join the sums (the dynamic boundary); for the others they stay at ρ0 and 0.
+/// Boundary particles. Densities, pressures and their rates exist only for models whose boundary
+/// particles join the sums (the dynamic boundary); for the others those arrays are empty and a
+/// boundary particle has density ρ0 (see [`BoundaryState::density`]).
 #[derive(Debug, Clone, Default)]
 pub struct BoundaryState {
-    /// Position at t = 0; a gate particle's position is this plus its lift.
-    pub pos0: Vec<Vec3>,
-    pub pos: Vec<Vec3>,
-    pub vel: Vec<Vec3>,
+    pub pos: Vec<StoredVec3>,
+    /// Height at t = 0 of every particle, kept only when a gate moves: a gate particle stands at
+    /// this height plus its gate's lift (gates move vertically).
+    pub rest_z: Vec<Stored>,
+    /// Velocity of each body (`BodyId.0`): walls are rigid, so a particle moves with its body.
+    pub body_vel: Vec<StoredVec3>,
     /// Unit normal from the wall into the fluid.
-    pub normal: Vec<Vec3>,
+    pub normal: Vec<StoredVec3>,
     /// Index of the body (`BodyId.0`).
     pub body: Vec<u32>,
     /// Where on its wall the particle sits, for distances to the wall (see [`WallSite`]).
     pub site: Vec<WallSite>,
+    /// Density at the start of the step: accumulated, so `Real` like the fluid's.
     pub rho: Vec<Real>,
-    pub rho_pred: Vec<Real>,
-    pub pressure: Vec<Real>,
-    pub drho: Vec<Real>,
+    pub rho_pred: Vec<Stored>,
+    pub pressure: Vec<Stored>,
+    pub drho: Vec<Stored>,
+    /// ρ0, the density of every boundary particle whose density is not evolved.
+    pub rest_density: Real,
 }
 
 impl BoundaryState {
+    /// The velocity of particle k: its body's.
+    #[inline(always)]
+    pub fn velocity(&self, k: usize) -> StoredVec3 {
+        self.body_vel[self.body[k] as usize]
+    }
+
+    /// The predicted density of particle k.
+    #[inline(always)]
+    pub fn density(&self, k: usize) -> Real {
+        self.rho_pred.get(k).map_or(self.rest_density, |&r| r as Real)
+    }
+
+    /// The pressure of particle k (0 where densities are not evolved).
+    #[inline(always)]
+    pub fn pressure_of(&self, k: usize) -> Real {
+        self.pressure.get(k).map_or(0.0, |&p| p as Real)
+    }
+
     pub fn len(&self) -> usize {
         self.pos.len()
     }
@@ -83,9 +111,8 @@ impl BoundaryState {
 
     pub fn permute(&mut self, order: &[u32]) {
         use crate::neighbors::permute;
-        permute(&mut self.pos0, order);
         permute(&mut self.pos, order);
-        permute(&mut self.vel, order);
+        permute(&mut self.rest_z, order);
         permute(&mut self.normal, order);
         permute(&mut self.body, order);
         permute(&mut self.site, order);
@@ -111,7 +138,7 @@ pub enum WallSite {
 impl WallSite {
     /// Read the site from the normal: a face normal has one non-zero component, an edge normal
     /// two, a vertex normal three.
-    pub fn from_normal(n: &Vec3) -> Self {
+    pub fn from_normal(n: &StoredVec3) -> Self {
         let nonzero: Vec<usize> = (0..3).filter(|&i| n[i].abs() > 1e-6).collect();
         match nonzero.len() {
             2 => WallSite::Edge((0..3).find(|i| !nonzero.contains(i)).unwrap_or(0) as u8),
@@ -124,7 +151,8 @@ impl WallSite {
     /// particle at `r` from the boundary particle with normal `n`; `None` when the fluid particle
     /// is not in front of the wall there.
     #[inline]
-    pub fn wall_distances(self, r: &Vec3, n: &Vec3) -> Option<(Real, Real, Vec3)> {
+    pub fn wall_distances(self, r: &Vec3, n: &StoredVec3) -> Option<(Real, Real, Vec3)> {
+        let n = &crate::math::widen(n);
         let along = r.dot(n);
         if along <= 0.0 {
             return None;

@@ -3,7 +3,7 @@
 //! the fluid exerted on each body in that evaluation.
 
 use crate::kernel::CubicSpline;
-use crate::math::{Real, Vec3};
+use crate::math::{Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 
 /// One step as probes and output see it. All fluid slices are in the grid's sorted order.
@@ -14,10 +14,10 @@ pub struct StepView<'a> {
     pub step: u64,
     /// The step just taken [s].
     pub dt: Real,
-    pub positions: &'a [Vec3],
-    pub velocities: &'a [Vec3],
-    pub densities: &'a [Real],
-    pub pressures: &'a [Real],
+    pub positions: &'a [StoredVec3],
+    pub velocities: &'a [StoredVec3],
+    pub densities: &'a [Stored],
+    pub pressures: &'a [Stored],
     /// Mass of every fluid particle [kg].
     pub particle_mass: Real,
     pub kernel: &'a CubicSpline,
@@ -26,5 +26,5 @@ pub struct StepView<'a> {
     /// Net force [N] of the fluid on each body, indexed by `BodyId`.
     pub body_forces: &'a [Vec3],
     /// Boundary particles, for output.
-    pub boundary_positions: &'a [Vec3],
+    pub boundary_positions: &'a [StoredVec3],
 }

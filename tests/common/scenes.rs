@@ -26,7 +26,7 @@ pub fn simulation_with(text: &str, sets: &[&str], search: &PluginSearch) -> (Sce
     let env = plugin_env(&scene);
     let eos = EosPlugin::load(search, &scene.fluid.eos, &env).expect("eos plugin");
     let wall = BoundaryPlugin::load(search, &scene.solver.boundary, &env).expect("boundary plugin");
-    let sim = Simulation::new(&scene, &filled, Box::new(eos), Box::new(wall)).expect("simulation starts");
+    let sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).expect("simulation starts");
     (scene, sim)
 }
 
@@ -39,8 +39,8 @@ pub fn pressure_at(sim: &Simulation, point: nalgebra::Vector3<f64>) -> f64 {
     let v = sim.view();
     let (mut num, mut den) = (0.0, 0.0);
     v.grid.for_each_within(v.positions, &point, v.kernel.radius(), |j, r2| {
-        let w = v.kernel.w(r2.sqrt()) / v.densities[j];
-        num += w * v.pressures[j];
+        let w = v.kernel.w(r2.sqrt()) / v.densities[j] as f64;
+        num += w * v.pressures[j] as f64;
         den += w;
     });
     num / den

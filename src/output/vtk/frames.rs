@@ -10,7 +10,7 @@ use vtkio::model::{
     Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, UnstructuredGridPiece, Version, VertexNumbers, Vtk,
 };
 
-use crate::math::{Real, Vec3};
+use crate::math::{Stored, StoredVec3};
 use crate::scene::Field;
 use crate::solver::Simulation;
 
@@ -30,12 +30,24 @@ pub fn particle_frame(sim: &Simulation, fields: &[Field]) -> Vtk {
     let point_data = fields
         .iter()
         .map(|field| match field {
-            Field::Velocity => Attribute::vectors(name(*field)).with_data(vectors(view.velocities, &boundary.vel)),
-            Field::Pressure => {
-                Attribute::scalars(name(*field), 1).with_data(scalars(view.pressures, &boundary.pressure))
+            Field::Velocity => {
+                let walls: Vec<StoredVec3> = (0..boundary.len()).map(|k| boundary.velocity(k)).collect();
+                Attribute::vectors(name(*field)).with_data(vectors(view.velocities, &walls))
             }
+            Field::Pressure => Attribute::scalars(name(*field), 1).with_data(scalars(
+                view.pressures,
+                &boundary.pressure,
+                boundary.len(),
+                0.0,
+            )),
             Field::Density => {
-                Attribute::scalars(name(*field), 1).with_data(scalars(view.densities, &boundary.rho_pred))
+                let rest = boundary.rest_density as Stored;
+                Attribute::scalars(name(*field), 1).with_data(scalars(
+                    view.densities,
+                    &boundary.rho_pred,
+                    boundary.len(),
+                    rest,
+                ))
             }
             Field::Kind => Attribute::scalars(name(*field), 1).with_data(per_kind(
                 view.positions.len(),
@@ -89,13 +101,15 @@ fn vertex_cells(count: usize) -> Cells {
 }
 
 /// Fluid then boundary vectors, flattened x, y, z.
-fn vectors(fluid: &[Vec3], boundary: &[Vec3]) -> Vec<f32> {
-    fluid.iter().chain(boundary).flat_map(|v| [v.x as f32, v.y as f32, v.z as f32]).collect()
+fn vectors(fluid: &[StoredVec3], boundary: &[StoredVec3]) -> Vec<f32> {
+    fluid.iter().chain(boundary).flat_map(|v| [f32_of(v.x), f32_of(v.y), f32_of(v.z)]).collect()
 }
 
-/// Fluid then boundary scalars.
-fn scalars(fluid: &[Real], boundary: &[Real]) -> Vec<f32> {
-    fluid.iter().chain(boundary).map(|&x| x as f32).collect()
+/// Fluid then boundary scalars; `absent` for every boundary particle where the boundary model
+/// does not evolve the quantity (its array is empty).
+fn scalars(fluid: &[Stored], boundary: &[Stored], boundary_count: usize, absent: Stored) -> Vec<f32> {
+    let walls = (0..boundary_count).map(|k| boundary.get(k).copied().unwrap_or(absent));
+    fluid.iter().copied().chain(walls).map(f32_of).collect()
 }
 
 /// A value per fluid particle, then per boundary particle.
@@ -109,13 +123,20 @@ fn per_kind<T>(
 }
 
 /// Fluid vectors, then a zero per boundary particle.
-fn vectors_then_zeros(fluid: &[Vec3], boundary: usize) -> Vec<f32> {
-    let zeros = std::iter::repeat_n(Vec3::zeros(), boundary);
-    fluid.iter().copied().chain(zeros).flat_map(|v| [v.x as f32, v.y as f32, v.z as f32]).collect()
+fn vectors_then_zeros(fluid: &[StoredVec3], boundary: usize) -> Vec<f32> {
+    let zeros = std::iter::repeat_n(StoredVec3::zeros(), boundary);
+    fluid.iter().copied().chain(zeros).flat_map(|v| [f32_of(v.x), f32_of(v.y), f32_of(v.z)]).collect()
 }
 
 /// A zero per fluid particle, then the boundary vectors.
-fn zeros_then_vectors(fluid: usize, boundary: &[Vec3]) -> Vec<f32> {
-    let zeros = std::iter::repeat_n(Vec3::zeros(), fluid);
-    zeros.chain(boundary.iter().copied()).flat_map(|v| [v.x as f32, v.y as f32, v.z as f32]).collect()
+fn zeros_then_vectors(fluid: usize, boundary: &[StoredVec3]) -> Vec<f32> {
+    let zeros = std::iter::repeat_n(StoredVec3::zeros(), fluid);
+    zeros.chain(boundary.iter().copied()).flat_map(|v| [f32_of(v.x), f32_of(v.y), f32_of(v.z)]).collect()
+}
+
+/// A stored value as VTK's f32 (a no-op unless fields are stored in f64).
+#[allow(clippy::unnecessary_cast)]
+#[inline(always)]
+fn f32_of(x: Stored) -> f32 {
+    x as f32
 }
