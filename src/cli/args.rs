@@ -20,6 +20,19 @@ pub enum Command {
     Plot(PlotArgs),
     /// Time the solver on a scenario: a fixed number of steps, no output, time per stage.
     Bench(BenchArgs),
+    /// Time the solver at several spacings, on 1 thread and on all threads: cost against size.
+    ///
+    /// Each spacing runs `sphwave bench --json` in a fresh process of this executable, once per
+    /// thread count, so its peak memory and thread pool are its own. Prints the table and writes
+    /// scaling.json, scaling.md and scaling.png (cost per particle-step and per interaction
+    /// against particles) into --out, with the spread of the cost per particle-step over the sweep.
+    Scaling(ScalingArgs),
+    /// Write docs/performance.md from its template and the measured JSON files.
+    ///
+    /// Each template line `<!-- sphwave:scaling FILE -->`, `<!-- sphwave:bench FILE... -->` or
+    /// `<!-- sphwave:chart FILE -->` is replaced by the tables (or image) of those files in
+    /// --data; a file not measured yet leaves a marked placeholder.
+    PerformancePage(PerformancePageArgs),
 }
 
 /// A scenario file and what the command line changes in it.
@@ -90,6 +103,48 @@ impl BenchArgs {
     pub fn scenario(&self) -> ScenarioArgs {
         ScenarioArgs { file: self.file.clone(), changes: self.changes.clone() }
     }
+}
+
+#[derive(Args, Debug)]
+pub struct ScalingArgs {
+    /// The scenario file (`*.wave`).
+    #[arg(default_value = "scenarios/spheric_test1.wave")]
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub changes: ScenarioChanges,
+    /// The spacings to time, comma separated, with units (the default spans about 20 k to 1 M
+    /// particles in SPHERIC Test 1).
+    #[arg(long, value_name = "LIST", value_delimiter = ',', default_value = "20mm,16mm,12mm,10mm,8mm,6.5mm,5mm")]
+    pub spacings: Vec<String>,
+    /// The scenario parameter each spacing is given to (`--set NAME=SPACING`).
+    #[arg(long, value_name = "NAME", default_value = "dp")]
+    pub param: String,
+    /// Steps to time at each spacing, after the warm-up.
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub steps: u64,
+    /// Steps taken at each spacing before the counters start.
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub warmup: u64,
+    /// The thread count timed beside 1 thread (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Folder for scaling.json, scaling.md and scaling.png (created if need be).
+    #[arg(long, value_name = "DIR", default_value = "docs/performance")]
+    pub out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct PerformancePageArgs {
+    /// The page's template: markdown with `<!-- sphwave:scaling FILE -->`,
+    /// `<!-- sphwave:bench FILE... -->` and `<!-- sphwave:chart FILE -->` lines.
+    #[arg(long, value_name = "FILE", default_value = "docs/performance.template.md")]
+    pub template: PathBuf,
+    /// The folder the markers' files are in (what `scaling --out` and `bench --json` wrote).
+    #[arg(long, value_name = "DIR", default_value = "docs/performance")]
+    pub data: PathBuf,
+    /// The page to write (replaced).
+    #[arg(long, value_name = "FILE", default_value = "docs/performance.md")]
+    pub out: PathBuf,
 }
 
 #[derive(Args, Debug)]

@@ -1,19 +1,19 @@
 //! What `bench` measured and how it prints: a table for people, JSON for scripts.
 
 use crate::solver::StageTimes;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
 /// One stage's accumulated time and its share of the timed wall time.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct StageRow {
-    pub name: &'static str,
+    pub name: String,
     pub seconds: f64,
     pub percent: f64,
 }
 
-/// The results of one `bench`.
-#[derive(Debug, Serialize)]
+/// The results of one `bench`; `scaling` and `performance-page` read them back from `--json`.
+#[derive(Debug, Serialize, Deserialize)]
 pub struct BenchReport {
     pub scenario: String,
     pub threads: usize,
@@ -54,7 +54,11 @@ impl BenchReport {
         let stages = times
             .stages()
             .iter()
-            .map(|&(name, d)| StageRow { name, seconds: d.as_secs_f64(), percent: 100.0 * d.as_secs_f64() / wall })
+            .map(|&(name, d)| StageRow {
+                name: name.to_string(),
+                seconds: d.as_secs_f64(),
+                percent: 100.0 * d.as_secs_f64() / wall,
+            })
             .collect();
         let per_eval = (fluid as u64 * times.evaluations).max(1);
         BenchReport {

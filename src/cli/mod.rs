@@ -1,15 +1,20 @@
-//! The command line: `check`, `run`, `plot` and `bench`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot`, `bench`, `scaling` and `performance-page`. `main.rs` only calls [`main`].
 
 mod args;
 mod bench;
 mod bench_report;
 mod check;
 mod load;
+mod markdown;
+mod performance_page;
 mod plot;
 mod progress;
 mod render;
 mod run;
 mod run_summary;
+mod scaling;
+mod scaling_child;
+mod scaling_report;
 mod setup;
 mod summary;
 
@@ -60,6 +65,8 @@ pub fn main() -> ExitCode {
         Command::Run(a) => run::run(a),
         Command::Plot(a) => plot::plot(a),
         Command::Bench(a) => bench::bench(a),
+        Command::Scaling(a) => scaling::scaling(a),
+        Command::PerformancePage(a) => performance_page::performance_page(a),
     })
     .unwrap_or(Exit::Internal);
     ExitCode::from(exit.code())

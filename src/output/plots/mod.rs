@@ -1,17 +1,20 @@
 //! PNG plots of a run's probes, drawn from the CSV files the probes wrote (so a finished,
 //! stopped or failed run can be redrawn at any time): force against time, cumulative impulse,
 //! velocity against time, each with the experiment on the same axes when its data is known.
-//! Text is drawn with a font embedded in the binary; no system font is looked up.
+//! Also the log-x charts of `sphwave scaling`. Text is drawn with a font embedded in the binary;
+//! no system font is looked up.
 
 mod error;
 mod experiment;
 mod figure;
 mod font;
+mod log_x_chart;
 mod probe_plots;
 mod table;
 
 pub use error::PlotError;
 pub use experiment::{Experiment, Series, DEFAULT_DIR, SCENARIO_PREFIX};
 pub use figure::{HEIGHT, WIDTH};
+pub use log_x_chart::{draw_log_x_panels, LogXPanel, PointLine};
 pub use probe_plots::{plot_run, PlotReport};
 pub use table::Table;
