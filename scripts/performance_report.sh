@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Regenerate docs/performance.md and its figures with one command:
+#   scripts/performance_report.sh [ARGS FOR sphwave scaling...]
+# 1. builds the release binary and plugins;
+# 2. runs the spacing sweep into docs/performance/ (scaling.json, scaling.md, scaling.png);
+# 3. times SPHERIC Test 1 at 12 mm, 50 steps, on 1 and 2 threads (bench_12mm_1t.json, _2t.json);
+# 4. writes docs/performance.md from docs/performance.template.md (sphwave performance-page).
+# Arguments go to `sphwave scaling`, e.g. `--spacings 40mm,30mm --steps 3` for a quick try.
+# Timings want an otherwise idle machine; run it under `nice -n 19` beside other work.
+# PERF_OUT, PERF_PAGE, BENCH_STEPS and BENCH_WARMUP change the data folder, the page and the
+# 12 mm bench's timed and warm-up steps.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+out="${PERF_OUT:-docs/performance}"
+page="${PERF_PAGE:-docs/performance.md}"
+steps="${BENCH_STEPS:-50}"
+warmup="${BENCH_WARMUP:-20}"
+exe="${CARGO_TARGET_DIR:-target}/release/sphwave"
+
+echo "== build (release)"
+cargo build --release --workspace
+
+echo "== spacing sweep into $out/"
+"$exe" scaling scenarios/spheric_test1.wave --out "$out" "$@"
+
+# A bench's report goes to FILE; its stderr (scenario warnings) is shown only if it fails.
+bench_12mm() {
+  local threads="$1" file="$2" log
+  log="$(mktemp)"
+  echo "== bench at 12 mm, $steps steps after $warmup, $threads thread(s) -> $file"
+  if ! "$exe" bench scenarios/spheric_test1.wave --set dp=12mm --steps "$steps" --warmup "$warmup" --threads "$threads" --json \
+      >"$file.tmp" 2>"$log"; then
+    cat "$log" >&2
+    rm -f "$log" "$file.tmp"
+    echo "error: the bench at 12 mm on $threads thread(s) failed" >&2
+    exit 1
+  fi
+  mv "$file.tmp" "$file"
+  rm -f "$log"
+}
+bench_12mm 1 "$out/bench_12mm_1t.json"
+bench_12mm 2 "$out/bench_12mm_2t.json"
+
+echo "== $page"
+"$exe" performance-page --template docs/performance.template.md --data "$out" --out "$page"
