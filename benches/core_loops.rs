@@ -10,7 +10,7 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use sphwave::kernel::CubicSpline;
-use sphwave::math::{Aabb, Vec3};
+use sphwave::math::{narrow, Aabb, StoredVec3, Vec3};
 use sphwave::neighbors::CellGrid;
 
 // The tests' scene builders: the same scenario text and plugin loading, no second copy.
@@ -44,9 +44,11 @@ fn solver_step(c: &mut Criterion) {
 
 /// A `nx × ny × nz` lattice at spacing `dp`, in a scrambled order (a fixed linear congruential
 /// shuffle), so the sort has real work to do: particles that moved since the last sort.
-fn scrambled_lattice(n: [usize; 3], dp: f64) -> Vec<Vec3> {
-    let mut points: Vec<Vec3> = (0..n[2])
-        .flat_map(|k| (0..n[1]).flat_map(move |j| (0..n[0]).map(move |i| Vec3::new(i as f64, j as f64, k as f64) * dp)))
+fn scrambled_lattice(n: [usize; 3], dp: f64) -> Vec<StoredVec3> {
+    let mut points: Vec<StoredVec3> = (0..n[2])
+        .flat_map(|k| {
+            (0..n[1]).flat_map(move |j| (0..n[0]).map(move |i| narrow(&(Vec3::new(i as f64, j as f64, k as f64) * dp))))
+        })
         .collect();
     let mut state: u64 = 0x2545_f491_4f6c_dd1d;
     for i in (1..points.len()).rev() {
@@ -62,14 +64,14 @@ fn cell_sort(c: &mut Criterion) {
     let scrambled = scrambled_lattice([40, 25, 20], dp);
     let domain = Aabb::new(Vec3::zeros(), Vec3::new(40.0, 25.0, 20.0) * dp);
     let mut grid = CellGrid::new(&domain, radius);
-    let order = grid.sort(&scrambled);
-    let in_cell_order: Vec<Vec3> = order.iter().map(|&k| scrambled[k as usize]).collect();
+    let order = grid.sort(&scrambled).to_vec();
+    let in_cell_order: Vec<StoredVec3> = order.iter().map(|&k| scrambled[k as usize]).collect();
 
     let mut group = c.benchmark_group("cell_sort");
     group.throughput(Throughput::Elements(scrambled.len() as u64));
     for (name, points) in [("20k_scrambled", &scrambled), ("20k_in_cell_order", &in_cell_order)] {
         group.bench_function(name, |b| {
-            b.iter_batched_ref(|| grid.clone(), |g| black_box(g.sort(black_box(points))), BatchSize::SmallInput)
+            b.iter_batched_ref(|| grid.clone(), |g| black_box(g.sort(black_box(points)).len()), BatchSize::SmallInput)
         });
     }
     group.finish();
