@@ -3,26 +3,28 @@
 #   scripts/performance_report.sh [ARGS FOR sphwave scaling...]
 # 1. builds the release binary and plugins;
 # 2. runs the spacing sweep into docs/performance/ (scaling.json, scaling.md, scaling.png);
-# 3. times SPHERIC Test 1 at 12 mm, 50 steps, on 1 and 2 threads (bench_12mm_1t.json, _2t.json);
+# 3. times SPHERIC Test 1 at 12 mm, 100 steps, on 1 and 2 threads (bench_12mm_1t.json, _2t.json);
 # 4. writes docs/performance.md from docs/performance.template.md (sphwave performance-page).
-# Arguments go to `sphwave scaling`, e.g. `--spacings 40mm,30mm --steps 3` for a quick try.
+# Arguments go to `sphwave scaling`, e.g. `--spacings 40mm,30mm` (with SWEEP_STEPS=3) for a quick try.
 # Timings want an otherwise idle machine; run it under `nice -n 19` beside other work.
-# PERF_OUT, PERF_PAGE, BENCH_STEPS and BENCH_WARMUP change the data folder, the page and the
-# 12 mm bench's timed and warm-up steps.
+# PERF_OUT, PERF_PAGE, SWEEP_STEPS, BENCH_STEPS and BENCH_WARMUP change the data folder, the page,
+# the sweep's timed steps per spacing, and the 12 mm bench's timed and warm-up steps.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 out="${PERF_OUT:-docs/performance}"
 page="${PERF_PAGE:-docs/performance.md}"
-steps="${BENCH_STEPS:-50}"
+steps="${BENCH_STEPS:-100}"
 warmup="${BENCH_WARMUP:-20}"
+# Timed steps per spacing of the sweep: 30 keep the coarsest (8 ms a step) above a quarter second.
+sweep_steps="${SWEEP_STEPS:-30}"
 exe="${CARGO_TARGET_DIR:-target}/release/sphwave"
 
 echo "== build (release)"
 cargo build --release --workspace
 
 echo "== spacing sweep into $out/"
-"$exe" scaling scenarios/spheric_test1.wave --out "$out" "$@"
+"$exe" scaling scenarios/spheric_test1.wave --out "$out" --steps "$sweep_steps" "$@"
 
 # A bench's report goes to FILE; its stderr (scenario warnings) is shown only if it fails.
 bench_12mm() {

@@ -28,11 +28,13 @@ fn bench_json_reports_steps_particles_neighbours_and_stage_shares_that_sum_to_th
     assert!((20.0..=150.0).contains(&neighbours), "mean neighbours {neighbours}");
 
     let stages = r["stages"].as_array().expect("stages");
-    assert_eq!(stages.len(), 7, "{out}");
+    assert_eq!(stages.len(), 8, "{out}");
     let total: f64 = stages.iter().map(|s| s["percent"].as_f64().expect("percent")).sum();
     assert!((total - 100.0).abs() <= 5.0, "stage shares sum to {total} %: {out}");
-    let rates = stages.iter().find(|s| s["name"] == "rates (pairs, wall)").expect("rates stage");
-    assert!(rates["seconds"].as_f64().unwrap() > 0.0, "{out}");
+    for name in ["fluid pairs", "walls, gravity, forces"] {
+        let stage = stages.iter().find(|s| s["name"] == name).unwrap_or_else(|| panic!("stage `{name}`: {out}"));
+        assert!(stage["seconds"].as_f64().unwrap() > 0.0, "{out}");
+    }
     if cfg!(target_os = "linux") {
         assert!(int("peak_memory_bytes") > 0 && num("bytes_per_particle") > 0.0, "{out}");
     }

@@ -114,7 +114,7 @@ pub struct ScalingArgs {
     pub changes: ScenarioChanges,
     /// The spacings to time, comma separated, with units (the default spans about 20 k to 1 M
     /// particles in SPHERIC Test 1).
-    #[arg(long, value_name = "LIST", value_delimiter = ',', default_value = "20mm,16mm,12mm,10mm,8mm,6.5mm,5mm")]
+    #[arg(long, value_name = "LIST", value_delimiter = ',', default_value = "20mm,16mm,12mm,10mm,8mm,6.5mm,5mm,4.6mm")]
     pub spacings: Vec<String>,
     /// The scenario parameter each spacing is given to (`--set NAME=SPACING`).
     #[arg(long, value_name = "NAME", default_value = "dp")]

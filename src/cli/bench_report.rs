@@ -158,6 +158,7 @@ mod tests {
         assert!((total - 100.0).abs() < 1e-9, "{total}");
         let text = r.table();
         assert!(text.contains("particles   150 (fluid 100, boundary 50)"), "{text}");
-        assert!(text.contains("rates (pairs, wall)"), "{text}");
+        assert!(text.contains("walls, gravity, forces"), "{text}");
+        assert!(text.contains("fluid pairs"), "{text}");
     }
 }

@@ -3,7 +3,9 @@
 //! measured, everything else is copied. Kinds:
 //! - `scaling FILE`: the sweep table of a `scaling.json`, with its spread;
 //! - `bench FILE...`: the figures and the stage profile of `bench --json` reports, a column each;
-//! - `chart FILE`: the image, linked relative to the page.
+//! - `chart FILE`: the image, linked relative to the page;
+//! - `history FILE...`: one row per `bench --json` report of a build (`LABEL_Nt.json`): its
+//!   speed, memory and, on N threads, its speed-up over the same build's 1-thread report.
 //!
 //! A file not measured yet leaves a marked placeholder, so the page can be written before the
 //! numbers exist and regenerated once they do.
@@ -21,7 +23,7 @@ use crate::output::write_atomically;
 
 const MARKER_START: &str = "<!-- sphwave:";
 const MARKER_END: &str = "-->";
-const KINDS: &str = "`scaling FILE`, `bench FILE...`, `chart FILE`";
+const KINDS: &str = "`scaling FILE`, `bench FILE...`, `chart FILE`, `history FILE...`";
 
 pub fn performance_page(args: &PerformancePageArgs) -> Exit {
     let template = match std::fs::read_to_string(&args.template) {
@@ -76,11 +78,16 @@ pub fn fill(template: &str, template_path: &Path, data: &Path, page: &Path) -> R
         let at = |message: String| format!("{}:{}: {message}", template_path.display(), i + 1);
         let absent: Vec<PathBuf> = files.iter().filter(|f| !f.is_file()).cloned().collect();
         let rendered = match (kind, files.len()) {
-            ("scaling" | "chart", 1) | ("bench", 1..) if !absent.is_empty() => placeholder(&absent),
+            ("scaling" | "chart", 1) | ("bench" | "history", 1..) if !absent.is_empty() => placeholder(&absent),
             ("scaling", 1) => read::<ScalingReport>(&files[0]).map_err(at)?.markdown(),
             ("bench", 1..) => {
                 let reports = files.iter().map(|f| read::<BenchReport>(f)).collect::<Result<Vec<_>, _>>();
                 bench_tables(&reports.map_err(at)?)
+            }
+            ("history", 1..) => {
+                let reports = files.iter().map(|f| read::<BenchReport>(f)).collect::<Result<Vec<_>, _>>();
+                let labels: Vec<String> = files.iter().map(|f| build_label(f)).collect();
+                history_table(&labels, &reports.map_err(at)?)
             }
             ("chart", 1) => format!("![Cost per particle-step and per interaction]({})\n", link(&files[0], page)),
             _ => return Err(at(format!("unknown marker `{}`; the markers are {KINDS}", marker.trim()))),
@@ -106,6 +113,46 @@ fn placeholder(absent: &[PathBuf]) -> String {
 fn link(file: &Path, page: &Path) -> String {
     let base = page.parent().unwrap_or(Path::new(""));
     file.strip_prefix(base).unwrap_or(file).display().to_string()
+}
+
+/// The build a history file is of: its name up to the last `_` (`0b8624b_2t.json` → `0b8624b`).
+fn build_label(file: &Path) -> String {
+    let stem = file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    stem.rsplit_once('_').map_or(stem.clone(), |(label, _)| label.to_string())
+}
+
+/// One row per build and thread count, with the speed-up over the same build on 1 thread.
+fn history_table(labels: &[String], reports: &[BenchReport]) -> String {
+    let columns = [
+        ("build", Align::Left),
+        ("threads", Align::Right),
+        ("particle-steps/s", Align::Right),
+        ("interactions/s", Align::Right),
+        ("bytes / particle", Align::Right),
+        ("speed-up", Align::Right),
+    ];
+    let rows: Vec<Vec<String>> = labels
+        .iter()
+        .zip(reports)
+        .map(|(label, r)| {
+            let one_thread = labels.iter().zip(reports).find(|(l, o)| *l == label && o.threads == 1).map(|(_, o)| o);
+            let speed_up = match one_thread {
+                Some(o) if r.threads > 1 => {
+                    format!("{:.2}", r.particle_steps_per_s / o.particle_steps_per_s.max(1e-12))
+                }
+                _ => String::new(),
+            };
+            vec![
+                format!("`{label}`"),
+                r.threads.to_string(),
+                rate(r.particle_steps_per_s),
+                rate(r.interactions_per_s),
+                r.bytes_per_particle.map_or("?".into(), |b| format!("{b:.0}")),
+                speed_up,
+            ]
+        })
+        .collect();
+    table(&columns, &rows)
 }
 
 /// The headline figures, then the stage profile, one column per report.
@@ -208,9 +255,30 @@ mod tests {
         assert!(page.missing.is_empty());
         assert!(text.contains("|                          | 1 thread | 2 threads |"), "{text}");
         assert!(text.contains("| mean neighbours          |    100.0 |     100.0 |"), "{text}");
-        assert!(text.contains("| rates (pairs, wall)"), "{text}");
+        assert!(text.contains("| walls, gravity, forces"), "{text}");
         assert!(text.contains("60.0 %"), "{text}");
         let name = dir.file_name().unwrap().to_string_lossy();
         assert!(text.contains(&format!("]({name}/c.png)")), "{text}");
+    }
+
+    #[test]
+    fn a_history_marker_renders_a_row_per_build_and_thread_count_with_the_speed_up() {
+        let dir = std::env::temp_dir().join(format!("sphwave-history-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let times = crate::solver::StageTimes { evaluations: 2, interactions: 2000, ..Default::default() };
+        // The same work on 2 threads in 0.4 s instead of 1.0 s: a speed-up of 2.50.
+        for (threads, wall) in [(1, 1.0), (2, 0.4)] {
+            let r = BenchReport::new("s.wave".into(), threads, (10, 5), (2, 1), wall, &times, Some(1500));
+            let file = dir.join(format!("abc1234_{threads}t.json"));
+            std::fs::write(file, serde_json::to_string(&r).unwrap()).unwrap();
+        }
+        let template = "<!-- sphwave:history abc1234_1t.json abc1234_2t.json -->\n";
+        let page = fill(template, Path::new("t.md"), &dir, &dir.join("page.md")).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        let rows: Vec<&str> = page.text.lines().filter(|l| l.starts_with("| `abc1234`")).collect();
+        assert_eq!(rows.len(), 2, "{}", page.text);
+        assert!(rows[0].trim_end().ends_with("|          |"), "no speed-up on 1 thread: {}", rows[0]);
+        assert!(rows[1].contains(" 2.50 |"), "{}", rows[1]);
+        assert!(rows[1].contains(" 100 |"), "1500 bytes over 15 particles: {}", rows[1]);
     }
 }

@@ -27,6 +27,11 @@ pub struct ScalingRow {
     pub interactions_per_s: f64,
     /// Wall time per particle per step [ns]: the wall clock, not CPU time summed over threads.
     pub ns_per_particle_step: f64,
+    /// Wall time per fluid particle per step [ns]: boundary particles cost little (they are only
+    /// neighbours), and their share falls as the spacing shrinks, so this is the cost a user
+    /// scales by.
+    #[serde(default)]
+    pub ns_per_fluid_particle_step: f64,
     /// Wall time per neighbour interaction [ns].
     pub ns_per_interaction: f64,
     pub peak_memory_bytes: Option<u64>,
@@ -52,6 +57,7 @@ impl ScalingRow {
             particle_steps_per_s: r.particle_steps_per_s,
             interactions_per_s: r.interactions_per_s,
             ns_per_particle_step: per_s(r.particle_steps_per_s),
+            ns_per_fluid_particle_step: per_s(r.particle_steps_per_s) * r.particles as f64 / r.fluid.max(1) as f64,
             ns_per_interaction: per_s(r.interactions_per_s),
             peak_memory_bytes: r.peak_memory_bytes,
             bytes_per_particle: r.bytes_per_particle,
@@ -110,6 +116,9 @@ pub struct ScalingReport {
     /// In the order run: spacing by spacing, each thread count in turn.
     pub rows: Vec<ScalingRow>,
     pub spread: Vec<Spread>,
+    /// The same spread of the cost per fluid particle-step.
+    #[serde(default)]
+    pub fluid_spread: Vec<Spread>,
 }
 
 impl ScalingReport {
@@ -120,16 +129,19 @@ impl ScalingReport {
         for r in rows.iter_mut().filter(|r| r.threads != 1) {
             r.speedup = single.iter().find(|(s, _)| *s == r.spacing).map(|(_, wall)| wall / r.wall_s.max(1e-12));
         }
-        let spread = head
-            .thread_counts
-            .iter()
-            .filter_map(|&t| {
-                let costs: Vec<f64> = rows.iter().filter(|r| r.threads == t).map(|r| r.ns_per_particle_step).collect();
-                Spread::of(t, &costs)
-            })
-            .collect();
+        let spread_of = |cost: fn(&ScalingRow) -> f64| -> Vec<Spread> {
+            head.thread_counts
+                .iter()
+                .filter_map(|&t| {
+                    let costs: Vec<f64> = rows.iter().filter(|r| r.threads == t).map(cost).collect();
+                    Spread::of(t, &costs)
+                })
+                .collect()
+        };
+        let spread = spread_of(|r| r.ns_per_particle_step);
+        let fluid_spread = spread_of(|r| r.ns_per_fluid_particle_step);
         let ScalingHead { scenario, param, steps, warmup, cores, thread_counts } = head;
-        ScalingReport { scenario, param, steps, warmup, cores, thread_counts, rows, spread }
+        ScalingReport { scenario, param, steps, warmup, cores, thread_counts, rows, spread, fluid_spread }
     }
 
     /// The markdown fragment: what was run, the table, the spread against the goal.
@@ -149,7 +161,10 @@ impl ScalingReport {
         out.push_str(&self.table());
         out.push('\n');
         for s in &self.spread {
-            out.push_str(&spread_line(s));
+            out.push_str(&spread_line(s, "particle-step"));
+        }
+        for s in &self.fluid_spread {
+            out.push_str(&spread_line(s, "fluid particle-step"));
         }
         out
     }
@@ -165,6 +180,7 @@ impl ScalingReport {
             ("particle-steps/s", Align::Right),
             ("interactions/s", Align::Right),
             ("ns / particle-step", Align::Right),
+            ("ns / fluid particle-step", Align::Right),
             ("ns / interaction", Align::Right),
             ("bytes / particle", Align::Right),
             ("speed-up", Align::Right),
@@ -183,6 +199,7 @@ impl ScalingReport {
                     rate(r.particle_steps_per_s),
                     rate(r.interactions_per_s),
                     significant(r.ns_per_particle_step),
+                    significant(r.ns_per_fluid_particle_step),
                     significant(r.ns_per_interaction),
                     r.bytes_per_particle.map_or("?".into(), |b| format!("{b:.0}")),
                     r.speedup.map_or(String::new(), |s| format!("{s:.2}×")),
@@ -204,9 +221,9 @@ pub struct ScalingHead {
 }
 
 /// `- 1 thread: cost per particle-step 1020 to 1180 ns, max/min 1.16, ±8.1 % around 1100 ns (goal ±20 %: met)`
-fn spread_line(s: &Spread) -> String {
+fn spread_line(s: &Spread, per: &str) -> String {
     format!(
-        "- {} thread{}: cost per particle-step {} to {} ns, max/min {:.2}, ±{:.1} % around the mean {} ns \
+        "- {} thread{}: cost per {per} {} to {} ns, max/min {:.2}, ±{:.1} % around the mean {} ns \
          (goal ±{GOAL_PERCENT:.0} %: {}).\n",
         s.threads,
         if s.threads == 1 { "" } else { "s" },
@@ -238,6 +255,7 @@ mod tests {
             particle_steps_per_s: 1e9 / ns,
             interactions_per_s: 1e11 / ns,
             ns_per_particle_step: ns,
+            ns_per_fluid_particle_step: ns * particles as f64 / (particles - 10) as f64,
             ns_per_interaction: ns / 100.0,
             peak_memory_bytes: Some(1000),
             bytes_per_particle: Some(250.0),

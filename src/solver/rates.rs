@@ -28,6 +28,8 @@ pub struct RateSummary {
     /// Neighbour interactions: fluid–fluid pairs counted from both sides, plus fluid–boundary
     /// pairs.
     pub interactions: u64,
+    /// Wall time of the fluid–fluid pass, for the stage profile.
+    pub fluid_pairs_time: std::time::Duration,
 }
 
 /// Fluid–boundary pairs in a chunk that the wall plugin must see.
@@ -69,7 +71,9 @@ pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSu
         grid: inputs.fluid_grid,
         physics: inputs.physics,
     };
+    let started = std::time::Instant::now();
     let pairs = fluid_pair_sums(&pair_inputs, &mut fluid.acc, &mut fluid.drho);
+    let fluid_pairs_time = started.elapsed();
     let (pos, vel, rho, pterm) = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure_term);
     let outs: Vec<Result<ChunkOut, String>> = fluid
         .acc
@@ -82,6 +86,7 @@ pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSu
         body_forces: vec![Vec3::zeros(); inputs.body_count],
         max_acceleration: 0.0,
         interactions: 2 * pairs,
+        fluid_pairs_time,
     };
     for out in outs {
         let out = out?;

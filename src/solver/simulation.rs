@@ -173,8 +173,10 @@ impl Simulation {
             body_count: self.body_count,
         };
         let summary = fluid_rates(&mut self.fluid, &inputs);
-        self.times.rates += t.elapsed();
+        let elapsed = t.elapsed();
         let summary = summary.map_err(|m| self.error(m, None))?;
+        self.times.fluid_pairs += summary.fluid_pairs_time;
+        self.times.rates += elapsed.saturating_sub(summary.fluid_pairs_time);
         if self.wall_traits.joins_sums {
             let t = Instant::now();
             boundary_density_rates(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics);

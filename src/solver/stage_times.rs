@@ -11,7 +11,9 @@ pub struct StageTimes {
     pub neighbour_search: Duration,
     /// Pressure from density: the EOS plugin's batches, fluid and (when it joins the sums) boundary.
     pub pressure: Duration,
-    /// The fluid pair loop (eqs. 3, 5, 6), the wall plugin's batches and body forces.
+    /// The fluid–fluid sums of eqs. 3, 5, 6, each pair once (`fluid_pairs.rs`).
+    pub fluid_pairs: Duration,
+    /// The wall terms, the wall plugin's batches, gravity and body forces (`rates.rs`).
     pub rates: Duration,
     /// Density rates of boundary particles that join the sums (dynamic boundaries).
     pub boundary_density: Duration,
@@ -30,13 +32,14 @@ pub struct StageTimes {
 
 impl StageTimes {
     /// Every stage with its name, in the order of the step.
-    pub fn stages(&self) -> [(&'static str, Duration); 7] {
+    pub fn stages(&self) -> [(&'static str, Duration); 8] {
         [
             ("integration", self.integration),
             ("gates", self.gates),
             ("neighbour search", self.neighbour_search),
             ("pressure (EOS)", self.pressure),
-            ("rates (pairs, wall)", self.rates),
+            ("fluid pairs", self.fluid_pairs),
+            ("walls, gravity, forces", self.rates),
             ("boundary density", self.boundary_density),
             ("time step", self.time_step),
         ]
