@@ -71,7 +71,7 @@ where
         .configure_mesh()
         .x_desc(x_label)
         .y_desc(panel.y_label)
-        .x_label_formatter(&|x| particle_count(*x))
+        .x_label_formatter(&|x| if is_one_two_five(*x) { particle_count(*x) } else { String::new() })
         .y_label_formatter(&|y| if y1 >= 20.0 { format!("{y:.0}") } else { format!("{y:.1}") })
         .label_style((font::FAMILY, 18))
         .axis_desc_style((font::FAMILY, 20))
@@ -96,6 +96,16 @@ where
     Ok(())
 }
 
+/// Whether `x` is 1, 2 or 5 times a power of ten: the log axis labels only those, so that the
+/// labels of a decade's upper end do not run into each other.
+fn is_one_two_five(x: f64) -> bool {
+    if x <= 0.0 {
+        return false;
+    }
+    let mantissa = x / 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0].iter().any(|m| (mantissa / m - 1.0).abs() < 0.01)
+}
+
 /// `20 k`, `1.5 M`: axis labels for particle counts.
 fn particle_count(x: f64) -> String {
     if x >= 1e6 {
@@ -111,6 +121,12 @@ fn particle_count(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_one_two_five_times_a_power_of_ten_is_labelled() {
+        assert!(is_one_two_five(20_000.0) && is_one_two_five(1e6) && is_one_two_five(500_000.0));
+        assert!(!is_one_two_five(300_000.0) && !is_one_two_five(0.0) && !is_one_two_five(70_000.0));
+    }
 
     #[test]
     fn particle_counts_are_labelled_in_thousands_and_millions() {
