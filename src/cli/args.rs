@@ -128,6 +128,10 @@ pub struct ScalingArgs {
     /// The thread count timed beside 1 thread (default: one per core).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// Runs per spacing and thread count, the thread counts taking turns; the fastest is kept
+    /// (on a shared machine the slower runs measure the neighbours, not the code).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub repeat: u64,
     /// Folder for scaling.json, scaling.md and scaling.png (created if need be).
     #[arg(long, value_name = "DIR", default_value = "docs/performance")]
     pub out: PathBuf,

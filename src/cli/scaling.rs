@@ -27,40 +27,48 @@ pub fn scaling(args: &ScalingArgs) -> Exit {
 
     let mut rows = Vec::new();
     for (spacing, metres) in &spacings {
-        for &threads in &thread_counts {
-            let run = ChildRun {
-                file: &args.file,
-                changes: &args.changes,
-                spacing_set: format!("{}={spacing}", args.param),
-                threads,
-                steps: args.steps,
-                warmup: args.warmup,
-            };
-            let what = format!("{}={spacing} on {threads} thread{}", args.param, if threads == 1 { "" } else { "s" });
-            eprintln!("scaling   {what} ...");
-            match run.run() {
-                Ok(report) => {
-                    let row = ScalingRow::new(spacing.clone(), *metres, &report);
-                    eprintln!(
-                        "          {} particles, {:.3} s, {:.0} ns per particle-step",
-                        count(row.particles),
-                        row.wall_s,
-                        row.ns_per_particle_step
-                    );
-                    rows.push(row);
-                }
-                Err(e) => {
-                    eprintln!("error: the bench at {what} failed: {e}");
-                    return exit_of(&e);
+        let mut best: Vec<Option<ScalingRow>> = vec![None; thread_counts.len()];
+        for _ in 0..args.repeat {
+            for (slot, &threads) in best.iter_mut().zip(&thread_counts) {
+                let run = ChildRun {
+                    file: &args.file,
+                    changes: &args.changes,
+                    spacing_set: format!("{}={spacing}", args.param),
+                    threads,
+                    steps: args.steps,
+                    warmup: args.warmup,
+                };
+                let what =
+                    format!("{}={spacing} on {threads} thread{}", args.param, if threads == 1 { "" } else { "s" });
+                eprintln!("scaling   {what} ...");
+                match run.run() {
+                    Ok(report) => {
+                        let row = ScalingRow::new(spacing.clone(), *metres, &report);
+                        eprintln!(
+                            "          {} particles, {:.3} s, {:.0} ns per particle-step",
+                            count(row.particles),
+                            row.wall_s,
+                            row.ns_per_particle_step
+                        );
+                        if slot.as_ref().is_none_or(|b| row.wall_s < b.wall_s) {
+                            *slot = Some(row);
+                        }
+                    }
+                    Err(e) => {
+                        eprintln!("error: the bench at {what} failed: {e}");
+                        return exit_of(&e);
+                    }
                 }
             }
         }
+        rows.extend(best.into_iter().flatten());
     }
     let head = ScalingHead {
         scenario: args.file.display().to_string(),
         param: args.param.clone(),
         steps: args.steps,
         warmup: args.warmup,
+        repeat: args.repeat,
         cores,
         thread_counts,
     };

@@ -110,6 +110,9 @@ pub struct ScalingReport {
     pub param: String,
     pub steps: u64,
     pub warmup: u64,
+    /// Runs per point, the fastest kept.
+    #[serde(default = "one")]
+    pub repeat: u64,
     /// Cores the machine offers (`available_parallelism`).
     pub cores: usize,
     pub thread_counts: Vec<usize>,
@@ -140,8 +143,8 @@ impl ScalingReport {
         };
         let spread = spread_of(|r| r.ns_per_particle_step);
         let fluid_spread = spread_of(|r| r.ns_per_fluid_particle_step);
-        let ScalingHead { scenario, param, steps, warmup, cores, thread_counts } = head;
-        ScalingReport { scenario, param, steps, warmup, cores, thread_counts, rows, spread, fluid_spread }
+        let ScalingHead { scenario, param, steps, warmup, repeat, cores, thread_counts } = head;
+        ScalingReport { scenario, param, steps, warmup, repeat, cores, thread_counts, rows, spread, fluid_spread }
     }
 
     /// The markdown fragment: what was run, the table, the spread against the goal.
@@ -149,13 +152,14 @@ impl ScalingReport {
         let threads: Vec<String> = self.thread_counts.iter().map(|t| t.to_string()).collect();
         let mut out = format!(
             "`{}`, {} steps timed after {} warm-up at each spacing (`{}`), on {} thread{}; \
-             each run in a fresh process; {} cores.\n\n",
+             each run in a fresh process, the fastest of {}; {} cores.\n\n",
             self.scenario,
             self.steps,
             self.warmup,
             self.param,
             threads.join(" and "),
             if self.thread_counts == [1] { "" } else { "s" },
+            self.repeat,
             self.cores,
         );
         out.push_str(&self.table());
@@ -210,12 +214,17 @@ impl ScalingReport {
     }
 }
 
+fn one() -> u64 {
+    1
+}
+
 /// What a report says about its runs before any is made.
 pub struct ScalingHead {
     pub scenario: String,
     pub param: String,
     pub steps: u64,
     pub warmup: u64,
+    pub repeat: u64,
     pub cores: usize,
     pub thread_counts: Vec<usize>,
 }
@@ -269,6 +278,7 @@ mod tests {
             param: "dp".into(),
             steps: 10,
             warmup: 3,
+            repeat: 1,
             cores: 2,
             thread_counts: vec![1, 2],
         }

@@ -420,4 +420,30 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn blocks_of_one_colour_never_reach_the_same_particle() {
+        // The safety of the parallel pair loop: for each colour (x mod 2, y mod 2), every
+        // particle a block may write (its own, and every candidate of its forward ranges) is
+        // reached by one block of that colour at most.
+        let (grid, pos) = sorted_cloud(31337, Vec3::new(0.5, 0.25, 0.35));
+        let (nx, ny) = grid.block_counts();
+        assert!(nx >= 4 && ny >= 3, "blocks of one colour two apart in x and in y: {nx} x {ny}");
+        for (cx, cy) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+            let mut writer = vec![usize::MAX; pos.len()];
+            for bx in (cx..nx).step_by(2) {
+                for by in (cy..ny).step_by(2) {
+                    let id = bx * ny + by;
+                    let mut claim = |j: usize| {
+                        assert!(writer[j] == usize::MAX || writer[j] == id, "colour ({cx}, {cy}): particle {j}");
+                        writer[j] = id;
+                    };
+                    for i in grid.block(bx, by) {
+                        claim(i);
+                        grid.forward_ranges(&pos[i], i, 0.1, |range| range.for_each(&mut claim));
+                    }
+                }
+            }
+        }
+    }
 }

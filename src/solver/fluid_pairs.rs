@@ -16,6 +16,8 @@ use super::physics::Physics;
 use crate::math::{widen, Stored, StoredVec3};
 use crate::neighbors::CellGrid;
 use rayon::prelude::*;
+use std::ops::Range;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The predicted fluid state the pair sums read, in the grid's sorted order.
 pub struct PairInputs<'a> {
@@ -61,10 +63,26 @@ pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [S
     let (nx, ny) = input.grid.block_counts();
     let mut pairs = 0;
     for (cx, cy) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
-        let (kx, ky) = ((nx + 1 - cx) / 2, (ny + 1 - cy) / 2);
-        pairs += (0..kx * ky)
+        // The colour's blocks, largest first, handed out one at a time to whichever thread is
+        // free (longest-first scheduling): the last block to finish is then a small one, so the
+        // threads reach the colour's barrier together.
+        let mut blocks: Vec<Range<usize>> = (cx..nx)
+            .step_by(2)
+            .flat_map(|bx| (cy..ny).step_by(2).map(move |by| (bx, by)))
+            .map(|(bx, by)| input.grid.block(bx, by))
+            .filter(|b| !b.is_empty())
+            .collect();
+        blocks.sort_by_key(|b| std::cmp::Reverse(b.len()));
+        let next = AtomicUsize::new(0);
+        pairs += (0..rayon::current_num_threads())
             .into_par_iter()
-            .map(|k| block_pairs(input, input.grid.block(2 * (k / ky) + cx, 2 * (k % ky) + cy), &sums))
+            .map(|_| {
+                let mut pairs = 0;
+                while let Some(block) = blocks.get(next.fetch_add(1, Ordering::Relaxed)) {
+                    pairs += block_pairs(input, block.clone(), &sums);
+                }
+                pairs
+            })
             .sum::<u64>();
     }
     pairs
@@ -103,7 +121,7 @@ impl StoredKernel {
 /// All forward pairs of the particles in one block (a sorted range). Arithmetic in `Stored`: the
 /// operands are stored so, and a pair's terms need no more than its inputs carry (the pair test
 /// checks the sums against an f64 evaluation).
-fn block_pairs(input: &PairInputs, block: std::ops::Range<usize>, sums: &Sums) -> u64 {
+fn block_pairs(input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
     let ph = input.physics;
     let kernel = StoredKernel::new(ph);
     let radius = ph.kernel.radius();
