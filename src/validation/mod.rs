@@ -1,0 +1,4 @@
+//! Validation against experiments: simulated histories scored figure for figure the way the
+//! project's independent checkers score them.
+
+pub mod force_score;
