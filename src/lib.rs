@@ -18,3 +18,4 @@ pub mod scene;
 pub mod signal;
 pub mod solver;
 pub mod units;
+pub mod validation;

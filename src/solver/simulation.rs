@@ -51,6 +51,8 @@ pub struct Simulation {
     pub steps: u64,
     /// The step the next `step()` will take, and what limited it.
     pub dt: Real,
+    /// The step the last `step()` took (0 before the first).
+    last_dt: Real,
     pub dt_limit: StepLimit,
     /// Net force of the fluid on each body in the last evaluation.
     pub body_forces: Vec<Vec3>,
@@ -106,6 +108,7 @@ impl Simulation {
             time: 0.0,
             steps: 0,
             dt: 0.0,
+            last_dt: 0.0,
             dt_limit: StepLimit::Acoustic,
             body_forces: vec![Vec3::zeros(); scene.bodies.len()],
             interactions: 0,
@@ -139,6 +142,7 @@ impl Simulation {
         }
         self.times.integration += t.elapsed();
         self.time += dt;
+        self.last_dt = dt;
         self.steps += 1;
         self.choose_dt();
         Ok(())
@@ -278,7 +282,7 @@ impl Simulation {
         StepView {
             time: self.time,
             step: self.steps,
-            dt: self.dt,
+            dt: self.last_dt,
             positions: &self.fluid.pos_pred,
             velocities: &self.fluid.vel_pred,
             densities: &self.fluid.rho_pred,
@@ -295,6 +299,11 @@ impl Simulation {
     /// [`Simulation::reset_stage_times`].
     pub fn stage_times(&self) -> &StageTimes {
         &self.times
+    }
+
+    /// The step the last `step()` took [s] (0 before the first): the dt its corrector used.
+    pub fn last_dt(&self) -> Real {
+        self.last_dt
     }
 
     /// Zero the stage counters, e.g. after warm-up steps.

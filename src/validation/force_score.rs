@@ -168,10 +168,8 @@ fn nrmse(sim_t: &[Real], sim_f: &[Real], exp_t: &[Real], exp_f: &[Real], exp_pea
     if covered.is_empty() {
         return Real::NAN;
     }
-    let sum: Real = covered
-        .iter()
-        .map(|&t| (interpolate(sim_t, sim_f, t) - interpolate(exp_t, exp_f, t)).powi(2))
-        .sum();
+    let sum: Real =
+        covered.iter().map(|&t| (interpolate(sim_t, sim_f, t) - interpolate(exp_t, exp_f, t)).powi(2)).sum();
     (sum / covered.len() as Real).sqrt() / exp_peak
 }
 
@@ -200,7 +198,8 @@ mod tests {
         let exp_t: Vec<Real> = (0..400).map(|k| (k as Real + 0.5) * 0.005).collect();
         let exp_v: Vec<Real> = exp_t.iter().map(|&t| bump(t - 0.05)).collect();
         let s = score(Samples { t: &sim_t, v: &sim_v }, Samples { t: &exp_t, v: &exp_v }, Shift::AlignArrivals);
-        assert!((s.shift_s - 0.05).abs() < 0.004, "shift {}", s.shift_s);
+        // The measured arrival falls on its 5 ms grid: the shift is right to within one grid step.
+        assert!((s.shift_s - 0.05).abs() <= 0.005, "shift {}", s.shift_s);
         assert!(s.relative_error(|f| f.peak_n).abs() < 0.01, "{s:?}");
         assert!(s.relative_error(|f| f.impulse_ns[2]).abs() < 0.01, "{s:?}");
         assert!(s.nrmse < 0.02, "{s:?}");
