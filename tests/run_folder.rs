@@ -101,7 +101,10 @@ fn the_manifest_records_the_run_and_round_trips() {
     assert!(text.contains("\"failed: density blew up at step 12\""));
     let back = Manifest::from_json(&text).unwrap();
     assert_eq!(back, m);
-    assert_eq!(back.run.particle_steps_per_s, 1000.0 * 500.0 / 2.0);
+    // Every particle counts, fluid and boundary, as in `bench` and the run summary.
+    let particles = m.particles.fluid + m.particles.boundary.iter().map(|b| b.count).sum::<usize>();
+    assert!(m.particles.boundary.iter().any(|b| b.count > 0));
+    assert_eq!(back.run.particle_steps_per_s, particles as f64 * 500.0 / 2.0);
     assert!(!folder.root().join("manifest.json.tmp").exists(), "the temporary file was renamed away");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -27,6 +27,9 @@ pub enum Command {
     /// scaling.json, scaling.md and scaling.png (cost per particle-step and per interaction
     /// against particles) into --out, with the spread of the cost per particle-step over the sweep.
     Scaling(ScalingArgs),
+    /// Run a scenario's variants (`variant NAME { ... }`), each into its own run folder, skipping
+    /// those already completed, then score each against the experiment and write a report
+    Study(StudyArgs),
     /// Write docs/performance.md from its template and the measured JSON files.
     ///
     /// Each template line `<!-- sphwave:scaling FILE -->`, `<!-- sphwave:bench FILE... -->` or
@@ -135,6 +138,32 @@ pub struct ScalingArgs {
     /// Folder for scaling.json, scaling.md and scaling.png (created if need be).
     #[arg(long, value_name = "DIR", default_value = "docs/performance")]
     pub out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct StudyArgs {
+    /// The scenario file (`*.wave`) whose variants make the study.
+    pub file: PathBuf,
+    /// Only these variants, comma separated (default: all, in the scenario's order).
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    pub only: Vec<String>,
+    /// Variants run at the same time, each with cores / JOBS threads.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub jobs: u64,
+    /// Override a declared parameter in every variant, after the variant's own values
+    /// (`--set sound_factor=20`). Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// The study's folder: one run folder per variant, `study.md`, `study.json` (default
+    /// `runs/<scenario file stem>-study/`).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Run again even the variants whose run completed.
+    #[arg(long)]
+    pub rerun: bool,
+    /// The experiment's data folder (default: the scenario's `output.experiment`).
+    #[arg(long, value_name = "DIR")]
+    pub experiment: Option<PathBuf>,
 }
 
 #[derive(Args, Debug)]

@@ -1,4 +1,4 @@
-//! The command line: `check`, `run`, `plot`, `bench`, `scaling` and `performance-page`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot`, `bench`, `scaling`, `study` and `performance-page`. `main.rs` only calls [`main`].
 
 mod args;
 mod bench;
@@ -16,6 +16,8 @@ mod scaling;
 mod scaling_child;
 mod scaling_report;
 mod setup;
+mod study;
+mod study_report;
 mod summary;
 
 pub use args::{Cli, Command};
@@ -66,6 +68,7 @@ pub fn main() -> ExitCode {
         Command::Plot(a) => plot::plot(a),
         Command::Bench(a) => bench::bench(a),
         Command::Scaling(a) => scaling::scaling(a),
+        Command::Study(a) => study::study(a),
         Command::PerformancePage(a) => performance_page::performance_page(a),
     })
     .unwrap_or(Exit::Internal);

@@ -15,3 +15,9 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     f.write_all(bytes).and_then(|_| f.sync_all()).map_err(OutputError::io("write", &tmp))?;
     std::fs::rename(&tmp, path).map_err(OutputError::io("replace", path))
 }
+
+/// A log file for a child process's output, created (or emptied). Not atomic: a log is written
+/// as it happens.
+pub fn log_file(path: &Path) -> std::io::Result<std::fs::File> {
+    std::fs::File::create(path)
+}

@@ -78,7 +78,8 @@ pub struct RunRecord {
     pub wall_time_s: Real,
     pub steps: u64,
     pub simulated_time_s: Real,
-    /// Fluid particles × steps / wall time: the throughput figure of SPH codes.
+    /// All particles (fluid and boundary) × steps / wall time: the throughput figure of SPH
+    /// codes, defined as `sphwave bench` and the run summary define it.
     pub particle_steps_per_s: Real,
 }
 
@@ -158,8 +159,8 @@ impl Manifest {
 
     /// Record how the run went.
     pub fn finish(&mut self, status: RunStatus, wall_time_s: Real, steps: u64, simulated_time_s: Real) {
-        let throughput =
-            if wall_time_s > 0.0 { self.particles.fluid as Real * steps as Real / wall_time_s } else { 0.0 };
+        let particles = self.particles.fluid + self.particles.boundary.iter().map(|b| b.count).sum::<usize>();
+        let throughput = if wall_time_s > 0.0 { particles as Real * steps as Real / wall_time_s } else { 0.0 };
         self.run = RunRecord { status, wall_time_s, steps, simulated_time_s, particle_steps_per_s: throughput };
     }
 

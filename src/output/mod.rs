@@ -11,7 +11,7 @@ pub mod plots;
 mod run_folder;
 pub mod vtk;
 
-pub use atomic::write_atomically;
+pub use atomic::{log_file, write_atomically};
 pub use error::OutputError;
 pub use manifest::{
     BodyParticles, Manifest, ParamRecord, ParticleRecord, PluginRecord, RecordedValue, RunRecord, RunStatus,

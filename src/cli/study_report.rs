@@ -1,0 +1,170 @@
+//! What a study found: for every variant its settings (from its run's manifest), its cost, and
+//! its force scored against the experiment with the arrivals lined up and as simulated
+//! (`validation::force_score`). Written as `study.md` and `study.json` in the study's folder.
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use super::markdown::{count, table, Align};
+use crate::output::plots::{Experiment, Table};
+use crate::output::{write_atomically, Manifest, RecordedValue};
+use crate::validation::force_score::{score, ForceScore, Samples, Shift};
+
+/// One variant as its run folder holds it.
+#[derive(Debug, Clone, Serialize)]
+pub struct VariantRun {
+    pub variant: String,
+    /// `completed`, `failed: ...`, or `not run`.
+    pub status: String,
+    /// (name, value with unit) of every parameter in force.
+    pub parameters: Vec<(String, String)>,
+    pub particles: usize,
+    pub wall_time_s: f64,
+    pub steps: u64,
+    #[serde(skip)]
+    force: Option<(Vec<f64>, Vec<f64>)>,
+    pub aligned: Option<ForceScore>,
+    pub unshifted: Option<ForceScore>,
+}
+
+impl VariantRun {
+    /// Read `folder`'s manifest and the raw F_x of the force probe `probe`.
+    pub fn read(variant: &str, folder: &Path, probe: Option<&str>) -> VariantRun {
+        let manifest =
+            std::fs::read_to_string(folder.join("manifest.json")).ok().and_then(|t| Manifest::from_json(&t).ok());
+        let force = probe
+            .and_then(|p| Table::read(&folder.join("probes").join(format!("{p}.csv"))).ok())
+            .and_then(|t| Some((t.column("t")?.to_vec(), t.column("fx")?.to_vec())));
+        let Some(m) = manifest else {
+            return VariantRun {
+                variant: variant.into(),
+                status: "not run".into(),
+                parameters: Vec::new(),
+                particles: 0,
+                wall_time_s: 0.0,
+                steps: 0,
+                force: None,
+                aligned: None,
+                unshifted: None,
+            };
+        };
+        let parameters = m
+            .parameters
+            .iter()
+            .map(|p| {
+                let value = match &p.value {
+                    RecordedValue::Number(x) => {
+                        format!("{x}{}", p.unit.as_deref().map_or(String::new(), |u| format!(" {u}")))
+                    }
+                    RecordedValue::Word(w) => w.clone(),
+                };
+                (p.name.clone(), value)
+            })
+            .collect();
+        VariantRun {
+            variant: variant.into(),
+            status: String::from(m.run.status.clone()),
+            parameters,
+            particles: m.particles.fluid + m.particles.boundary.iter().map(|b| b.count).sum::<usize>(),
+            wall_time_s: m.run.wall_time_s,
+            steps: m.run.steps,
+            force,
+            aligned: None,
+            unshifted: None,
+        }
+    }
+
+    fn scored(mut self, experiment: Option<&Experiment>) -> VariantRun {
+        let measured = experiment.and_then(|e| e.force.as_ref());
+        if let (Some((t, fx)), Some(m), true) = (&self.force, measured, self.status == "completed") {
+            let (sim, exp) = (Samples { t, v: fx }, Samples { t: &m.t, v: &m.v });
+            self.aligned = Some(score(sim, exp, Shift::AlignArrivals));
+            self.unshifted = Some(score(sim, exp, Shift::Seconds(0.0)));
+        }
+        self
+    }
+}
+
+/// Score every run, write `study.md` and `study.json` into `out`, and return the markdown.
+pub fn write_report(
+    out: &Path,
+    scenario: &Path,
+    runs: &[VariantRun],
+    experiment: Option<&Experiment>,
+) -> Result<String, String> {
+    let runs: Vec<VariantRun> = runs.iter().cloned().map(|r| r.scored(experiment)).collect();
+    let mut md = format!(
+        "# Study of `{}`\n\nEach variant's run is in its folder here; the force is scored as \
+         `shared/checks/test1_force.py` scores it{}.\n\n",
+        scenario.display(),
+        experiment.map_or(" (no experiment: unscored)".to_string(), |e| format!(", against {}", e.dir.display()))
+    );
+    md.push_str(&settings_table(&runs));
+    for (title, pick) in [
+        ("Arrivals lined up", (|r: &VariantRun| r.aligned.as_ref()) as fn(&VariantRun) -> Option<&ForceScore>),
+        ("As simulated (no shift)", |r: &VariantRun| r.unshifted.as_ref()),
+    ] {
+        md.push_str(&format!("\n## {title}\n\n"));
+        md.push_str(&score_table(&runs, pick));
+    }
+    write_atomically(&out.join("study.md"), md.as_bytes()).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(&runs).map_err(|e| e.to_string())?;
+    write_atomically(&out.join("study.json"), json.as_bytes()).map_err(|e| e.to_string())?;
+    Ok(md)
+}
+
+fn settings_table(runs: &[VariantRun]) -> String {
+    let names: Vec<String> = runs.first().map_or(vec![], |r| r.parameters.iter().map(|p| p.0.clone()).collect());
+    let mut columns = vec![("variant", Align::Left), ("status", Align::Left)];
+    columns.extend(names.iter().map(|n| (n.as_str(), Align::Right)));
+    columns.extend([("particles", Align::Right), ("steps", Align::Right), ("wall [s]", Align::Right)]);
+    let rows: Vec<Vec<String>> = runs
+        .iter()
+        .map(|r| {
+            let mut row = vec![r.variant.clone(), r.status.clone()];
+            row.extend(
+                names.iter().map(|n| r.parameters.iter().find(|p| &p.0 == n).map_or(String::new(), |p| p.1.clone())),
+            );
+            row.extend([count(r.particles), r.steps.to_string(), format!("{:.0}", r.wall_time_s)]);
+            row
+        })
+        .collect();
+    table(&columns, &rows)
+}
+
+fn score_table(runs: &[VariantRun], pick: fn(&VariantRun) -> Option<&ForceScore>) -> String {
+    let columns = [
+        ("variant", Align::Left),
+        ("shift [s]", Align::Right),
+        ("arrival [s]", Align::Right),
+        ("peak", Align::Right),
+        ("plateau", Align::Right),
+        ("impulse 0.6 s", Align::Right),
+        ("impulse 1.2 s", Align::Right),
+        ("impulse 2.0 s", Align::Right),
+        ("nrmse", Align::Right),
+    ];
+    let percent = |x: f64| if x.is_finite() { format!("{:+.1} %", 100.0 * x) } else { "n/a".into() };
+    let rows: Vec<Vec<String>> = runs
+        .iter()
+        .filter_map(|r| pick(r).map(|s| (r, s)))
+        .map(|(r, s)| {
+            vec![
+                r.variant.clone(),
+                format!("{:+.4}", s.shift_s),
+                s.sim.arrival_s.map_or("never".into(), |a| format!("{a:.4}")),
+                percent(s.relative_error(|f| f.peak_n)),
+                percent(s.relative_error(|f| f.plateau_n)),
+                percent(s.relative_error(|f| f.impulse_ns[0])),
+                percent(s.relative_error(|f| f.impulse_ns[1])),
+                percent(s.relative_error(|f| f.impulse_ns[2])),
+                format!("{:.3}", s.nrmse),
+            ]
+        })
+        .collect();
+    if rows.is_empty() {
+        return "No completed run with a force probe to score.\n".into();
+    }
+    table(&columns, &rows)
+}
