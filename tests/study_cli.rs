@@ -34,6 +34,12 @@ fn a_study_runs_each_variant_once_and_scores_it() {
     let report = std::fs::read_to_string(out.join("study.md")).expect("study.md");
     assert!(report.contains("## Arrivals lined up") && report.contains("## As simulated (no shift)"), "{report}");
     assert_eq!(report.lines().filter(|l| l.starts_with("| A ")).count(), 3, "settings and two scores: {report}");
+    for png in ["force.png", "impulse.png"] {
+        let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(out.join(png)).expect(png)));
+        let info = decoder.read_info().expect("a PNG").info().clone();
+        assert!(info.width > 600 && info.height > 400, "{png}: {}x{}", info.width, info.height);
+        assert!(report.contains(&format!("]({png})")), "{png} linked from the report: {report}");
+    }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("study.json")).unwrap()).unwrap();
     let a = &json[0];

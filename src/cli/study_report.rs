@@ -7,8 +7,10 @@ use std::path::Path;
 use serde::Serialize;
 
 use super::markdown::{count, table, Align};
-use crate::output::plots::{Experiment, Table};
+use crate::output::plots::{Experiment, Figure, Line, Table, EXPERIMENT, RUNS};
 use crate::output::{write_atomically, Manifest, RecordedValue};
+use crate::signal::{filter, impulse};
+use crate::validation::force_score::FILTER_WIDTH;
 use crate::validation::force_score::{score, ForceScore, Samples, Shift};
 
 /// One variant as its run folder holds it.
@@ -108,6 +110,12 @@ pub fn write_report(
         md.push_str(&format!("\n## {title}\n\n"));
         md.push_str(&score_table(&runs, pick));
     }
+    if let Some(e) = experiment {
+        md.push_str("\n## Against the experiment, arrivals lined up\n\n");
+        for (file, what) in draw_comparisons(out, &runs, e)? {
+            md.push_str(&format!("![{what}]({file})\n\n"));
+        }
+    }
     write_atomically(&out.join("study.md"), md.as_bytes()).map_err(|e| e.to_string())?;
     let json = serde_json::to_string_pretty(&runs).map_err(|e| e.to_string())?;
     write_atomically(&out.join("study.json"), json.as_bytes()).map_err(|e| e.to_string())?;
@@ -167,4 +175,65 @@ fn score_table(runs: &[VariantRun], pick: fn(&VariantRun) -> Option<&ForceScore>
         return "No completed run with a force probe to score.\n".into();
     }
     table(&columns, &rows)
+}
+
+/// One run's curves for the comparison figures: shifted times, filtered force, impulse.
+struct Curve {
+    label: String,
+    t: Vec<f64>,
+    force: Vec<f64>,
+    impulse: Vec<f64>,
+}
+
+/// `force.png` (13 ms filtered force) and `impulse.png` (cumulative impulse of |F_x|) of every
+/// scored run, moved by its aligning shift, over the experiment; (file name, caption) of each.
+fn draw_comparisons(out: &Path, runs: &[VariantRun], e: &Experiment) -> Result<Vec<(String, String)>, String> {
+    let (Some(measured), Some(measured_impulse)) = (e.filtered_force(), e.impulse()) else { return Ok(Vec::new()) };
+    let curves: Vec<Curve> = runs
+        .iter()
+        .filter_map(|r| Some((r, r.force.as_ref()?, r.aligned.as_ref()?)))
+        .map(|(r, (t, fx), s)| {
+            let magnitude: Vec<f64> = fx.iter().map(|f| f.abs()).collect();
+            Curve {
+                label: r.variant.clone(),
+                t: t.iter().map(|t| t + s.shift_s).collect(),
+                force: filter::triangular(t, fx, FILTER_WIDTH),
+                impulse: impulse::cumulative(t, &magnitude),
+            }
+        })
+        .collect();
+    let force =
+        comparison(&curves, "Force on the column, 13 ms filter", "F_x [N]", |c| &c.force, (&measured.t, &measured.v));
+    let impulse = comparison(
+        &curves,
+        "Impulse of |F_x|",
+        "impulse [N s]",
+        |c| &c.impulse,
+        (&measured_impulse.t, &measured_impulse.v),
+    );
+    let mut written = Vec::new();
+    for (name, fig, caption) in
+        [("force.png", force, "filtered force of every variant"), ("impulse.png", impulse, "impulse of every variant")]
+    {
+        fig.draw(&out.join(name)).map_err(|e| e.to_string())?;
+        written.push((name.to_string(), caption.to_string()));
+    }
+    Ok(written)
+}
+
+/// A figure of one quantity of every curve, and the experiment's.
+fn comparison<'a>(
+    curves: &'a [Curve],
+    title: &str,
+    y_label: &'static str,
+    pick: fn(&Curve) -> &[f64],
+    (t, v): (&'a [f64], &'a [f64]),
+) -> Figure<'a> {
+    let mut lines: Vec<Line> = curves
+        .iter()
+        .zip(RUNS.iter().cycle())
+        .map(|(c, &color)| Line { label: c.label.clone(), t: &c.t, v: pick(c), color, width: 2 })
+        .collect();
+    lines.push(Line { label: "experiment".into(), t, v, color: EXPERIMENT, width: 3 });
+    Figure { title: title.into(), x_label: "t [s]", y_label, lines }
 }

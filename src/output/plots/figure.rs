@@ -37,6 +37,17 @@ pub const LIGHT: RGBColor = RGBColor(150, 185, 235);
 pub const SIMULATION: RGBColor = RGBColor(20, 60, 170);
 /// The experiment.
 pub const EXPERIMENT: RGBColor = RGBColor(200, 50, 30);
+/// Lines of several runs in one chart, told apart (none is the experiment's red).
+pub const RUNS: [RGBColor; 8] = [
+    RGBColor(20, 60, 170),
+    RGBColor(40, 150, 60),
+    RGBColor(150, 60, 170),
+    RGBColor(230, 140, 20),
+    RGBColor(20, 160, 170),
+    RGBColor(120, 120, 120),
+    RGBColor(170, 120, 60),
+    RGBColor(0, 0, 0),
+];
 
 impl Figure<'_> {
     /// Draw the figure into `path` (created or replaced).

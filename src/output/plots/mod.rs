@@ -14,7 +14,7 @@ mod table;
 
 pub use error::PlotError;
 pub use experiment::{Experiment, Series, DEFAULT_DIR, SCENARIO_PREFIX};
-pub use figure::{HEIGHT, WIDTH};
+pub use figure::{Figure, Line, EXPERIMENT, HEIGHT, RUNS, WIDTH};
 pub use log_x_chart::{draw_log_x_panels, LogXPanel, PointLine};
 pub use probe_plots::{plot_run, PlotReport};
 pub use table::Table;
