@@ -19,6 +19,7 @@ mod setup;
 mod study;
 mod study_report;
 mod summary;
+mod this_executable;
 
 pub use args::{Cli, Command};
 pub use render::{kind_name, render};

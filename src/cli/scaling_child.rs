@@ -64,7 +64,7 @@ impl ChildRun<'_> {
 
     /// Run it with the running executable and read its report.
     pub fn run(&self) -> Result<BenchReport, ChildError> {
-        let exe = std::env::current_exe().map_err(|e| ChildError::Spawn(e.to_string()))?;
+        let exe = super::this_executable::this_executable().map_err(|e| ChildError::Spawn(e.to_string()))?;
         let out = Command::new(&exe)
             .args(self.args())
             .stdin(Stdio::null())

@@ -121,7 +121,7 @@ fn completed(out: &Path, variant: &str, request: &str) -> bool {
 }
 
 fn start_run(args: &StudyArgs, variant: &str, out: &Path, threads: usize) -> Result<std::process::Child, String> {
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let exe = super::this_executable::this_executable().map_err(|e| e.to_string())?;
     // The child's output goes to a file, not a pipe: a pipe nobody reads while another child is
     // waited for would fill and stall it.
     let log = log_file(&out.join(format!("{variant}.log"))).map_err(|e| e.to_string())?;
