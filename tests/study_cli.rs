@@ -51,12 +51,17 @@ fn a_study_runs_each_variant_once_and_scores_it() {
     let boundary = json[1]["parameters"].as_array().unwrap().iter().find(|p| p[0] == "boundary").cloned();
     assert_eq!(boundary, Some(serde_json::json!(["boundary", "dynamic"])));
 
-    // Again: both kept, nothing run.
-    let again = study(&out, &[]);
+    // Again: both kept, nothing run; the report also written elsewhere, figures beside it.
+    let report_file = out.join("docs").join("test1.md");
+    let again = study(&out, &["--report", report_file.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&again.stderr);
     assert!(again.status.success(), "{stderr}");
     assert_eq!(stderr.matches("completed before, kept").count(), 2, "{stderr}");
     assert!(!stderr.contains("running on"), "{stderr}");
+    let copy = std::fs::read_to_string(&report_file).expect("the report copy");
+    for png in ["test1.force.png", "test1.impulse.png"] {
+        assert!(out.join("docs").join(png).is_file() && copy.contains(&format!("]({png})")), "{png}: {copy}");
+    }
 
     // A different request (another viscosity) runs again.
     let changed = study(&out, &["--set", "viscosity=0.002Pa*s"]);

@@ -164,6 +164,10 @@ pub struct StudyArgs {
     /// The experiment's data folder (default: the scenario's `output.experiment`).
     #[arg(long, value_name = "DIR")]
     pub experiment: Option<PathBuf>,
+    /// Also write the report here (e.g. `docs/validation/spheric-test1.md`), its figures beside
+    /// it as `<name>.force.png` and `<name>.impulse.png`, for committing.
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
 }
 
 #[derive(Args, Debug)]

@@ -91,7 +91,7 @@ pub fn study(args: &StudyArgs) -> Exit {
         .iter()
         .map(|v| VariantRun::read(v, &out.join(v.as_str()), force_probe.map(|p| p.name.as_str())))
         .collect();
-    match write_report(&out, &args.file, &runs, experiment.as_ref()) {
+    match write_report(&out, &args.file, &runs, experiment.as_ref(), args.report.as_deref()) {
         Ok(text) => print!("{text}"),
         Err(e) => {
             eprintln!("error: {e}");

@@ -88,37 +88,58 @@ impl VariantRun {
     }
 }
 
-/// Score every run, write `study.md` and `study.json` into `out`, and return the markdown.
+/// Score every run, write `study.md` (figures `force.png`, `impulse.png`) and `study.json` into
+/// `out`, and the same report to `report` with its figures beside it; return the markdown.
 pub fn write_report(
     out: &Path,
     scenario: &Path,
     runs: &[VariantRun],
     experiment: Option<&Experiment>,
+    report: Option<&Path>,
 ) -> Result<String, String> {
     let runs: Vec<VariantRun> = runs.iter().cloned().map(|r| r.scored(experiment)).collect();
+    let json = serde_json::to_string_pretty(&runs).map_err(|e| e.to_string())?;
+    write_atomically(&out.join("study.json"), json.as_bytes()).map_err(|e| e.to_string())?;
+    let md = report_text(out, "", scenario, &runs, experiment)?;
+    write_atomically(&out.join("study.md"), md.as_bytes()).map_err(|e| e.to_string())?;
+    if let Some(path) = report {
+        let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        crate::output::csv::create_dir(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let stem = path.file_stem().map_or("study".into(), |s| s.to_string_lossy().into_owned());
+        let text = report_text(dir, &format!("{stem}."), scenario, &runs, experiment)?;
+        write_atomically(path, text.as_bytes()).map_err(|e| e.to_string())?;
+    }
+    Ok(md)
+}
+
+/// The report's markdown, its figures drawn into `dir` with names starting with `prefix`.
+fn report_text(
+    dir: &Path,
+    prefix: &str,
+    scenario: &Path,
+    runs: &[VariantRun],
+    experiment: Option<&Experiment>,
+) -> Result<String, String> {
     let mut md = format!(
-        "# Study of `{}`\n\nEach variant's run is in its folder here; the force is scored as \
-         `shared/checks/test1_force.py` scores it{}.\n\n",
+        "# Study of `{}`\n\nWritten by `sphwave study`. Each variant ran into its own folder; the force is \
+         scored as `shared/checks/test1_force.py` scores it{}.\n\n",
         scenario.display(),
         experiment.map_or(" (no experiment: unscored)".to_string(), |e| format!(", against {}", e.dir.display()))
     );
-    md.push_str(&settings_table(&runs));
+    md.push_str(&settings_table(runs));
     for (title, pick) in [
         ("Arrivals lined up", (|r: &VariantRun| r.aligned.as_ref()) as fn(&VariantRun) -> Option<&ForceScore>),
         ("As simulated (no shift)", |r: &VariantRun| r.unshifted.as_ref()),
     ] {
         md.push_str(&format!("\n## {title}\n\n"));
-        md.push_str(&score_table(&runs, pick));
+        md.push_str(&score_table(runs, pick));
     }
     if let Some(e) = experiment {
         md.push_str("\n## Against the experiment, arrivals lined up\n\n");
-        for (file, what) in draw_comparisons(out, &runs, e)? {
+        for (file, what) in draw_comparisons(dir, prefix, runs, e)? {
             md.push_str(&format!("![{what}]({file})\n\n"));
         }
     }
-    write_atomically(&out.join("study.md"), md.as_bytes()).map_err(|e| e.to_string())?;
-    let json = serde_json::to_string_pretty(&runs).map_err(|e| e.to_string())?;
-    write_atomically(&out.join("study.json"), json.as_bytes()).map_err(|e| e.to_string())?;
     Ok(md)
 }
 
@@ -187,7 +208,12 @@ struct Curve {
 
 /// `force.png` (13 ms filtered force) and `impulse.png` (cumulative impulse of |F_x|) of every
 /// scored run, moved by its aligning shift, over the experiment; (file name, caption) of each.
-fn draw_comparisons(out: &Path, runs: &[VariantRun], e: &Experiment) -> Result<Vec<(String, String)>, String> {
+fn draw_comparisons(
+    out: &Path,
+    prefix: &str,
+    runs: &[VariantRun],
+    e: &Experiment,
+) -> Result<Vec<(String, String)>, String> {
     let (Some(measured), Some(measured_impulse)) = (e.filtered_force(), e.impulse()) else { return Ok(Vec::new()) };
     let curves: Vec<Curve> = runs
         .iter()
@@ -215,8 +241,9 @@ fn draw_comparisons(out: &Path, runs: &[VariantRun], e: &Experiment) -> Result<V
     for (name, fig, caption) in
         [("force.png", force, "filtered force of every variant"), ("impulse.png", impulse, "impulse of every variant")]
     {
-        fig.draw(&out.join(name)).map_err(|e| e.to_string())?;
-        written.push((name.to_string(), caption.to_string()));
+        let name = format!("{prefix}{name}");
+        fig.draw(&out.join(&name)).map_err(|e| e.to_string())?;
+        written.push((name, caption.to_string()));
     }
     Ok(written)
 }
