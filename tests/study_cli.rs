@@ -59,6 +59,12 @@ fn a_study_runs_each_variant_once_and_scores_it() {
     assert_eq!(stderr.matches("completed before, kept").count(), 2, "{stderr}");
     assert!(!stderr.contains("running on"), "{stderr}");
     let copy = std::fs::read_to_string(&report_file).expect("the report copy");
+    // Text written under the hand-written marker survives the next regeneration.
+    std::fs::write(&report_file, format!("{copy}\nThe bore arrives early.\n")).unwrap();
+    assert!(study(&out, &["--report", report_file.to_str().unwrap()]).status.success());
+    let regenerated = std::fs::read_to_string(&report_file).unwrap();
+    assert!(regenerated.contains("Written by hand from here on") && regenerated.ends_with("The bore arrives early.\n"));
+    assert_eq!(regenerated.matches("# Study of").count(), 1, "{regenerated}");
     for png in ["test1.force.png", "test1.impulse.png"] {
         assert!(out.join("docs").join(png).is_file() && copy.contains(&format!("]({png})")), "{png}: {copy}");
     }

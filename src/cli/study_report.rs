@@ -88,6 +88,9 @@ impl VariantRun {
     }
 }
 
+/// The line after which a committed report is written by hand and kept when regenerated.
+pub const HAND_WRITTEN: &str = "<!-- Written by hand from here on: `sphwave study --report` keeps it. -->";
+
 /// Score every run, write `study.md` (figures `force.png`, `impulse.png`) and `study.json` into
 /// `out`, and the same report to `report` with its figures beside it; return the markdown.
 pub fn write_report(
@@ -106,7 +109,13 @@ pub fn write_report(
         let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
         crate::output::csv::create_dir(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let stem = path.file_stem().map_or("study".into(), |s| s.to_string_lossy().into_owned());
-        let text = report_text(dir, &format!("{stem}."), scenario, &runs, experiment)?;
+        let mut text = report_text(dir, &format!("{stem}."), scenario, &runs, experiment)?;
+        // What people wrote below the marker in the last report (the reading of the numbers)
+        // is kept; without the marker, it is added for them to write under.
+        let kept =
+            std::fs::read_to_string(path).ok().and_then(|old| old.find(HAND_WRITTEN).map(|at| old[at..].to_string()));
+        text.push('\n');
+        text.push_str(&kept.unwrap_or_else(|| format!("{HAND_WRITTEN}\n")));
         write_atomically(path, text.as_bytes()).map_err(|e| e.to_string())?;
     }
     Ok(md)
