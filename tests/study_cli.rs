@@ -33,7 +33,12 @@ fn a_study_runs_each_variant_once_and_scores_it() {
     }
     let report = std::fs::read_to_string(out.join("study.md")).expect("study.md");
     assert!(report.contains("## Arrivals lined up") && report.contains("## As simulated (no shift)"), "{report}");
-    assert_eq!(report.lines().filter(|l| l.starts_with("| A ")).count(), 3, "settings and two scores: {report}");
+    assert_eq!(
+        report.lines().filter(|l| l.starts_with("| A ")).count(),
+        4,
+        "settings, two scores and the cost table: {report}"
+    );
+    assert!(report.contains("](cost.png)"), "{report}");
     for png in ["force.png", "impulse.png"] {
         let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(out.join(png)).expect(png)));
         let info = decoder.read_info().expect("a PNG").info().clone();
@@ -86,4 +91,77 @@ fn an_unknown_variant_is_a_usage_error_naming_the_declared_ones() {
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("no variant `Z`") && stderr.contains("A, B, C, F, H, I, J, K"), "{stderr}");
+}
+
+fn sphwave(args: &[&str], out: &Path, extra: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .args(extra)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("sphwave runs")
+}
+
+const GRID: [&str; 6] =
+    ["study", "scenarios/spheric_test1.wave", "--grid", "boundary=repulsive", "--grid", "dp=60mm,50mm"];
+
+#[test]
+fn a_grid_runs_every_point_charts_its_cost_and_another_study_takes_its_runs_over() {
+    let out = scratch("study-grid");
+    let reference = "docs/validation/reference/dualsphysics-5.4-test1.csv";
+    let first = sphwave(&GRID, &out, &["--reference", reference]);
+    let stderr = String::from_utf8_lossy(&first.stderr);
+    assert!(first.status.success(), "{stderr}");
+    for point in ["boundary=repulsive,dp=60mm", "boundary=repulsive,dp=50mm"] {
+        assert!(out.join(point).join("manifest.json").is_file(), "{point}: {stderr}");
+    }
+    let report = std::fs::read_to_string(out.join("study.md")).expect("study.md");
+    assert!(report.contains("## Cost against accuracy") && report.contains("](cost.png)"), "{report}");
+    // Each run once in the cost table, beside both rows of the reference file.
+    assert_eq!(report.lines().filter(|l| l.starts_with("| boundary=repulsive,dp=50mm ")).count(), 4, "{report}");
+    assert_eq!(report.lines().filter(|l| l.starts_with("| DualSPHysics 5.4 ")).count(), 2, "{report}");
+    assert!(!out.join("force.png").exists(), "a grid draws no history plots");
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(out.join("cost.png")).unwrap()));
+    assert!(decoder.read_info().expect("a PNG").info().width > 1200);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("study.json")).unwrap()).unwrap();
+    assert_eq!(json[1]["grid"], serde_json::json!([["boundary", "repulsive"], ["dp", "50mm"]]));
+
+    // A second study with one of those points runs nothing: the same run (here reached as a
+    // declared variant, A at 60 mm) is taken over from the first.
+    let second = scratch("study-grid-reuse");
+    let again = sphwave(
+        &["study", "scenarios/spheric_test1.wave", "--only", "A", "--set", "dp=60mm"],
+        &second,
+        &["--reuse", out.to_str().unwrap()],
+    );
+    let stderr = String::from_utf8_lossy(&again.stderr);
+    assert!(again.status.success(), "{stderr}");
+    assert!(stderr.contains("study     A: the same run was made in") && !stderr.contains("running on"), "{stderr}");
+    assert!(second.join("A").join("probes").join("column_force.csv").is_file(), "{stderr}");
+    assert!(std::fs::read_to_string(second.join("A.reused")).unwrap().contains("boundary=repulsive,dp=60mm"));
+    // Another viscosity is not the same run.
+    let other = sphwave(
+        &["study", "scenarios/spheric_test1.wave", "--only", "A", "--set", "dp=60mm", "--set", "viscosity=0.002Pa*s"],
+        &scratch("study-grid-other"),
+        &["--reuse", out.to_str().unwrap()],
+    );
+    assert!(String::from_utf8_lossy(&other.stderr).contains("study     A: running on"));
+}
+
+#[test]
+fn a_bad_grid_stops_the_study_before_anything_runs() {
+    let out = scratch("study-bad-grid");
+    let no_values = sphwave(&["study", "scenarios/spheric_test1.wave", "--grid", "dp"], &out, &[]);
+    assert_eq!(no_values.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&no_values.stderr).contains("names no values"));
+    // The second point is out of range: the first must not have run either.
+    let negative = sphwave(&["study", "scenarios/spheric_test1.wave", "--grid", "dp=60mm,-5mm"], &out, &[]);
+    let stderr = String::from_utf8_lossy(&negative.stderr);
+    assert_eq!(negative.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("dp=-5mm is not a valid scene") && !stderr.contains("running on"), "{stderr}");
+    let with_only = sphwave(&["study", "scenarios/spheric_test1.wave", "--grid", "dp=60mm", "--only", "A"], &out, &[]);
+    assert_eq!(with_only.status.code(), Some(2));
 }

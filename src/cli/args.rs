@@ -147,6 +147,16 @@ pub struct StudyArgs {
     /// Only these variants, comma separated (default: all, in the scenario's order).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     pub only: Vec<String>,
+    /// Instead of the variants, run every combination of these parameter values, the last
+    /// `--grid` varying fastest: `--grid boundary=repulsive,dynamic --grid dp=20mm,12mm`.
+    /// Repeatable, one parameter each.
+    #[arg(long, value_name = "NAME=V1,V2,...")]
+    pub grid: Vec<String>,
+    /// Scores of another code to set beside the runs in the speed–accuracy table and chart: a
+    /// CSV `label,wall_s,peak,plateau,impulse_0_6,impulse_1_2,impulse_2_0,nrmse` (relative
+    /// errors with arrivals aligned; `#` lines are comments).
+    #[arg(long, value_name = "CSV")]
+    pub reference: Option<PathBuf>,
     /// Variants run at the same time, each with cores / JOBS threads.
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub jobs: u64,
@@ -158,6 +168,10 @@ pub struct StudyArgs {
     /// `runs/<scenario file stem>-study/`).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Take over a completed run from this other study folder instead of running it again, when
+    /// it is the same run (same scenario bytes, every parameter at the same value). Repeatable.
+    #[arg(long, value_name = "DIR")]
+    pub reuse: Vec<PathBuf>,
     /// Run again even the variants whose run completed.
     #[arg(long)]
     pub rerun: bool,

@@ -21,6 +21,12 @@ pub struct Loaded {
 
 /// Load, parse and check; diagnostics go to stderr. Errors give exit 1, an unreadable file 2.
 pub fn load(args: &ScenarioArgs) -> Result<Loaded, Exit> {
+    load_showing(args, true)
+}
+
+/// As [`load`], printing warnings only if `show_warnings` (errors always): a study checks each of
+/// its points, and the scenario's warnings were shown once already.
+pub fn load_showing(args: &ScenarioArgs, show_warnings: bool) -> Result<Loaded, Exit> {
     let shown = args.file.display().to_string();
     let bytes = std::fs::read(&args.file).map_err(|e| {
         eprintln!("error: cannot read scenario `{shown}`: {e}");
@@ -38,7 +44,7 @@ pub fn load(args: &ScenarioArgs) -> Result<Loaded, Exit> {
     let options = BuildOptions { name, variant: args.changes.variant.clone(), overrides };
     let checked = check_scenario(&shown, &bytes, &options, &HostCatalog::from_env());
     let diagnostics: Vec<&Diagnostic> = bad.iter().chain(&checked.diagnostics).collect();
-    for d in &diagnostics {
+    for d in diagnostics.iter().filter(|d| show_warnings || d.is_error()) {
         eprint!("{}", render(d, &checked.source, &args.changes.set));
     }
     let errors = diagnostics.iter().filter(|d| d.is_error()).count();

@@ -4,6 +4,7 @@ mod args;
 mod bench;
 mod bench_report;
 mod check;
+mod cost_accuracy;
 mod load;
 mod markdown;
 mod performance_page;
@@ -17,7 +18,9 @@ mod scaling_child;
 mod scaling_report;
 mod setup;
 mod study;
+mod study_plan;
 mod study_report;
+mod study_reuse;
 mod summary;
 mod this_executable;
 

@@ -6,17 +6,23 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use super::cost_accuracy;
 use super::markdown::{count, table, Align};
+use super::study_plan::PlannedRun;
 use crate::output::plots::{Experiment, Figure, Line, Table, EXPERIMENT, RUNS};
 use crate::output::{write_atomically, Manifest, RecordedValue};
 use crate::signal::{filter, impulse};
 use crate::validation::force_score::FILTER_WIDTH;
 use crate::validation::force_score::{score, ForceScore, Samples, Shift};
+use crate::validation::reference_scores::ReferenceScore;
 
-/// One variant as its run folder holds it.
+/// One variant (or grid point) as its run folder holds it.
 #[derive(Debug, Clone, Serialize)]
 pub struct VariantRun {
+    /// The variant's name or the grid point (`dp=12mm,boundary=dynamic`).
     pub variant: String,
+    /// The grid point as (parameter, value); empty for a declared variant.
+    pub grid: Vec<(String, String)>,
     /// `completed`, `failed: ...`, or `not run`.
     pub status: String,
     /// (name, value with unit) of every parameter in force.
@@ -32,7 +38,8 @@ pub struct VariantRun {
 
 impl VariantRun {
     /// Read `folder`'s manifest and the raw F_x of the force probe `probe`.
-    pub fn read(variant: &str, folder: &Path, probe: Option<&str>) -> VariantRun {
+    pub fn read(planned: &PlannedRun, folder: &Path, probe: Option<&str>) -> VariantRun {
+        let (variant, grid) = (planned.name.as_str(), planned.grid.clone());
         let manifest =
             std::fs::read_to_string(folder.join("manifest.json")).ok().and_then(|t| Manifest::from_json(&t).ok());
         let force = probe
@@ -41,6 +48,7 @@ impl VariantRun {
         let Some(m) = manifest else {
             return VariantRun {
                 variant: variant.into(),
+                grid,
                 status: "not run".into(),
                 parameters: Vec::new(),
                 particles: 0,
@@ -66,6 +74,7 @@ impl VariantRun {
             .collect();
         VariantRun {
             variant: variant.into(),
+            grid,
             status: String::from(m.run.status.clone()),
             parameters,
             particles: m.particles.fluid + m.particles.boundary.iter().map(|b| b.count).sum::<usize>(),
@@ -91,25 +100,33 @@ impl VariantRun {
 /// The line after which a committed report is written by hand and kept when regenerated.
 pub const HAND_WRITTEN: &str = "<!-- Written by hand from here on: `sphwave study --report` keeps it. -->";
 
-/// Score every run, write `study.md` (figures `force.png`, `impulse.png`) and `study.json` into
-/// `out`, and the same report to `report` with its figures beside it; return the markdown.
+/// What a report is about besides its runs.
+pub struct ReportRequest<'a> {
+    pub scenario: &'a Path,
+    pub experiment: Option<&'a Experiment>,
+    /// Another code's scores, set beside the runs' in the speed–accuracy table and chart.
+    pub references: &'a [ReferenceScore],
+}
+
+/// Score every run, write `study.md` (figures `force.png`, `impulse.png`, `cost.png`) and
+/// `study.json` into `out`, and the same report to `report` with its figures beside it; return
+/// the markdown.
 pub fn write_report(
     out: &Path,
-    scenario: &Path,
     runs: &[VariantRun],
-    experiment: Option<&Experiment>,
+    request: &ReportRequest,
     report: Option<&Path>,
 ) -> Result<String, String> {
-    let runs: Vec<VariantRun> = runs.iter().cloned().map(|r| r.scored(experiment)).collect();
+    let runs: Vec<VariantRun> = runs.iter().cloned().map(|r| r.scored(request.experiment)).collect();
     let json = serde_json::to_string_pretty(&runs).map_err(|e| e.to_string())?;
     write_atomically(&out.join("study.json"), json.as_bytes()).map_err(|e| e.to_string())?;
-    let md = report_text(out, "", scenario, &runs, experiment)?;
+    let md = report_text(out, "", &runs, request)?;
     write_atomically(&out.join("study.md"), md.as_bytes()).map_err(|e| e.to_string())?;
     if let Some(path) = report {
         let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
         crate::output::csv::create_dir(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let stem = path.file_stem().map_or("study".into(), |s| s.to_string_lossy().into_owned());
-        let mut text = report_text(dir, &format!("{stem}."), scenario, &runs, experiment)?;
+        let mut text = report_text(dir, &format!("{stem}."), &runs, request)?;
         // What people wrote below the marker in the last report (the reading of the numbers)
         // is kept; without the marker, it is added for them to write under.
         let kept =
@@ -122,13 +139,8 @@ pub fn write_report(
 }
 
 /// The report's markdown, its figures drawn into `dir` with names starting with `prefix`.
-fn report_text(
-    dir: &Path,
-    prefix: &str,
-    scenario: &Path,
-    runs: &[VariantRun],
-    experiment: Option<&Experiment>,
-) -> Result<String, String> {
+fn report_text(dir: &Path, prefix: &str, runs: &[VariantRun], request: &ReportRequest) -> Result<String, String> {
+    let (scenario, experiment) = (request.scenario, request.experiment);
     let mut md = format!(
         "# Study of `{}`\n\nWritten by `sphwave study`. Each variant ran into its own folder; the force is \
          scored as `shared/checks/test1_force.py` scores it{}.\n\n",
@@ -144,10 +156,15 @@ fn report_text(
         md.push_str(&score_table(runs, pick));
     }
     if let Some(e) = experiment {
-        md.push_str("\n## Against the experiment, arrivals lined up\n\n");
-        for (file, what) in draw_comparisons(dir, prefix, runs, e)? {
-            md.push_str(&format!("![{what}]({file})\n\n"));
+        // A grid's many runs would make the history plots unreadable: its chart is the
+        // speed–accuracy one.
+        if runs.iter().all(|r| r.grid.is_empty()) {
+            md.push_str("\n## Against the experiment, arrivals lined up\n\n");
+            for (file, what) in draw_comparisons(dir, prefix, runs, e)? {
+                md.push_str(&format!("![{what}]({file})\n\n"));
+            }
         }
+        md.push_str(&cost_accuracy::section(dir, prefix, runs, request.references)?);
     }
     Ok(md)
 }

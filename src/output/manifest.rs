@@ -174,7 +174,8 @@ impl Manifest {
     }
 }
 
-fn param_record(p: &crate::scene::ResolvedParam) -> ParamRecord {
+/// How a run records a parameter in force (also what a study compares runs by).
+pub fn param_record(p: &crate::scene::ResolvedParam) -> ParamRecord {
     let (value, unit) = match &p.value {
         ParamValue::Quantity(q) => (RecordedValue::Number(q.value), Some(q.dim.si_symbol().to_string())),
         ParamValue::Word(w) => (RecordedValue::Word(w.clone()), None),

@@ -14,7 +14,7 @@ pub mod vtk;
 pub use atomic::{log_file, write_atomically};
 pub use error::OutputError;
 pub use manifest::{
-    BodyParticles, Manifest, ParamRecord, ParticleRecord, PluginRecord, RecordedValue, RunRecord, RunStatus,
-    ScenarioRecord,
+    param_record, BodyParticles, Manifest, ParamRecord, ParticleRecord, PluginRecord, RecordedValue, RunRecord,
+    RunStatus, ScenarioRecord,
 };
 pub use run_folder::RunFolder;

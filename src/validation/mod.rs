@@ -2,3 +2,4 @@
 //! project's independent checkers score them.
 
 pub mod force_score;
+pub mod reference_scores;
