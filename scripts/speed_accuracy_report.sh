@@ -9,8 +9,9 @@
 # instead of run again (`--reuse`); those folders need not exist.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exe="${CARGO_TARGET_DIR:-target}/release/sphwave"
-cargo build --release --workspace
+# SPHWAVE=PATH runs that executable (its plugins beside it) instead of building one.
+exe="${SPHWAVE:-${CARGO_TARGET_DIR:-target}/release/sphwave}"
+[ -n "${SPHWAVE:-}" ] || cargo build --release --workspace
 "$exe" study scenarios/spheric_test1.wave \
   --grid sound_factor=10,20 --grid boundary=repulsive,dynamic --grid dp=20mm,16mm,12mm,10mm \
   --out "${SPEED_ACCURACY_OUT:-runs/test1-speed-accuracy}" \

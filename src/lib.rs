@@ -6,6 +6,7 @@
 
 pub mod cli;
 pub mod frontend;
+pub mod health;
 pub mod kernel;
 pub mod math;
 pub mod neighbors;

@@ -41,6 +41,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
         end_time: 1.0,
         gravity: Vec3::new(0.0, 0.0, -9.81),
         boundary: plugin("repulsive"),
+        health: HealthLimits::default(),
     };
     Scene {
         name: "test".into(),

@@ -309,7 +309,7 @@ fn a_plugin_of_the_other_role_is_not_found() {
 #[test]
 fn bad_plugins_are_listed_from_file_names_without_loading() {
     let search = PluginSearch::with_dirs(vec![common::build_bad_plugins()]);
-    assert_eq!(available(&search, Role::Eos), ["nan", "no_descriptor", "panics", "wrong_abi"]);
+    assert_eq!(available(&search, Role::Eos), ["nan", "nan_later", "no_descriptor", "panics", "wrong_abi"]);
     assert!(available(&search, Role::Boundary).is_empty());
 }
 

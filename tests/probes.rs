@@ -57,6 +57,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             end_time: 1.0,
             gravity: Vec3::new(0.0, 0.0, -G),
             boundary: plugin("repulsive"),
+            health: HealthLimits::default(),
         },
         probes,
         output: OutputSettings { vtk: None, probe_csv: csv, experiment: None },

@@ -40,8 +40,11 @@ pub enum Exit {
     Usage,
     /// A run stopped by Ctrl-C; what it wrote is kept (exit 3).
     Interrupted,
-    /// A run that failed (unstable, a plugin fault, a file that cannot be written) (exit 4).
+    /// A run that failed (a plugin fault, a file that cannot be written) (exit 4).
     RunFailed,
+    /// A run the health monitor stopped: it went unstable (exit 5). Its outputs and a report
+    /// (`failure.txt`) are kept.
+    Unstable,
     /// A bug inside sphwave (exit 70).
     Internal,
 }
@@ -54,6 +57,7 @@ impl Exit {
             Exit::Usage => 2,
             Exit::Interrupted => 3,
             Exit::RunFailed => 4,
+            Exit::Unstable => 5,
             Exit::Internal => 70,
         }
     }

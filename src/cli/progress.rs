@@ -64,6 +64,14 @@ impl Progress {
         }
     }
 
+    /// A line for the user while the run goes on (a health warning), above the bar if any.
+    pub fn note(&self, line: &str) {
+        match &self.bar {
+            Some(bar) => bar.println(line),
+            None => eprintln!("{line}"),
+        }
+    }
+
     /// Take the bar off the terminal, before the run's summary is printed.
     pub fn finish(&self) {
         if let Some(bar) = &self.bar {

@@ -10,8 +10,10 @@ use super::run_summary::{summary_of_run, RunReport};
 use super::setup::{load_plugins, set_threads, start_simulation};
 use super::summary::print_summary;
 use super::Exit;
+use crate::health::{failure_text, Failure, HealthMonitor};
+use crate::output::csv::CsvWriter;
 use crate::output::vtk::VtkWriter;
-use crate::output::{Manifest, RunFolder, RunStatus};
+use crate::output::{write_atomically, Manifest, RunFolder, RunStatus};
 use crate::particles::fill;
 use crate::probes::ProbeSet;
 use crate::units::{parse_unit, Dim};
@@ -79,6 +81,16 @@ pub fn run(args: &RunArgs) -> Exit {
         }
     };
 
+    let mut health = HealthMonitor::new(scene, &loaded.layout, &sim);
+    let mut failure: Option<Box<Failure>> = None;
+    let mut health_log = match health_log(scene, folder.root()) {
+        Ok(log) => log,
+        Err(e) => {
+            eprintln!("error: cannot create health.csv in {}: {e}", folder.root().display());
+            return Exit::Usage;
+        }
+    };
+
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     // Without a handler (e.g. one already installed in this process) Ctrl-C simply kills.
@@ -102,8 +114,37 @@ pub fn run(args: &RunArgs) -> Exit {
         if let Err(e) = sim.step() {
             break RunStatus::Failed(e.to_string());
         }
+        // The failing state is sampled too: the probes then end where the run did.
+        let verdict = health.check(&sim);
         if let Err(e) = probes.sample(&sim.view()) {
             break RunStatus::Failed(format!("writing probes: {e}"));
+        }
+        if let (Some(log), Some(r)) = (health_log.as_mut(), health.last_record()) {
+            let row =
+                [r.time_s, r.step as f64, r.dt_s, r.density_error, r.energy_drift, r.crossed as f64, r.outside as f64];
+            if let Err(e) = log.row(&row) {
+                break RunStatus::Failed(format!("writing health.csv: {e}"));
+            }
+        }
+        match verdict {
+            Ok(warnings) => {
+                for w in warnings {
+                    let line = format!("t = {:.6} s: {}: {}", w.time_s, w.monitor.name(), w.message);
+                    progress.note(&format!("warning: {line}"));
+                    manifest.run.warnings.push(line);
+                }
+            }
+            Err(f) => {
+                let status = RunStatus::Failed(format!(
+                    "{}: {} (step {}, t = {:.6} s)",
+                    f.monitor.name(),
+                    f.message,
+                    f.step,
+                    f.time_s
+                ));
+                failure = Some(f);
+                break status;
+            }
         }
         progress.update(sim.time, sim.steps, sim.dt, sim.dt_limit);
     };
@@ -114,6 +155,10 @@ pub fn run(args: &RunArgs) -> Exit {
         _ => vtk.write_last_frame(&sim),
     };
     let wall = started.elapsed().as_secs_f64();
+    let failure_report = failure.as_deref().map(|f| write_failure(folder.root(), f));
+    if let Some(Err(e)) = health_log.as_mut().map(|log| log.flush()) {
+        eprintln!("error: writing health.csv: {e}");
+    }
     let summaries = probes.finish();
     if let Ok(s) = &summaries {
         manifest.probes = s.clone();
@@ -154,6 +199,18 @@ pub fn run(args: &RunArgs) -> Exit {
         eprintln!("error: {e}");
         return Exit::RunFailed;
     }
+    if let (Some(f), Some(written)) = (failure.as_deref(), failure_report) {
+        eprint!("{}", failure_text(f));
+        match written {
+            Ok(path) => eprintln!("       the report is in {}", path.display()),
+            Err(e) => eprintln!("error: writing the failure report: {e}"),
+        }
+        eprintln!(
+            "       everything written until then is in {}, with a last VTK frame of this state",
+            folder.root().display()
+        );
+        return Exit::Unstable;
+    }
     match status {
         RunStatus::Completed => Exit::Success,
         RunStatus::Interrupted => Exit::Interrupted,
@@ -164,6 +221,24 @@ pub fn run(args: &RunArgs) -> Exit {
         }
         RunStatus::Running => Exit::Internal,
     }
+}
+
+/// `health.csv`, when the scene asks for it (`health { log = true }`).
+fn health_log(scene: &crate::scene::Scene, root: &std::path::Path) -> std::io::Result<Option<CsvWriter>> {
+    if !(scene.solver.health.enabled && scene.solver.health.log) {
+        return Ok(None);
+    }
+    let header = ["t", "step", "dt", "density_error", "energy_drift", "crossed", "outside"];
+    CsvWriter::create(&root.join("health.csv"), &header).map(Some)
+}
+
+/// `failure.txt` (as printed) and `failure.json` in the run folder; the text file's path.
+fn write_failure(root: &std::path::Path, f: &Failure) -> Result<std::path::PathBuf, String> {
+    let text = root.join("failure.txt");
+    write_atomically(&text, failure_text(f).as_bytes()).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(f).map_err(|e| e.to_string())?;
+    write_atomically(&root.join("failure.json"), json.as_bytes()).map_err(|e| e.to_string())?;
+    Ok(text)
 }
 
 fn parse_time(text: &str) -> Result<f64, String> {

@@ -81,6 +81,9 @@ pub struct RunRecord {
     /// All particles (fluid and boundary) × steps / wall time: the throughput figure of SPH
     /// codes, defined as `sphwave bench` and the run summary define it.
     pub particle_steps_per_s: Real,
+    /// What the health monitor warned of, each `t = ... s: monitor: message`.
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
 /// How the run ended; written as `running`, `completed`, `interrupted` or `failed: <reason>`.
@@ -152,6 +155,7 @@ impl Manifest {
                 steps: 0,
                 simulated_time_s: 0.0,
                 particle_steps_per_s: 0.0,
+                warnings: Vec::new(),
             },
             probes: Vec::new(),
         }
@@ -161,7 +165,9 @@ impl Manifest {
     pub fn finish(&mut self, status: RunStatus, wall_time_s: Real, steps: u64, simulated_time_s: Real) {
         let particles = self.particles.fluid + self.particles.boundary.iter().map(|b| b.count).sum::<usize>();
         let throughput = if wall_time_s > 0.0 { particles as Real * steps as Real / wall_time_s } else { 0.0 };
-        self.run = RunRecord { status, wall_time_s, steps, simulated_time_s, particle_steps_per_s: throughput };
+        let warnings = std::mem::take(&mut self.run.warnings);
+        self.run =
+            RunRecord { status, wall_time_s, steps, simulated_time_s, particle_steps_per_s: throughput, warnings };
     }
 
     pub fn to_json(&self) -> String {

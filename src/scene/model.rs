@@ -181,6 +181,57 @@ pub struct SolverSettings {
     pub gravity: Vec3,
     /// Boundary model plugin.
     pub boundary: PluginChoice,
+    /// What the health monitor watches for (`solver { health { ... } }`).
+    pub health: HealthLimits,
+}
+
+/// Where the health monitor warns and where it stops a run. Shares are fractions (0.01 = 1 %).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HealthLimits {
+    /// Off only when the scenario says `enabled = false`.
+    pub enabled: bool,
+    /// Write every step's figures to `health.csv` (`log = true`).
+    pub log: bool,
+    /// Largest |ρ/ρ0 − 1| of a fluid particle before a warning: the seed's weak
+    /// compressibility assumption (1 %).
+    pub density_warning: Real,
+    /// ... before the run stops.
+    pub density_limit: Real,
+    /// The run stops when the time step falls below this share of the first one.
+    pub dt_collapse: Real,
+    /// Mechanical energy gained beyond the work of moving bodies, as a share of the fluid's
+    /// potential energy above the tank floor at t = 0: a warning, then a stop. A stable run only
+    /// loses energy (viscosity dissipates it).
+    pub energy_warning: Real,
+    pub energy_limit: Real,
+    /// Share of the fluid particles behind a wall surface (through a wall) before the run stops;
+    /// the first one is warned of.
+    pub crossing_limit: Real,
+    /// Share of the fluid particles outside the domain before the run stops; the first one is
+    /// warned of.
+    pub leaving_limit: Real,
+}
+
+impl Default for HealthLimits {
+    fn default() -> Self {
+        HealthLimits {
+            enabled: true,
+            log: false,
+            density_warning: 0.01,
+            // An impact compresses water by about v/c (the water-hammer relation): 10 % where the
+            // sound speed is the seed's 10 x the largest speed. SPHERIC Test 1 at 30 mm reaches
+            // 12-13 % in single particles with either boundary; far past that the sound speed is
+            // too low for the flow.
+            density_limit: 0.25,
+            dt_collapse: 0.05,
+            // The repulsive wall's force field holds energy the budget does not count: at 30 mm
+            // the fluid gains up to 8 % from it in the first 50 ms.
+            energy_warning: 0.10,
+            energy_limit: 0.50,
+            crossing_limit: 0.001,
+            leaving_limit: 0.01,
+        }
+    }
 }
 
 /// How the chosen boundary model wants its particles laid out.

@@ -18,7 +18,7 @@ pub use error::SolverError;
 pub use models::{EquationOfState, WallModel, WallTraits};
 pub use physics::{xi, Physics};
 pub use rates::RateSummary;
-pub use simulation::Simulation;
+pub use simulation::{grid_domain, Simulation};
 pub use stage_times::StageTimes;
 pub use state::{BoundaryState, FluidState, WallSite};
 pub use timestep::{time_step, StepLimit};

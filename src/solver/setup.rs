@@ -37,14 +37,17 @@ fn invert_eos(eos: &dyn EquationOfState, rho0: Real, targets: &[Real]) -> Result
     let (mut lo, mut hi, mut p) = (Vec::new(), Vec::new(), Vec::new());
     for batch in targets.chunks(BATCH) {
         lo.clear();
-        lo.resize(batch.len(), 0.8 * rho0);
+        lo.resize(batch.len(), 0.5 * rho0);
         hi.clear();
-        hi.resize(batch.len(), 1.2 * rho0);
+        hi.resize(batch.len(), 2.0 * rho0);
         let start = densities.len();
         densities.resize(start + batch.len(), rho0);
         let mid = &mut densities[start..];
         p.resize(batch.len(), 0.0);
-        for _ in 0..60 {
+        // 0.5 to 2 ρ0: room for a sound speed so low that water compresses by tens of percent
+        // under its own weight (the health monitor then says so at the first step); 62 halvings
+        // resolve it to a few 1e-16 ρ0.
+        for _ in 0..62 {
             for i in 0..mid.len() {
                 mid[i] = 0.5 * (lo[i] + hi[i]);
             }

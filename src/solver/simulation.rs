@@ -329,7 +329,7 @@ impl Simulation {
 
 /// Where particles can be: the tank with its boundary layers, and above an open top room for
 /// splashes. Particles beyond are clamped into the border cells, never lost.
-fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
+pub fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
     let tank = scene.tank.shape;
     let mut domain = tank.expanded(6.0 * dp);
     if scene.tank.open_top {

@@ -29,6 +29,8 @@ const UNITS: &[(&str, f64, Dim)] = &[
     ("kPa", 1e3, Dim::PRESSURE),
     ("MPa", 1e6, Dim::PRESSURE),
     ("bar", 1e5, Dim::PRESSURE),
+    // A share: `density_warning = 1 %`.
+    ("%", 0.01, Dim::NONE),
 ];
 
 /// Symbols known to the unit parser, for "did you mean" hints.
@@ -39,6 +41,10 @@ pub fn known_symbols() -> impl Iterator<Item = &'static str> {
 /// Parse a product/quotient of unit symbols with integer powers into (factor to SI, dimension).
 /// Everything after the first `/` divides, as engineers write `kg/m^3` or `m/s^2`.
 pub fn parse_unit(text: &str) -> Result<(f64, Dim), UnitError> {
+    // A share stands alone: `1 %`, never `%/s`.
+    if let Some(&(_, f, d)) = UNITS.iter().find(|u| u.0 == "%" && text == "%") {
+        return Ok((f, d));
+    }
     let mut factor = 1.0;
     let mut dim = Dim::NONE;
     let mut dividing = false;
@@ -123,6 +129,13 @@ mod tests {
         assert_eq!(parse_unit("m/s^2").unwrap().1, Dim::ACCELERATION);
         let (f, d) = parse_unit("g/cm^3").unwrap();
         assert!((f - 1000.0).abs() < 1e-9 && d == Dim::DENSITY);
+    }
+
+    #[test]
+    fn a_percent_is_a_hundredth_and_stands_alone() {
+        assert_eq!(parse_unit("%").unwrap(), (0.01, Dim::NONE));
+        assert!(parse_unit("%/s").is_err());
+        assert!(parse_unit("m*%").is_err());
     }
 
     #[test]

@@ -31,7 +31,7 @@ pub fn cargo_build(manifest: &Path, target_dir: &Path) -> PathBuf {
 }
 
 /// Builds `tests/bad-plugins/` once per test binary; returns the directory of its libraries
-/// (`libsphwave_eos_{wrong_abi,no_descriptor,panics,nan}.so`).
+/// (`libsphwave_eos_{wrong_abi,no_descriptor,panics,nan,nan_later}.so`).
 #[allow(dead_code)] // not every test binary uses every helper
 pub fn build_bad_plugins() -> PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();

@@ -1,16 +1,16 @@
 use crate::math::Vec3;
-use crate::scenario::syntax::{Entity, ValueKind};
+use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{PluginChoice, SolverSettings};
+use crate::scene::model::{HealthLimits, PluginChoice, SolverSettings};
 use crate::units::Dim;
 
-/// `solver { spacing smoothing cfl end_time gravity boundary }`. The boundary plugin's settings
+/// `solver { spacing smoothing cfl end_time gravity boundary health { ... } }`. The boundary plugin's settings
 /// are attached later from its `plugin` block.
 /// Returns the settings and the span of the boundary model's name.
 pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
-    let keys = ["spacing", "smoothing", "cfl", "end_time", "gravity", "boundary"];
+    let keys = ["spacing", "smoothing", "cfl", "end_time", "gravity", "boundary", "health"];
     let f = Fields::new(cx, &e.body, "the solver", e.keyword.span, &keys);
     let spacing = f.require(cx, "spacing", "12 mm").and_then(|v| cx.positive(v, "spacing", Dim::LENGTH));
     let end_time = f.require(cx, "end_time", "2 s").and_then(|v| cx.positive(v, "end_time", Dim::TIME));
@@ -42,6 +42,10 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
             _ => cx.positive(v, "smoothing", Dim::LENGTH),
         },
     };
+    let health = match f.get("health") {
+        Some(v) => lower_health(cx, v),
+        None => Some(HealthLimits::default()),
+    };
     let (boundary, boundary_span) = boundary?;
     let settings = SolverSettings {
         spacing,
@@ -50,6 +54,82 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
         end_time: end_time?,
         gravity: gravity?,
         boundary: PluginChoice { name: boundary, settings: Vec::new() },
+        health: health?,
     };
     Some((settings, boundary_span))
+}
+
+/// `health { enabled log density_warning density_limit dt_collapse energy_warning energy_limit
+/// crossing_limit leaving_limit }`: each a share (`1 %` or `0.01`); what is not written keeps
+/// its default. A warning level must lie below its limit.
+fn lower_health(cx: &mut Cx, v: &Value) -> Option<HealthLimits> {
+    let ValueKind::Block(block) = &v.kind else {
+        return cx.fail(
+            Diagnostic::error(DiagnosticKind::WrongValueType, v.span, "`health` needs a block")
+                .with_hint("write `health { density_warning = 1 %  density_limit = 5 % }`"),
+        );
+    };
+    let keys = [
+        "enabled",
+        "log",
+        "density_warning",
+        "density_limit",
+        "dt_collapse",
+        "energy_warning",
+        "energy_limit",
+        "crossing_limit",
+        "leaving_limit",
+    ];
+    let f = Fields::new(cx, block, "the health monitor", v.span, &keys);
+    let mut limits = HealthLimits::default();
+    if let Some(x) = f.get("enabled") {
+        limits.enabled = cx.boolean(x, "enabled")?;
+    }
+    if let Some(x) = f.get("log") {
+        limits.log = cx.boolean(x, "log")?;
+    }
+    let mut ok = true;
+    for (key, slot) in [
+        ("density_warning", &mut limits.density_warning),
+        ("density_limit", &mut limits.density_limit),
+        ("dt_collapse", &mut limits.dt_collapse),
+        ("energy_warning", &mut limits.energy_warning),
+        ("energy_limit", &mut limits.energy_limit),
+        ("crossing_limit", &mut limits.crossing_limit),
+        ("leaving_limit", &mut limits.leaving_limit),
+    ] {
+        if let Some(x) = f.get(key) {
+            match cx.positive(x, key, Dim::NONE) {
+                Some(share) => *slot = share,
+                None => ok = false,
+            }
+        }
+    }
+    for (warning, limit) in [("density_warning", "density_limit"), ("energy_warning", "energy_limit")] {
+        let value = |k: &str| match k {
+            "density_warning" => limits.density_warning,
+            "density_limit" => limits.density_limit,
+            "energy_warning" => limits.energy_warning,
+            _ => limits.energy_limit,
+        };
+        if value(warning) >= value(limit) {
+            let span = f.get(warning).or(f.get(limit)).map_or(v.span, |x| x.span);
+            cx.error(
+                DiagnosticKind::InvalidValue,
+                span,
+                format!(
+                    "`{warning}` ({:.3} %) must be below `{limit}` ({:.3} %)",
+                    100.0 * value(warning),
+                    100.0 * value(limit)
+                ),
+            );
+            ok = false;
+        }
+    }
+    if limits.dt_collapse >= 1.0 {
+        let span = f.get("dt_collapse").map_or(v.span, |x| x.span);
+        cx.error(DiagnosticKind::InvalidValue, span, "`dt_collapse` is a share of the first time step: below 100 %");
+        ok = false;
+    }
+    ok.then_some(limits)
 }

@@ -1,0 +1,89 @@
+//! One pass over the fluid's end-of-step state that gathers everything the monitor judges:
+//! values that are not finite, the largest density error, particles outside the domain or
+//! through a wall, and the mechanical energy. Chunks of fixed size are reduced in order, so the
+//! census (and what the monitor decides from it) is the same on any number of threads.
+
+use rayon::prelude::*;
+
+use super::walls::WallSurfaces;
+use crate::math::{widen, Aabb, Real, Vec3};
+use crate::solver::FluidState;
+
+/// Particles per chunk of the parallel pass.
+const CHUNK: usize = 4096;
+
+/// What one pass found. Particle indices are positions in the state's current (cell) order.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Census {
+    /// The first particle with a position, velocity or density that is not finite.
+    pub non_finite: Option<usize>,
+    /// The largest |ρ/ρ0 − 1| and the particle that has it.
+    pub density_error: (Real, usize),
+    /// How many particles are outside the domain, and the first.
+    pub outside: (usize, Option<usize>),
+    /// How many particles are through a wall, and the first with its body.
+    pub crossed: (usize, Option<(usize, u32)>),
+    /// Σ ½ |v|² and Σ −g·r, per unit particle mass [J/kg].
+    pub kinetic: Real,
+    pub potential: Real,
+}
+
+impl Census {
+    fn merge(mut self, other: Census) -> Census {
+        self.non_finite = self.non_finite.or(other.non_finite);
+        if other.density_error.0 > self.density_error.0 {
+            self.density_error = other.density_error;
+        }
+        self.outside = (self.outside.0 + other.outside.0, self.outside.1.or(other.outside.1));
+        self.crossed = (self.crossed.0 + other.crossed.0, self.crossed.1.or(other.crossed.1));
+        self.kinetic += other.kinetic;
+        self.potential += other.potential;
+        self
+    }
+}
+
+/// What the census compares against.
+pub struct Bounds<'a> {
+    pub rho0: Real,
+    pub gravity: Vec3,
+    pub domain: &'a Aabb,
+    pub walls: &'a WallSurfaces,
+}
+
+/// Count `fluid`'s end-of-step state (`pos`, `vel`, `rho`).
+pub fn take(fluid: &FluidState, bounds: &Bounds) -> Census {
+    let parts: Vec<Census> = fluid
+        .pos
+        .par_chunks(CHUNK)
+        .zip(fluid.vel.par_chunks(CHUNK))
+        .zip(fluid.rho.par_chunks(CHUNK))
+        .enumerate()
+        .map(|(c, ((pos, vel), rho))| chunk(c * CHUNK, pos, vel, rho, bounds))
+        .collect();
+    parts.into_iter().fold(Census::default(), Census::merge)
+}
+
+fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Real], b: &Bounds) -> Census {
+    let mut c = Census::default();
+    for (k, ((p, v), &r)) in pos.iter().zip(vel).zip(rho).enumerate() {
+        let i = first + k;
+        let v = widen(v);
+        let finite = p.iter().all(|x| x.is_finite()) && v.iter().all(|x| x.is_finite()) && r.is_finite();
+        if !finite {
+            c.non_finite = c.non_finite.or(Some(i));
+            continue;
+        }
+        let error = (r / b.rho0 - 1.0).abs();
+        if error > c.density_error.0 {
+            c.density_error = (error, i);
+        }
+        if !b.domain.contains_closed(p, 0.0) {
+            c.outside = (c.outside.0 + 1, c.outside.1.or(Some(i)));
+        } else if let Some(body) = b.walls.crossed(p) {
+            c.crossed = (c.crossed.0 + 1, c.crossed.1.or(Some((i, body))));
+        }
+        c.kinetic += 0.5 * v.norm_squared();
+        c.potential -= b.gravity.dot(p);
+    }
+    c
+}

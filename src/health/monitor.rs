@@ -1,0 +1,379 @@
+//! The health monitor: after every step, one census of the fluid (`census.rs`) judged against
+//! the scene's limits (`HealthLimits`). Each kind of trouble is warned of once, when first
+//! seen; past a hard limit the run must stop, and the monitor says what failed, when, where,
+//! which particles, and how the time step and the density error went over the last steps.
+
+use std::collections::VecDeque;
+use std::time::{Duration, Instant};
+
+use serde::Serialize;
+
+use super::census::{self, Bounds, Census};
+use super::walls::{nearest_body, WallSurfaces};
+use crate::math::{widen, Aabb, Real, Vec3};
+use crate::scene::{BoundaryLayout, HealthLimits, Scene};
+use crate::solver::{grid_domain, Simulation};
+
+/// Steps of history a failure report shows.
+const HISTORY: usize = 12;
+/// Particles a failure report names.
+const NAMED: usize = 8;
+
+/// The monitors, each a way weakly compressible SPH is known to fail.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Monitor {
+    NonFinite,
+    Density,
+    WallCrossing,
+    LeftDomain,
+    TimeStepCollapse,
+    EnergyGrowth,
+}
+
+impl Monitor {
+    pub fn name(self) -> &'static str {
+        match self {
+            Monitor::NonFinite => "non-finite values",
+            Monitor::Density => "density error",
+            Monitor::WallCrossing => "wall crossing",
+            Monitor::LeftDomain => "particles out of the domain",
+            Monitor::TimeStepCollapse => "time step collapse",
+            Monitor::EnergyGrowth => "energy growth",
+        }
+    }
+}
+
+/// A step as the history of a report shows it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StepRecord {
+    pub step: u64,
+    pub time_s: Real,
+    pub dt_s: Real,
+    pub density_error: Real,
+    /// Energy gained beyond the work of moving bodies, as a share of the initial potential
+    /// energy above the floor (negative: dissipated).
+    pub energy_drift: Real,
+    /// Fluid particles through a wall, and outside the domain.
+    pub crossed: usize,
+    pub outside: usize,
+}
+
+/// A particle a report names.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NamedParticle {
+    /// Its stable id (index in the initial fill).
+    pub id: u32,
+    pub position_m: [Real; 3],
+    /// What about it is wrong, e.g. `density error 7.2 %`.
+    pub detail: String,
+}
+
+/// Something seen that is not yet fatal.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Warning {
+    pub monitor: Monitor,
+    pub message: String,
+    pub step: u64,
+    pub time_s: Real,
+}
+
+/// Why the run must stop.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Failure {
+    pub monitor: Monitor,
+    pub message: String,
+    pub step: u64,
+    pub time_s: Real,
+    /// The body nearest to the first named particle and the distance to it [m].
+    pub nearest_body: Option<(String, Real)>,
+    pub particles: Vec<NamedParticle>,
+    /// The last steps, oldest first, the failing one last.
+    pub history: Vec<StepRecord>,
+}
+
+pub struct HealthMonitor {
+    limits: HealthLimits,
+    scene: Scene,
+    walls: WallSurfaces,
+    domain: Aabb,
+    rho0: Real,
+    mass: Real,
+    gravity: Vec3,
+    fluid_count: usize,
+    first_dt: Real,
+    /// Mechanical energy at t = 0 and the potential energy above the floor it is measured by [J].
+    energy0: Real,
+    energy_scale: Real,
+    /// Work done on the fluid by moving bodies so far [J].
+    work_in: Real,
+    history: VecDeque<StepRecord>,
+    warned: Vec<Monitor>,
+    spent: Duration,
+}
+
+impl HealthMonitor {
+    /// A monitor for `sim` at its start (t = 0, before the first step).
+    pub fn new(scene: &Scene, layout: &BoundaryLayout, sim: &Simulation) -> Self {
+        let walls = WallSurfaces::new(scene, layout);
+        let domain = grid_domain(scene, scene.solver.spacing);
+        let mut monitor = HealthMonitor {
+            limits: scene.solver.health,
+            scene: scene.clone(),
+            walls,
+            domain,
+            rho0: sim.physics.rho0,
+            mass: sim.physics.mass,
+            gravity: sim.physics.gravity,
+            fluid_count: sim.fluid.len(),
+            first_dt: sim.dt,
+            energy0: 0.0,
+            energy_scale: 0.0,
+            work_in: 0.0,
+            history: VecDeque::with_capacity(HISTORY + 1),
+            warned: Vec::new(),
+            spent: Duration::ZERO,
+        };
+        let c = monitor.census(sim);
+        monitor.energy0 = monitor.mass * (c.kinetic + c.potential);
+        let floor = scene.tank.shape.min.z;
+        let g = monitor.gravity.norm();
+        monitor.energy_scale = monitor.mass * g * sim.fluid.pos.iter().map(|p| p.z - floor).sum::<Real>();
+        monitor
+    }
+
+    pub fn enabled(&self) -> bool {
+        self.limits.enabled
+    }
+
+    /// The figures of the last step checked.
+    pub fn last_record(&self) -> Option<&StepRecord> {
+        self.history.back()
+    }
+
+    /// Time spent checking so far.
+    pub fn time_spent(&self) -> Duration {
+        self.spent
+    }
+
+    fn census(&self, sim: &Simulation) -> Census {
+        let bounds = Bounds { rho0: self.rho0, gravity: self.gravity, domain: &self.domain, walls: &self.walls };
+        census::take(&sim.fluid, &bounds)
+    }
+
+    /// Judge the state `sim` reached with its last step: new warnings, or why it must stop.
+    pub fn check(&mut self, sim: &Simulation) -> Result<Vec<Warning>, Box<Failure>> {
+        if !self.limits.enabled {
+            return Ok(Vec::new());
+        }
+        let started = Instant::now();
+        let verdict = self.judge(sim);
+        self.spent += started.elapsed();
+        verdict
+    }
+
+    fn judge(&mut self, sim: &Simulation) -> Result<Vec<Warning>, Box<Failure>> {
+        let c = self.census(sim);
+        // Power the moving bodies put into the fluid: −(force of the fluid on the body) · v.
+        let power: Real =
+            sim.gate_lifts().iter().map(|&(b, _)| -sim.body_forces[b].dot(&widen(&sim.boundary.body_vel[b]))).sum();
+        self.work_in += power * sim.last_dt();
+        let energy = self.mass * (c.kinetic + c.potential);
+        let drift =
+            if self.energy_scale > 0.0 { (energy - self.energy0 - self.work_in) / self.energy_scale } else { 0.0 };
+        let record = StepRecord {
+            step: sim.steps,
+            time_s: sim.time,
+            dt_s: sim.last_dt(),
+            density_error: c.density_error.0,
+            energy_drift: drift,
+            crossed: c.crossed.0,
+            outside: c.outside.0,
+        };
+        self.history.push_back(record);
+        if self.history.len() > HISTORY {
+            self.history.pop_front();
+        }
+        let l = self.limits;
+        let n = self.fluid_count.max(1) as Real;
+        let share = |count: usize| count as Real / n;
+        let pct = |x: Real| format!("{:.2} %", 100.0 * x);
+
+        // Fatal, in the order a blow-up shows them.
+        if let Some(i) = c.non_finite {
+            return Err(self.failure(
+                sim,
+                Monitor::NonFinite,
+                "a fluid particle's position, velocity or density is not finite".into(),
+                &[i],
+            ));
+        }
+        if c.density_error.0 > l.density_limit {
+            let worst = self.worst_density(sim, l.density_limit);
+            let message = format!(
+                "the density error reached {} (limit {}, health.density_limit): the fluid is no longer weakly compressible; raise the sound speed or lower the CFL factor",
+                pct(c.density_error.0),
+                pct(l.density_limit)
+            );
+            return Err(self.failure(sim, Monitor::Density, message, &worst));
+        }
+        if share(c.crossed.0) > l.crossing_limit {
+            let (first, body) = c.crossed.1.unwrap_or((0, 0));
+            let message = format!(
+                "{} fluid particles ({}) are through the walls, first through `{}` (limit {}, health.crossing_limit): the boundary leaks",
+                c.crossed.0,
+                pct(share(c.crossed.0)),
+                self.scene.bodies[body as usize].name,
+                pct(l.crossing_limit)
+            );
+            let through = self.matching(sim, |p| self.walls.crossed(p).is_some());
+            return Err(self.failure(sim, Monitor::WallCrossing, message, &[vec![first], through].concat()));
+        }
+        if share(c.outside.0) > l.leaving_limit {
+            let message = format!(
+                "{} fluid particles ({}) left the domain (limit {}, health.leaving_limit)",
+                c.outside.0,
+                pct(share(c.outside.0)),
+                pct(l.leaving_limit)
+            );
+            let out = self.matching(sim, |p| !self.domain.contains_closed(p, 0.0));
+            return Err(self.failure(sim, Monitor::LeftDomain, message, &out));
+        }
+        if sim.steps > 0 && sim.dt < l.dt_collapse * self.first_dt {
+            let message = format!(
+                "the time step collapsed to {:.3e} s, {} of the first one ({:.3e} s; limit {}, health.dt_collapse), limited by {:?}",
+                sim.dt,
+                pct(sim.dt / self.first_dt),
+                self.first_dt,
+                pct(l.dt_collapse),
+                sim.dt_limit
+            );
+            let fastest = self.fastest(sim);
+            return Err(self.failure(sim, Monitor::TimeStepCollapse, message, &fastest));
+        }
+        if drift > l.energy_limit {
+            let message = format!(
+                "the fluid gained {} of its initial potential energy beyond the work of moving bodies (limit {}, health.energy_limit): the run is unstable",
+                pct(drift),
+                pct(l.energy_limit)
+            );
+            let fastest = self.fastest(sim);
+            return Err(self.failure(sim, Monitor::EnergyGrowth, message, &fastest));
+        }
+
+        // Warnings, each once.
+        let mut warnings = Vec::new();
+        let mut warn = |monitor: Monitor, seen: bool, message: String| {
+            if seen && !self.warned.contains(&monitor) {
+                self.warned.push(monitor);
+                warnings.push(Warning { monitor, message, step: sim.steps, time_s: sim.time });
+            }
+        };
+        let at = |i: usize| {
+            let p = sim.fluid.pos[i];
+            format!("particle {} at ({:.4}, {:.4}, {:.4}) m", sim.fluid.id[i], p.x, p.y, p.z)
+        };
+        warn(
+            Monitor::Density,
+            c.density_error.0 > l.density_warning,
+            format!(
+                "the density error passed {} (health.density_warning): {} at {}",
+                pct(l.density_warning),
+                pct(c.density_error.0),
+                at(c.density_error.1)
+            ),
+        );
+        warn(
+            Monitor::WallCrossing,
+            c.crossed.0 > 0,
+            c.crossed.1.map_or(String::new(), |(i, body)| {
+                format!(
+                    "{} is through the wall of `{}` (the run stops past {} of the fluid)",
+                    at(i),
+                    self.scene.bodies[body as usize].name,
+                    pct(l.crossing_limit)
+                )
+            }),
+        );
+        warn(
+            Monitor::LeftDomain,
+            c.outside.0 > 0,
+            c.outside.1.map_or(String::new(), |i| {
+                format!("{} left the domain (the run stops past {} of the fluid)", at(i), pct(l.leaving_limit))
+            }),
+        );
+        warn(
+            Monitor::EnergyGrowth,
+            drift > l.energy_warning,
+            format!(
+                "the fluid gained {} of its initial potential energy beyond the work of moving bodies (health.energy_warning {})",
+                pct(drift),
+                pct(l.energy_warning)
+            ),
+        );
+        Ok(warnings)
+    }
+
+    fn failure(&self, sim: &Simulation, monitor: Monitor, message: String, indices: &[usize]) -> Box<Failure> {
+        let mut named: Vec<usize> = Vec::new();
+        for &i in indices {
+            if i < sim.fluid.len() && !named.contains(&i) && named.len() < NAMED {
+                named.push(i);
+            }
+        }
+        let particles = named
+            .iter()
+            .map(|&i| {
+                let p = sim.fluid.pos[i];
+                let error = (sim.fluid.rho[i] / self.rho0 - 1.0) * 100.0;
+                let v = widen(&sim.fluid.vel[i]).norm();
+                NamedParticle {
+                    id: sim.fluid.id[i],
+                    position_m: [p.x, p.y, p.z],
+                    detail: format!("density error {error:+.2} %, speed {v:.3} m/s"),
+                }
+            })
+            .collect::<Vec<_>>();
+        let nearest = named.first().map(|&i| {
+            let p = sim.fluid.pos[i];
+            let finite = if p.iter().all(|x| x.is_finite()) { p } else { Vec3::zeros() };
+            nearest_body(&self.scene, &sim.gate_lifts(), &finite)
+        });
+        Box::new(Failure {
+            monitor,
+            message,
+            step: sim.steps,
+            time_s: sim.time,
+            nearest_body: nearest,
+            particles,
+            history: self.history.iter().copied().collect(),
+        })
+    }
+
+    /// The particles past `limit`, worst first.
+    fn worst_density(&self, sim: &Simulation, limit: Real) -> Vec<usize> {
+        let mut over: Vec<(Real, usize)> = sim
+            .fluid
+            .rho
+            .iter()
+            .enumerate()
+            .map(|(i, r)| ((r / self.rho0 - 1.0).abs(), i))
+            .filter(|(e, _)| *e > limit)
+            .collect();
+        over.sort_by(|a, b| b.0.total_cmp(&a.0));
+        over.into_iter().take(NAMED).map(|(_, i)| i).collect()
+    }
+
+    /// The first particles whose position satisfies `bad`.
+    fn matching(&self, sim: &Simulation, bad: impl Fn(&Vec3) -> bool) -> Vec<usize> {
+        sim.fluid.pos.iter().enumerate().filter(|(_, p)| bad(p)).map(|(i, _)| i).take(NAMED).collect()
+    }
+
+    /// The fastest particles, fastest first.
+    fn fastest(&self, sim: &Simulation) -> Vec<usize> {
+        let mut speeds: Vec<(Real, usize)> =
+            sim.fluid.vel.iter().enumerate().map(|(i, v)| (widen(v).norm(), i)).collect();
+        speeds.sort_by(|a, b| b.0.total_cmp(&a.0));
+        speeds.into_iter().take(NAMED).map(|(_, i)| i).collect()
+    }
+}

@@ -1,0 +1,117 @@
+//! Which side of its walls a fluid particle is on. A particle is through a wall when it lies
+//! behind the wall's surface by more than the depth of the first layer of boundary particles
+//! (the boundary model's own layout): it has passed the particles that should have held it.
+//! The tank holds fluid inside (its floor and sides, and its lid when closed), an obstacle
+//! keeps it outside. Gates are not watched: water may stand on both sides of a plate (the bed
+//! of SPHERIC Test 1 runs under and past it), so "behind" is not defined by position alone.
+
+use crate::math::{Aabb, Real, Vec3};
+use crate::scene::{BodyKind, BoundaryLayout, Scene};
+
+/// The wall surfaces of a scene that the monitor checks particles against.
+#[derive(Debug, Clone)]
+pub struct WallSurfaces {
+    tank: Aabb,
+    tank_body: u32,
+    open_top: bool,
+    /// (body index, box) of every obstacle.
+    obstacles: Vec<(u32, Aabb)>,
+    /// How far behind a surface a particle may be before it counts as through [m].
+    depth: Real,
+}
+
+impl WallSurfaces {
+    pub fn new(scene: &Scene, layout: &BoundaryLayout) -> Self {
+        let obstacles = scene
+            .bodies
+            .iter()
+            .enumerate()
+            .filter_map(|(i, b)| match &b.kind {
+                BodyKind::Obstacle { shape } => Some((i as u32, *shape)),
+                _ => None,
+            })
+            .collect();
+        WallSurfaces {
+            tank: scene.tank.shape,
+            tank_body: scene.tank.body.0 as u32,
+            open_top: scene.tank.open_top,
+            obstacles,
+            depth: layout.first_layer_depth * scene.solver.spacing,
+        }
+    }
+
+    /// The body whose wall `p` has gone through, if any.
+    pub fn crossed(&self, p: &Vec3) -> Option<u32> {
+        let (lo, hi, d) = (self.tank.min, self.tank.max, self.depth);
+        let below_or_beside = p.x < lo.x - d || p.x > hi.x + d || p.y < lo.y - d || p.y > hi.y + d || p.z < lo.z - d;
+        if below_or_beside || (!self.open_top && p.z > hi.z + d) {
+            return Some(self.tank_body);
+        }
+        self.obstacles.iter().find(|(_, b)| inside_by(b, p, d)).map(|(body, _)| *body)
+    }
+}
+
+/// Whether `p` lies inside `b` by more than `d` on every axis.
+fn inside_by(b: &Aabb, p: &Vec3, d: Real) -> bool {
+    (0..3).all(|i| p[i] > b.min[i] + d && p[i] < b.max[i] - d)
+}
+
+/// The body nearest to `p` and the distance to its surface [m], for a report's "where": the
+/// tank's nearest face from inside, an obstacle's or a gate's box from outside (0 inside).
+pub fn nearest_body(scene: &Scene, gate_lifts: &[(usize, Real)], p: &Vec3) -> (String, Real) {
+    let tank = scene.tank.shape;
+    let mut faces = vec![p.x - tank.min.x, tank.max.x - p.x, p.y - tank.min.y, tank.max.y - p.y, p.z - tank.min.z];
+    if !scene.tank.open_top {
+        faces.push(tank.max.z - p.z);
+    }
+    let tank_distance = faces.into_iter().fold(Real::INFINITY, Real::min).abs();
+    let mut best = (scene.body(scene.tank.body).name.clone(), tank_distance);
+    for (i, body) in scene.bodies.iter().enumerate() {
+        let shape = match &body.kind {
+            BodyKind::Obstacle { shape } => *shape,
+            BodyKind::Gate(g) => {
+                let Some(lift) = gate_lifts.iter().find(|(b, _)| *b == i).map(|g| g.1) else { continue };
+                let mut min = tank.min;
+                let mut max = tank.max;
+                min[g.axis] = g.position;
+                max[g.axis] = g.position;
+                (min.z, max.z) = (tank.min.z + lift, g.top + lift);
+                Aabb::new(min, max)
+            }
+            BodyKind::Tank => continue,
+        };
+        let outside = Vec3::from_fn(|k, _| (shape.min[k] - p[k]).max(p[k] - shape.max[k]).max(0.0));
+        if outside.norm() < best.1 {
+            best = (body.name.clone(), outside.norm());
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn walls(open_top: bool) -> WallSurfaces {
+        WallSurfaces {
+            tank: Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.5)),
+            tank_body: 0,
+            open_top,
+            obstacles: vec![(1, Aabb::new(Vec3::new(0.4, 0.2, 0.0), Vec3::new(0.5, 0.3, 0.5)))],
+            depth: 0.005,
+        }
+    }
+
+    #[test]
+    fn a_particle_is_through_a_wall_only_past_the_first_layer_depth() {
+        let w = walls(true);
+        assert_eq!(w.crossed(&Vec3::new(0.2, 0.1, 0.1)), None, "in the water");
+        assert_eq!(w.crossed(&Vec3::new(0.2, 0.1, -0.004)), None, "behind the floor, in front of its particles");
+        assert_eq!(w.crossed(&Vec3::new(0.2, 0.1, -0.006)), Some(0), "below the floor's particles");
+        assert_eq!(w.crossed(&Vec3::new(1.006, 0.1, 0.1)), Some(0), "through a side wall");
+        assert_eq!(w.crossed(&Vec3::new(0.2, 0.1, 0.8)), None, "above an open top: a splash");
+        assert_eq!(walls(false).crossed(&Vec3::new(0.2, 0.1, 0.8)), Some(0), "through a lid");
+        assert_eq!(w.crossed(&Vec3::new(0.45, 0.25, 0.1)), Some(1), "inside the column");
+        assert_eq!(w.crossed(&Vec3::new(0.403, 0.25, 0.1)), None, "at the column's face");
+    }
+}

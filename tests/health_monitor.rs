@@ -1,0 +1,221 @@
+//! The health monitor, provoked: a CFL factor far too large, a sound speed far too low, a wall
+//! with a gap, and a plugin that starts writing NaN. Each test asserts which monitor fires, when
+//! (against a bound worked out from the physics), and that the run kept its probe CSVs and wrote
+//! a last VTK frame of the failing state.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use common::scenes::scene_of;
+use sphwave::health::{HealthMonitor, Monitor};
+use sphwave::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginSearch};
+use sphwave::solver::Simulation;
+
+const G: f64 = 9.81;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `sphwave run` of `text` (written to `dir/scene.wave`) into `dir/run`, with `env` set.
+fn run(dir: &Path, text: &str, sets: &[&str], env: &[(&str, &Path)]) -> Output {
+    let file = dir.join("scene.wave");
+    std::fs::write(&file, text).unwrap();
+    let mut command = Command::new(env!("CARGO_BIN_EXE_sphwave"));
+    command.arg("run").arg(&file).arg("--out").arg(dir.join("run")).arg("--force");
+    for s in sets {
+        command.args(["--set", s]);
+    }
+    for (k, v) in env {
+        command.env(k, v);
+    }
+    command.env("SPHWAVE_PROGRESS", "plain").output().expect("sphwave runs")
+}
+
+/// Times of the frames listed in a run's `vtk/particles.pvd`, each checked to exist.
+fn frame_times(run: &Path) -> Vec<f64> {
+    let pvd = std::fs::read_to_string(run.join("vtk/particles.pvd")).expect("particles.pvd");
+    pvd.lines()
+        .filter(|l| l.contains("<DataSet"))
+        .map(|l| {
+            let attr =
+                |name: &str| l.split(&format!("{name}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string();
+            assert!(run.join("vtk").join(attr("file")).is_file(), "{l}");
+            attr("timestep").parse().unwrap()
+        })
+        .collect()
+}
+
+/// The time column of a probe CSV.
+fn probe_times(csv: &Path) -> Vec<f64> {
+    let text = std::fs::read_to_string(csv).unwrap_or_else(|e| panic!("{}: {e}", csv.display()));
+    text.lines().skip(1).map(|l| l.split(',').next().unwrap().parse().unwrap()).collect()
+}
+
+fn failure_json(run: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(run.join("failure.json")).expect("failure.json")).unwrap()
+}
+
+/// After a failure: a last frame at the failing time, and the probe CSVs up to it.
+fn assert_outputs_kept(run: &Path, failed_at: f64, probe: &str) {
+    let frames = frame_times(run);
+    assert!(frames.len() >= 2 && frames[0] == 0.0, "{frames:?}");
+    assert!((frames.last().unwrap() - failed_at).abs() < 1e-12, "last frame {frames:?}, failed at {failed_at}");
+    let times = probe_times(&run.join("probes").join(format!("{probe}.csv")));
+    let last = *times.last().expect("probe rows");
+    assert!(last <= failed_at + 1e-12 && last > 0.0, "probe rows end at {last}, the run failed at {failed_at}");
+}
+
+fn test1_at_30mm(cfl: &str) -> String {
+    let text = std::fs::read_to_string(common::repo_root().join("scenarios/spheric_test1.wave")).unwrap();
+    let data = common::repo_root().join("data/spheric-test1");
+    text.replace("cfl = 0.3", &format!("cfl = {cfl}"))
+        .replace("\"../data/spheric-test1\"", &format!("\"{}\"", data.display()))
+        .replace("param dp = 12 mm", "param dp = 30 mm")
+}
+
+#[test]
+fn a_cfl_factor_far_too_large_stops_within_a_few_steps_on_the_density_error() {
+    let dir = scratch("health-cfl");
+    let out = run(&dir, &test1_at_30mm("3"), &[], &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(5), "the monitor's own exit status:\n{stderr}");
+    let run_dir = dir.join("run");
+    let f = failure_json(&run_dir);
+    assert_eq!(f["monitor"], "density", "{f}");
+    // Ten times the stable step: the acoustic wave crosses several particles a step and the
+    // density runs away at once. The first step is fine; it must not take more than five.
+    let (step, t) = (f["step"].as_u64().unwrap(), f["time_s"].as_f64().unwrap());
+    assert!((2..=5).contains(&step) && t < 0.03, "step {step}, t = {t}");
+    assert!(stderr.contains("health monitor: density error") && stderr.contains("last steps:"), "{stderr}");
+    assert!(std::fs::read_to_string(run_dir.join("failure.txt")).unwrap().contains("lower the CFL factor"));
+    let manifest = std::fs::read_to_string(run_dir.join("manifest.json")).unwrap();
+    assert!(manifest.contains("failed: density error"), "{manifest}");
+    assert_outputs_kept(&run_dir, t, "column_force");
+}
+
+/// Still water `depth` deep at 10 mm, with a probe and VTK output, sound speed `factor` times
+/// the free-fall speed of the column.
+fn still_water(depth: f64, factor: f64, eos: &str) -> String {
+    format!(
+        r#"
+fluid water {{ density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = {factor} x max_speed  eos = {eos} }}
+plugin dynamic {{ layers = 3 }}
+plugin nan_later {{ after = 600 }}
+tank {{ min = (0, 0, 0) m  max = (0.2, 0.1, 0.3) m  top = closed }}
+water pool {{ min = (0, 0, 0) m  max = (0.2, 0.1, {depth}) m }}
+solver {{ spacing = 10 mm  end_time = 1 s  boundary = dynamic }}
+probe pressure bottom {{ at = (0.1, 0.05, 0.02) m  every = 1 ms }}
+output {{ vtk {{ every = 50 ms  fields = [pressure, density] }} }}
+"#
+    )
+}
+
+#[test]
+fn a_sound_speed_far_too_low_stops_at_the_first_step_with_the_hydrostatic_compression() {
+    // c = 0.9 √(2 g H): Tait's equation (γ = 7) compresses the deepest particle, d = H − Δp/2
+    // under the surface, to ρ/ρ0 = (1 + 7 g d / c²)^(1/7), 26.6 % here: past the 25 % limit
+    // before anything moves.
+    let (depth, factor) = (0.2, 0.9);
+    let d = depth - 0.005;
+    let c2 = factor * factor * 2.0 * G * depth;
+    let expected = (1.0 + 7.0 * G * d / c2).powf(1.0 / 7.0) - 1.0;
+    assert!(expected > 0.25);
+    let dir = scratch("health-sound-speed");
+    let out = run(&dir, &still_water(depth, factor, "tait"), &[], &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(5), "{stderr}");
+    let run_dir = dir.join("run");
+    let f = failure_json(&run_dir);
+    assert_eq!((f["monitor"].as_str(), f["step"].as_u64()), (Some("density"), Some(1)), "{f}");
+    let reached = f["history"][0]["density_error"].as_f64().unwrap();
+    assert!((reached - expected).abs() < 0.01, "density error {reached}, hydrostatic Tait {expected}");
+    // The worst particle is in the bottom layer.
+    let z = f["particles"][0]["position_m"][2].as_f64().unwrap();
+    assert!(z < 0.01, "worst particle at z = {z}");
+    assert_outputs_kept(&run_dir, f["time_s"].as_f64().unwrap(), "bottom");
+}
+
+#[test]
+fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it() {
+    let search = PluginSearch::from_env();
+    let (scene, layout) = scene_of(&common::scenes::still_tank(0.2), &[], &search);
+    let mut filled = sphwave::particles::fill(&scene, &layout);
+    // Take every layer of the floor out under an 8 x 6 cm patch.
+    let inside = |p: &nalgebra::Vector3<f64>| (0.06..0.14).contains(&p.x) && (0.02..0.08).contains(&p.y);
+    let b = &mut filled.boundary;
+    let keep: Vec<bool> = (0..b.len()).map(|k| !(b.normals[k].z > 0.9 && inside(&b.positions[k]))).collect();
+    assert!(keep.iter().filter(|k| !**k).count() >= 8 * 6 * 3, "the patch holds three layers of 48");
+    let mut k = 0;
+    b.positions.retain(|_| (keep[k], k += 1).0);
+    k = 0;
+    b.normals.retain(|_| (keep[k], k += 1).0);
+    k = 0;
+    b.body.retain(|_| (keep[k], k += 1).0);
+    k = 0;
+    b.layer.retain(|_| (keep[k], k += 1).0);
+    let env = plugin_env(&scene);
+    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
+    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+
+    // The bottom row stands Δp/2 above the floor; it is through once Δp/2 below it (behind the
+    // first layer). Falling freely that takes √(2 Δp / g); the water above only pushes harder,
+    // at most with its whole weight ρ g H on one particle's layer, a = g (1 + H / Δp).
+    let free_fall = (2.0 * 0.01 / G).sqrt();
+    let pushed_by_the_column = (2.0 * 0.01 / (G * (1.0 + 0.2 / 0.01))).sqrt();
+    let mut first_warning = None;
+    let failure = loop {
+        sim.step().unwrap();
+        match monitor.check(&sim) {
+            Ok(warnings) => {
+                if let Some(w) = warnings.iter().find(|w| w.monitor == Monitor::WallCrossing) {
+                    first_warning.get_or_insert(w.time_s);
+                }
+            }
+            Err(f) => break f,
+        }
+        assert!(sim.time < 1.0, "no failure in a second");
+    };
+    assert_eq!(failure.monitor, Monitor::WallCrossing, "{}", failure.message);
+    let warned = first_warning.expect("the first particle through is warned of");
+    eprintln!("gap: first through at {warned:.4} s, stopped at {:.4} s, free fall {free_fall:.4} s", failure.time_s);
+    assert!(
+        (pushed_by_the_column..=free_fall).contains(&warned),
+        "first through at {warned} s, not within [{pushed_by_the_column}, {free_fall}] s"
+    );
+    // The limit is 0.1 % of 4000 particles: the fifth through stops the run, soon after.
+    assert!(failure.time_s >= warned && failure.time_s <= 2.5 * free_fall, "stopped at {} s", failure.time_s);
+    assert!(failure.message.contains("through the walls, first through `tank`"), "{}", failure.message);
+    for p in &failure.particles {
+        let [x, y, z] = p.position_m;
+        assert!(inside(&nalgebra::Vector3::new(x, y, z)) && z < -0.005, "{p:?} is not in the gap");
+    }
+    assert_eq!(failure.nearest_body.as_ref().map(|b| b.0.as_str()), Some("tank"));
+}
+
+#[test]
+fn a_plugin_that_starts_writing_nan_stops_the_run_naming_it_and_keeps_its_outputs() {
+    let dir = scratch("health-nan-plugin");
+    let plugins = common::build_bad_plugins();
+    let out = run(&dir, &still_water(0.1, 10.0, "nan_later"), &[], &[("SPHWAVE_PLUGIN_PATH", &plugins)]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "a plugin fault, not an unstable flow:\n{stderr}");
+    assert!(stderr.contains("nan_later") && stderr.contains("NaN"), "{stderr}");
+    let run_dir = dir.join("run");
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("manifest.json")).unwrap()).unwrap();
+    let status = manifest["run"]["status"].as_str().unwrap();
+    assert!(status.starts_with("failed") && status.contains("nan_later"), "{status}");
+    // It fails mid-run (its first 600 calls answer the setup and some 90 evaluations), and the outputs end there.
+    let steps = manifest["run"]["steps"].as_u64().unwrap();
+    assert!(steps > 10, "failed after {steps} steps");
+    let t = manifest["run"]["simulated_time_s"].as_f64().unwrap();
+    assert_outputs_kept(&run_dir, t, "bottom");
+}
