@@ -6,6 +6,7 @@ use super::bench_report::{peak_rss_from_status, BenchReport};
 use super::load::load;
 use super::setup::{load_plugins, set_threads, start_simulation};
 use super::Exit;
+use crate::health::{failure_text, HealthMonitor};
 use crate::particles::fill;
 use crate::solver::Simulation;
 use std::time::Instant;
@@ -23,15 +24,19 @@ pub fn bench(args: &BenchArgs) -> Exit {
         Ok(s) => s,
         Err(exit) => return exit,
     };
-    if let Err(exit) = take_steps(&mut sim, args.warmup) {
+    // The monitor runs as in `run` (on unless the scene turns it off); its time is its own row.
+    let mut health = HealthMonitor::new(scene, &loaded.layout, &sim);
+    if let Err(exit) = take_steps(&mut sim, &mut health, args.warmup) {
         return exit;
     }
     sim.reset_stage_times();
+    let health_before = health.time_spent();
     let started = Instant::now();
-    if let Err(exit) = take_steps(&mut sim, args.steps) {
+    if let Err(exit) = take_steps(&mut sim, &mut health, args.steps) {
         return exit;
     }
     let wall_s = started.elapsed().as_secs_f64();
+    let health_s = (health.time_spent() - health_before).as_secs_f64();
     let peak = std::fs::read_to_string("/proc/self/status").ok().and_then(|s| peak_rss_from_status(&s));
     let report = BenchReport::new(
         args.file.display().to_string(),
@@ -39,7 +44,7 @@ pub fn bench(args: &BenchArgs) -> Exit {
         (sim.fluid.len(), sim.boundary.len()),
         (args.steps, args.warmup),
         wall_s,
-        sim.stage_times(),
+        (sim.stage_times(), health_s),
         peak,
     );
     if args.json {
@@ -57,12 +62,16 @@ pub fn bench(args: &BenchArgs) -> Exit {
 }
 
 /// `n` steps past the scenario's end time if need be: a bench times the solver, not the story.
-fn take_steps(sim: &mut Simulation, n: u64) -> Result<(), Exit> {
+fn take_steps(sim: &mut Simulation, health: &mut HealthMonitor, n: u64) -> Result<(), Exit> {
     for _ in 0..n {
         sim.step().map_err(|e| {
             eprintln!("error: the run failed: {e}");
             Exit::RunFailed
         })?;
+        if let Err(f) = health.check(sim) {
+            eprint!("{}", failure_text(&f));
+            return Err(Exit::Unstable);
+        }
     }
     Ok(())
 }

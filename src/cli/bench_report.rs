@@ -33,6 +33,9 @@ pub struct BenchReport {
     pub peak_memory_bytes: Option<u64>,
     pub bytes_per_particle: Option<f64>,
     pub stages: Vec<StageRow>,
+    /// Time the health monitor took over the timed steps (also the last row of `stages`).
+    #[serde(default)]
+    pub health_s: f64,
     /// Wall time outside every named stage (the loop itself, clock reads).
     pub other_s: f64,
 }
@@ -46,20 +49,15 @@ impl BenchReport {
         (fluid, boundary): (usize, usize),
         (steps, warmup): (u64, u64),
         wall_s: f64,
-        times: &StageTimes,
+        (times, health_s): (&StageTimes, f64),
         peak_memory_bytes: Option<u64>,
     ) -> Self {
         let particles = fluid + boundary;
         let wall = wall_s.max(1e-12);
-        let stages = times
-            .stages()
-            .iter()
-            .map(|&(name, d)| StageRow {
-                name: name.to_string(),
-                seconds: d.as_secs_f64(),
-                percent: 100.0 * d.as_secs_f64() / wall,
-            })
-            .collect();
+        let row =
+            |name: &str, seconds: f64| StageRow { name: name.to_string(), seconds, percent: 100.0 * seconds / wall };
+        let mut stages: Vec<StageRow> = times.stages().iter().map(|&(name, d)| row(name, d.as_secs_f64())).collect();
+        stages.push(row("health monitor", health_s));
         let per_eval = (fluid as u64 * times.evaluations).max(1);
         BenchReport {
             scenario,
@@ -77,7 +75,8 @@ impl BenchReport {
             peak_memory_bytes,
             bytes_per_particle: peak_memory_bytes.map(|b| b as f64 / particles.max(1) as f64),
             stages,
-            other_s: (wall_s - times.total().as_secs_f64()).max(0.0),
+            health_s,
+            other_s: (wall_s - times.total().as_secs_f64() - health_s).max(0.0),
         }
     }
 
@@ -143,12 +142,12 @@ mod tests {
     fn report_divides_interactions_by_fluid_and_evaluations_and_shares_by_wall() {
         let times = StageTimes {
             rates: Duration::from_millis(750),
-            pressure: Duration::from_millis(250),
+            pressure: Duration::from_millis(230),
             evaluations: 10,
             interactions: 50_000,
             ..StageTimes::default()
         };
-        let r = BenchReport::new("s.wave".into(), 2, (100, 50), (10, 2), 1.0, &times, Some(1_500_000));
+        let r = BenchReport::new("s.wave".into(), 2, (100, 50), (10, 2), 1.0, (&times, 0.02), Some(1_500_000));
         assert_eq!(r.particles, 150);
         assert!((r.mean_neighbours - 50.0).abs() < 1e-12);
         assert!((r.interactions_per_s - 50_000.0).abs() < 1e-9);
@@ -160,5 +159,7 @@ mod tests {
         assert!(text.contains("particles   150 (fluid 100, boundary 50)"), "{text}");
         assert!(text.contains("walls, gravity, forces"), "{text}");
         assert!(text.contains("fluid pairs"), "{text}");
+        assert!(text.contains("health monitor"), "{text}");
+        assert!(r.other_s < 1e-12, "the monitor's 20 ms fill the second with the stages: {}", r.other_s);
     }
 }

@@ -244,7 +244,7 @@ mod tests {
             ..Default::default()
         };
         for threads in [1, 2] {
-            let r = BenchReport::new("s.wave".into(), threads, (10, 5), (2, 1), 1.0, &times, Some(1 << 20));
+            let r = BenchReport::new("s.wave".into(), threads, (10, 5), (2, 1), 1.0, (&times, 0.0), Some(1 << 20));
             std::fs::write(dir.join(format!("b{threads}.json")), serde_json::to_string(&r).unwrap()).unwrap();
         }
         std::fs::write(dir.join("c.png"), b"png").unwrap();
@@ -268,7 +268,7 @@ mod tests {
         let times = crate::solver::StageTimes { evaluations: 2, interactions: 2000, ..Default::default() };
         // The same work on 2 threads in 0.4 s instead of 1.0 s: a speed-up of 2.50.
         for (threads, wall) in [(1, 1.0), (2, 0.4)] {
-            let r = BenchReport::new("s.wave".into(), threads, (10, 5), (2, 1), wall, &times, Some(1500));
+            let r = BenchReport::new("s.wave".into(), threads, (10, 5), (2, 1), wall, (&times, 0.0), Some(1500));
             let file = dir.join(format!("abc1234_{threads}t.json"));
             std::fs::write(file, serde_json::to_string(&r).unwrap()).unwrap();
         }
