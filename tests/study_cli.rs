@@ -61,7 +61,7 @@ fn a_study_runs_each_variant_once_and_scores_it() {
     let again = study(&out, &["--report", report_file.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&again.stderr);
     assert!(again.status.success(), "{stderr}");
-    assert_eq!(stderr.matches("completed before, kept").count(), 2, "{stderr}");
+    assert_eq!(stderr.matches("finished before, kept").count(), 2, "{stderr}");
     assert!(!stderr.contains("running on"), "{stderr}");
     let copy = std::fs::read_to_string(&report_file).expect("the report copy");
     // Text written under the hand-written marker survives the next regeneration.

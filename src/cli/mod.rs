@@ -21,6 +21,7 @@ mod study;
 mod study_plan;
 mod study_report;
 mod study_reuse;
+mod study_runner;
 mod summary;
 mod this_executable;
 
