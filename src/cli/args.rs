@@ -30,6 +30,10 @@ pub enum Command {
     /// Run a scenario's variants (`variant NAME { ... }`), each into its own run folder, skipping
     /// those already completed, then score each against the experiment and write a report
     Study(StudyArgs),
+    /// Sweep the settings that break methods (CFL factor, sound speed, spacing, boundary
+    /// model, viscosity) over short runs, class each run by how it ended (stable, warned,
+    /// stopped by which health monitor), and map the classes.
+    Stability(StabilityArgs),
     /// Write docs/performance.md from its template and the measured JSON files.
     ///
     /// Each template line `<!-- sphwave:scaling FILE -->`, `<!-- sphwave:bench FILE... -->` or
@@ -180,6 +184,35 @@ pub struct StudyArgs {
     pub experiment: Option<PathBuf>,
     /// Also write the report here (e.g. `docs/validation/spheric-test1.md`), its figures beside
     /// it as `<name>.force.png` and `<name>.impulse.png`, for committing.
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct StabilityArgs {
+    /// The scenario file (`*.wave`) whose parameters are swept.
+    pub file: PathBuf,
+    /// Settings to sweep together, every combination: `--sweep "cfl=0.2,0.4 sound_factor=5,10"`.
+    /// The last two make each map's rows and columns, the others one map per value.
+    /// Repeatable, one grid each.
+    #[arg(long, value_name = "\"A=V1,V2 B=...\"", required = true)]
+    pub sweep: Vec<String>,
+    /// Cut every run at this simulated time (`0.6s`); default: the scenario's end time.
+    #[arg(long, value_name = "TIME")]
+    pub until: Option<String>,
+    /// Set a declared parameter in every run (`--set dp=20mm`). Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// The sweep's folder (default `runs/<scenario file stem>-stability/`).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Runs at the same time, each with cores / JOBS threads.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub jobs: u64,
+    /// Run again even the runs that finished.
+    #[arg(long)]
+    pub rerun: bool,
+    /// Also write the report here (e.g. `docs/validation/stability.md`), its maps beside it.
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
 }

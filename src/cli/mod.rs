@@ -17,6 +17,8 @@ mod scaling;
 mod scaling_child;
 mod scaling_report;
 mod setup;
+mod stability;
+mod stability_report;
 mod study;
 mod study_plan;
 mod study_report;
@@ -78,6 +80,7 @@ pub fn main() -> ExitCode {
         Command::Bench(a) => bench::bench(a),
         Command::Scaling(a) => scaling::scaling(a),
         Command::Study(a) => study::study(a),
+        Command::Stability(a) => stability::stability(a),
         Command::PerformancePage(a) => performance_page::performance_page(a),
     })
     .unwrap_or(Exit::Internal);

@@ -52,7 +52,8 @@ impl Runner<'_> {
     /// Run what is not finished yet; the names of the runs that failed to finish.
     pub fn run(&self, planned: &[PlannedRun], parameters: &[Vec<ParamRecord>]) -> Vec<String> {
         let label = self.label;
-        let mut pending: Vec<usize> = (0..planned.len()).filter(|&i| self.rerun || !self.finished(&planned[i])).collect();
+        let mut pending: Vec<usize> =
+            (0..planned.len()).filter(|&i| self.rerun || !self.finished(&planned[i])).collect();
         for kept in (0..planned.len()).filter(|i| !pending.contains(i)) {
             let name = &planned[kept].name;
             eprintln!("{label:<9} {name}: finished before, kept ({})", self.out.join(name).display());
@@ -60,7 +61,11 @@ impl Runner<'_> {
         if !self.rerun && !self.reuse.is_empty() {
             pending.retain(|&i| match self.take_over(&planned[i], &parameters[i]) {
                 Ok(Some(from)) => {
-                    eprintln!("{label:<9} {}: the same run was made in {}, taken over", planned[i].name, from.display());
+                    eprintln!(
+                        "{label:<9} {}: the same run was made in {}, taken over",
+                        planned[i].name,
+                        from.display()
+                    );
                     false
                 }
                 Ok(None) => true,

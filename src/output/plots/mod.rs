@@ -5,6 +5,7 @@
 //! `sphwave study`. Text is drawn with a font embedded in the binary;
 //! no system font is looked up.
 
+mod class_map;
 mod error;
 mod experiment;
 mod figure;
@@ -14,6 +15,7 @@ mod log_x_chart;
 mod probe_plots;
 mod table;
 
+pub use class_map::{draw_class_maps, Cell, ClassMap};
 pub use error::PlotError;
 pub use experiment::{Experiment, Series, DEFAULT_DIR, SCENARIO_PREFIX};
 pub use figure::{Figure, Line, EXPERIMENT, HEIGHT, RUNS, WIDTH};
