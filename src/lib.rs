@@ -4,6 +4,7 @@
 //! syntax tree and diagnostics) → `scene` (checked, typed scene) → `particles` (filling) →
 //! `solver` (stepping, with `plugin` filling its two slots) → `probes`, `output` → `cli`. See `docs/ARCHITECTURE.md`.
 
+pub mod checkpoint;
 pub mod cli;
 pub mod frontend;
 pub mod health;

@@ -64,13 +64,16 @@ pub struct ScenarioChanges {
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
+    /// The scenario file (`*.wave`); not with `--resume`.
+    #[arg(required_unless_present = "resume", conflicts_with = "resume")]
+    pub file: Option<PathBuf>,
     #[command(flatten)]
-    pub scenario: ScenarioArgs,
+    pub changes: ScenarioChanges,
     /// Output folder (default `runs/<scenario file stem>/`).
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
     pub out: Option<PathBuf>,
     /// Write into an existing, non-empty output folder (files of the same name are replaced).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "resume")]
     pub force: bool,
     /// Worker threads for the particle loops (default: one per core).
     #[arg(long, value_name = "N")]
@@ -82,6 +85,14 @@ pub struct RunArgs {
     /// Default: `data/spheric-test1/` when the scenario file name starts with `spheric_test1`.
     #[arg(long, value_name = "DIR")]
     pub experiment: Option<PathBuf>,
+    /// Go on with the run in RUN_DIR from its checkpoint (`checkpoint.bin`): the result is the
+    /// run that was never stopped, bit for bit, on any number of threads.
+    #[arg(long, value_name = "RUN_DIR")]
+    pub resume: Option<PathBuf>,
+    /// Wall time between checkpoints (`30s`, `10min`), or `off`. One is also written when the
+    /// run is stopped with Ctrl-C; a completed run removes its checkpoint.
+    #[arg(long, value_name = "TIME", default_value = "10min")]
+    pub checkpoint_every: String,
 }
 
 #[derive(Args, Debug)]

@@ -12,6 +12,8 @@ mod plot;
 mod progress;
 mod render;
 mod run;
+mod run_checkpoint;
+mod run_session;
 mod run_summary;
 mod scaling;
 mod scaling_child;

@@ -1,25 +1,23 @@
 //! `sphwave run FILE`: check, fill, load the plugins, step to the end time, and write the run
-//! folder (scenario copy, manifest, probe CSVs, VTK frames, probe plots). Ctrl-C and failures stop cleanly and keep
-//! everything written so far.
+//! folder (scenario copy, manifest, probe CSVs, VTK frames, probe plots); `sphwave run --resume
+//! RUN_DIR` goes on from the run's checkpoint (`run_session`). Checkpoints are written every
+//! `--checkpoint-every` of wall time and on Ctrl-C (`run_checkpoint`). Ctrl-C and failures stop
+//! cleanly and keep everything written so far.
 
 use super::args::RunArgs;
-use super::load::load;
 use super::plot::plot_after_run;
 use super::progress::Progress;
+use super::run_checkpoint::{remove_checkpoint, write_checkpoint};
+use super::run_session::{fresh, resumed, Session};
 use super::run_summary::{summary_of_run, RunReport};
-use super::setup::{load_plugins, set_threads, start_simulation};
-use super::summary::print_summary;
+use super::setup::set_threads;
 use super::Exit;
-use crate::health::{failure_text, Failure, HealthMonitor};
-use crate::output::csv::CsvWriter;
-use crate::output::vtk::VtkWriter;
-use crate::output::{write_atomically, Manifest, RunFolder, RunStatus};
-use crate::particles::fill;
-use crate::probes::ProbeSet;
+use crate::health::{failure_text, Failure};
+use crate::output::{write_atomically, RunStatus};
 use crate::units::{parse_unit, Dim};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 pub fn run(args: &RunArgs) -> Exit {
     set_threads(args.threads);
@@ -31,95 +29,74 @@ pub fn run(args: &RunArgs) -> Exit {
         Some(Ok(t)) => Some(t),
         None => None,
     };
-    let loaded = match load(&args.scenario) {
-        Ok(l) => l,
-        Err(exit) => return exit,
+    let every = match args.checkpoint_every.trim() {
+        "off" => None,
+        text => match parse_time(text) {
+            Ok(t) if t > 0.0 => Some(Duration::from_secs_f64(t)),
+            Ok(_) => {
+                eprintln!("error: --checkpoint-every must be a positive time, or `off`");
+                return Exit::Usage;
+            }
+            Err(e) => {
+                eprintln!("error: --checkpoint-every {e}");
+                return Exit::Usage;
+            }
+        },
     };
-    let scene = &loaded.scene;
-    print_summary(scene, &loaded.layout, &loaded.source.name);
-
-    let dir = args.out.clone().unwrap_or_else(|| RunFolder::default_for(&args.scenario.file));
-    let folder = match RunFolder::create(&dir, &args.scenario.file, args.force) {
-        Ok(f) => f,
-        Err(e) => {
-            eprintln!("error: {e}");
+    let session = match (&args.resume, &args.file) {
+        (Some(dir), _) => {
+            if !args.changes.set.is_empty() || args.changes.variant.is_some() {
+                eprintln!("error: a resumed run keeps its scenario and changes: drop --set and --variant");
+                return Exit::Usage;
+            }
+            resumed(dir)
+        }
+        (None, Some(file)) => fresh(args, file),
+        (None, None) => {
+            eprintln!("error: name a scenario file, or --resume RUN_DIR");
             return Exit::Usage;
         }
     };
-    let particles = fill(scene, &loaded.layout);
-    let plugins = match load_plugins(scene) {
-        Ok(p) => p,
-        Err(exit) => return exit,
-    };
-    let mut manifest = Manifest::new(
-        scene,
-        &loaded.source.name,
-        &loaded.bytes,
-        args.scenario.changes.variant.as_deref(),
-        &particles.report,
-    );
-    let mut probes = match ProbeSet::new(scene, folder.root()) {
-        Ok(p) => p,
-        Err(e) => {
-            eprintln!("error: cannot create the probe files in {}: {e}", folder.root().display());
-            return Exit::Usage;
-        }
-    };
-    if let Err(e) = folder.write_manifest(&manifest) {
-        eprintln!("error: {e}");
-        return Exit::Usage;
+    match session {
+        Ok(mut s) => drive(&mut s, args, until, every),
+        Err(exit) => exit,
     }
-    let mut sim = match start_simulation(scene, particles, plugins) {
-        Ok(s) => s,
-        Err(exit) => return exit,
-    };
-    let mut vtk = match VtkWriter::new(scene, folder.root()) {
-        Ok(w) => w,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Exit::Usage;
-        }
-    };
+}
 
-    let mut health = HealthMonitor::new(scene, &loaded.layout, &sim);
+/// Step the session to its end (or `until`), checkpointing, then write what the run leaves.
+fn drive(s: &mut Session, args: &RunArgs, until: Option<f64>, every: Option<Duration>) -> Exit {
     let mut failure: Option<Box<Failure>> = None;
-    let mut health_log = match health_log(scene, folder.root()) {
-        Ok(log) => log,
-        Err(e) => {
-            eprintln!("error: cannot create health.csv in {}: {e}", folder.root().display());
-            return Exit::Usage;
-        }
-    };
-
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     // Without a handler (e.g. one already installed in this process) Ctrl-C simply kills.
     let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
 
-    let end = until.unwrap_or(scene.solver.end_time).min(scene.solver.end_time);
-    let particle_count = sim.fluid.len() + sim.boundary.len();
+    // A resumed run stops where the run it goes on with was to stop, unless told otherwise.
+    let end = until.or(s.resumed_end).unwrap_or(s.scene.solver.end_time).min(s.scene.solver.end_time);
+    let particle_count = s.sim.fluid.len() + s.sim.boundary.len();
     let mut progress = Progress::new(end, particle_count);
     let started = Instant::now();
+    let mut last_checkpoint = Instant::now();
     let status = loop {
-        if let Err(e) = vtk.write_frame(&sim) {
+        if let Err(e) = s.vtk.write_frame(&s.sim) {
             break RunStatus::Failed(format!("writing VTK output: {e}"));
         }
-        if sim.time >= end - 1e-12 {
+        if s.sim.time >= end - 1e-12 {
             break RunStatus::Completed;
         }
         if stop.load(Ordering::SeqCst) {
             break RunStatus::Interrupted;
         }
-        sim.land_on(end);
-        if let Err(e) = sim.step() {
+        s.sim.land_on(end);
+        if let Err(e) = s.sim.step() {
             break RunStatus::Failed(e.to_string());
         }
         // The failing state is sampled too: the probes then end where the run did.
-        let verdict = health.check(&sim);
-        if let Err(e) = probes.sample(&sim.view()) {
+        let verdict = s.health.check(&s.sim);
+        if let Err(e) = s.probes.sample(&s.sim.view()) {
             break RunStatus::Failed(format!("writing probes: {e}"));
         }
-        if let (Some(log), Some(r)) = (health_log.as_mut(), health.last_record()) {
+        if let (Some(log), Some(r)) = (s.health_log.as_mut(), s.health.last_record()) {
             let row =
                 [r.time_s, r.step as f64, r.dt_s, r.density_error, r.energy_drift, r.crossed as f64, r.outside as f64];
             if let Err(e) = log.row(&row) {
@@ -131,7 +108,7 @@ pub fn run(args: &RunArgs) -> Exit {
                 for w in warnings {
                     let line = format!("t = {:.6} s: {}: {}", w.time_s, w.monitor.name(), w.message);
                     progress.note(&format!("warning: {line}"));
-                    manifest.run.warnings.push(line);
+                    s.manifest.run.warnings.push(line);
                 }
             }
             Err(f) => {
@@ -146,50 +123,71 @@ pub fn run(args: &RunArgs) -> Exit {
                 break status;
             }
         }
-        progress.update(sim.time, sim.steps, sim.dt, sim.dt_limit);
+        if every.is_some_and(|e| last_checkpoint.elapsed() >= e) {
+            if let Err(e) = write_checkpoint(s, s.wall_before + started.elapsed().as_secs_f64(), end) {
+                break RunStatus::Failed(format!("writing the checkpoint: {e}"));
+            }
+            last_checkpoint = Instant::now();
+        }
+        progress.update(s.sim.time, s.sim.steps, s.sim.dt, s.sim.dt_limit);
     };
     progress.finish();
+    let wall = s.wall_before + started.elapsed().as_secs_f64();
+    // Stopped by Ctrl-C: a checkpoint of where it stood, so `--resume` goes on from here.
+    let checkpointed = match status {
+        RunStatus::Interrupted => Some(write_checkpoint(s, wall, end)),
+        _ => None,
+    };
     // A stopped or failed run ends with a frame of the state it stopped in.
     let last_frame = match status {
         RunStatus::Completed => Ok(()),
-        _ => vtk.write_last_frame(&sim),
+        _ => s.vtk.write_last_frame(&s.sim),
     };
-    let wall = started.elapsed().as_secs_f64();
-    let failure_report = failure.as_deref().map(|f| write_failure(folder.root(), f));
-    if let Some(Err(e)) = health_log.as_mut().map(|log| log.flush()) {
+    let failure_report = failure.as_deref().map(|f| write_failure(s.folder.root(), f));
+    if let Some(Err(e)) = s.health_log.as_mut().map(|log| log.flush()) {
         eprintln!("error: writing health.csv: {e}");
     }
-    let summaries = probes.finish();
-    if let Ok(s) = &summaries {
-        manifest.probes = s.clone();
+    let summaries = s.probes.finish();
+    if let Ok(p) = &summaries {
+        s.manifest.probes = p.clone();
     }
-    manifest.finish(status.clone(), wall, sim.steps, sim.time);
-    let manifest_written = folder.write_manifest(&manifest);
+    s.manifest.finish(status.clone(), wall, s.sim.steps, s.sim.time);
+    let manifest_written = s.folder.write_manifest(&s.manifest);
+    if status == RunStatus::Completed {
+        remove_checkpoint(s.folder.root());
+    }
 
     // Drawn from the CSV files just written, whatever the status: a stopped run is worth a look too.
-    if summaries.is_ok() && scene.output.probe_csv && !scene.probes.is_empty() {
+    if summaries.is_ok() && s.scene.output.probe_csv && !s.scene.probes.is_empty() {
         // The command line's folder wins over the scenario's, which is relative to its file.
-        let scenario_dir = args.scenario.file.parent().unwrap_or(std::path::Path::new(""));
+        let scenario_dir = s.scenario_path.parent().unwrap_or(std::path::Path::new(""));
         let experiment =
-            args.experiment.clone().or_else(|| scene.output.experiment.as_ref().map(|p| scenario_dir.join(p)));
-        plot_after_run(folder.root(), experiment.as_deref(), &args.scenario.file);
+            args.experiment.clone().or_else(|| s.scene.output.experiment.as_ref().map(|p| scenario_dir.join(p)));
+        plot_after_run(s.folder.root(), experiment.as_deref(), &s.scenario_path);
     }
-    let mut outputs = vec![("run folder", folder.root().to_path_buf()), ("manifest", folder.manifest_path())];
-    outputs.extend(probes.files().into_iter().map(|p| ("probe", p)));
-    outputs.extend(vtk.collection_path().map(|p| ("paraview", p.to_path_buf())));
+    let mut outputs = vec![("run folder", s.folder.root().to_path_buf()), ("manifest", s.folder.manifest_path())];
+    outputs.extend(s.probes.files().into_iter().map(|p| ("probe", p)));
+    outputs.extend(s.vtk.collection_path().map(|p| ("paraview", p.to_path_buf())));
     let report = RunReport {
         status: status.clone(),
         wall_s: wall,
-        steps: sim.steps,
-        time: sim.time,
+        steps: s.sim.steps,
+        time: s.sim.time,
         end,
         particles: particle_count,
-        interactions: sim.interactions,
+        interactions: s.sim.interactions,
         outputs,
     };
     print!("{}", summary_of_run(&report));
     if let Err(e) = last_frame {
         eprintln!("error: writing the last VTK frame: {e}");
+    }
+    match checkpointed {
+        Some(Ok(())) => {
+            eprintln!("checkpoint written: go on with `sphwave run --resume {}`", s.folder.root().display())
+        }
+        Some(Err(e)) => eprintln!("error: writing the checkpoint: {e}"),
+        None => {}
     }
     if let Err(e) = summaries {
         eprintln!("error: writing the probe files: {e}");
@@ -207,7 +205,7 @@ pub fn run(args: &RunArgs) -> Exit {
         }
         eprintln!(
             "       everything written until then is in {}, with a last VTK frame of this state",
-            folder.root().display()
+            s.folder.root().display()
         );
         return Exit::Unstable;
     }
@@ -216,20 +214,11 @@ pub fn run(args: &RunArgs) -> Exit {
         RunStatus::Interrupted => Exit::Interrupted,
         RunStatus::Failed(why) => {
             eprintln!("error: the run failed: {why}");
-            eprintln!("       everything written until then is in {}", folder.root().display());
+            eprintln!("       everything written until then is in {}", s.folder.root().display());
             Exit::RunFailed
         }
         RunStatus::Running => Exit::Internal,
     }
-}
-
-/// `health.csv`, when the scene asks for it (`health { log = true }`).
-fn health_log(scene: &crate::scene::Scene, root: &std::path::Path) -> std::io::Result<Option<CsvWriter>> {
-    if !(scene.solver.health.enabled && scene.solver.health.log) {
-        return Ok(None);
-    }
-    let header = ["t", "step", "dt", "density_error", "energy_drift", "crossed", "outside"];
-    CsvWriter::create(&root.join("health.csv"), &header).map(Some)
 }
 
 /// `failure.txt` (as printed) and `failure.json` in the run folder; the text file's path.

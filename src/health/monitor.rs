@@ -10,6 +10,7 @@ use serde::Serialize;
 
 use super::census::{self, Bounds, Census};
 use super::walls::{nearest_body, WallSurfaces};
+use crate::checkpoint::{Decoder, Encoder};
 use crate::math::{widen, Aabb, Real, Vec3};
 use crate::scene::{BoundaryLayout, HealthLimits, Scene};
 use crate::solver::{grid_domain, Simulation};
@@ -30,6 +31,16 @@ pub enum Monitor {
     TimeStepCollapse,
     EnergyGrowth,
 }
+
+/// Every monitor, in a fixed order (a checkpoint stores their positions).
+const ALL: [Monitor; 6] = [
+    Monitor::NonFinite,
+    Monitor::Density,
+    Monitor::WallCrossing,
+    Monitor::LeftDomain,
+    Monitor::TimeStepCollapse,
+    Monitor::EnergyGrowth,
+];
 
 impl Monitor {
     pub fn name(self) -> &'static str {
@@ -140,6 +151,61 @@ impl HealthMonitor {
         let g = monitor.gravity.norm();
         monitor.energy_scale = monitor.mass * g * sim.fluid.pos.iter().map(|p| p.z - floor).sum::<Real>();
         monitor
+    }
+
+    /// Append the monitor's budget, warnings given and history to `e`.
+    pub fn save(&self, e: &mut Encoder) {
+        e.reals(&[self.first_dt, self.energy0, self.energy_scale, self.work_in]);
+        let warned: Vec<u32> =
+            self.warned.iter().map(|m| ALL.iter().position(|a| a == m).unwrap_or(0) as u32).collect();
+        e.u32s(&warned);
+        let flat: Vec<Real> = self
+            .history
+            .iter()
+            .flat_map(|h| {
+                [
+                    h.step as Real,
+                    h.time_s,
+                    h.dt_s,
+                    h.density_error,
+                    h.energy_drift,
+                    h.crossed as Real,
+                    h.outside as Real,
+                ]
+            })
+            .collect();
+        e.reals(&flat);
+    }
+
+    /// Take what [`HealthMonitor::save`] wrote, in place of what `new` measured.
+    pub fn restore(&mut self, d: &mut Decoder) -> Result<(), String> {
+        let budget = d.reals()?;
+        let [first_dt, energy0, energy_scale, work_in] = budget[..] else {
+            return Err("the health monitor's budget is malformed".into());
+        };
+        (self.first_dt, self.energy0, self.energy_scale, self.work_in) = (first_dt, energy0, energy_scale, work_in);
+        self.warned = d
+            .u32s()?
+            .iter()
+            .map(|&i| ALL.get(i as usize).copied().ok_or("unknown monitor"))
+            .collect::<Result<_, _>>()?;
+        let flat = d.reals()?;
+        if flat.len() % 7 != 0 {
+            return Err("the health monitor's history is malformed".into());
+        }
+        self.history = flat
+            .chunks_exact(7)
+            .map(|h| StepRecord {
+                step: h[0] as u64,
+                time_s: h[1],
+                dt_s: h[2],
+                density_error: h[3],
+                energy_drift: h[4],
+                crossed: h[5] as usize,
+                outside: h[6] as usize,
+            })
+            .collect();
+        Ok(())
     }
 
     pub fn enabled(&self) -> bool {

@@ -37,6 +37,39 @@ impl CsvWriter {
         Ok(w)
     }
 
+    /// Open the CSV a checkpoint saw at `path`, cut back to the `len` bytes it had then (rows
+    /// written after the checkpoint are dropped, to be written again), to go on appending.
+    pub fn resume(path: &Path, columns: usize, len: u64) -> io::Result<Self> {
+        use std::io::{Seek, SeekFrom};
+        let mut file =
+            std::fs::OpenOptions::new().write(true).open(path).map_err(|e| with_path(e, "cannot open", path))?;
+        let now = file.metadata().map_err(|e| with_path(e, "cannot read", path))?.len();
+        if now < len {
+            return Err(io::Error::new(
+                io::ErrorKind::UnexpectedEof,
+                format!(
+                    "{} holds {now} bytes, the checkpoint saw {len}: it was cut after the checkpoint",
+                    path.display()
+                ),
+            ));
+        }
+        file.set_len(len).map_err(|e| with_path(e, "cannot cut", path))?;
+        file.seek(SeekFrom::End(0)).map_err(|e| with_path(e, "cannot seek in", path))?;
+        Ok(CsvWriter {
+            path: path.to_path_buf(),
+            out: BufWriter::new(file),
+            columns,
+            rows_since_flush: 0,
+            last_flush: Instant::now(),
+        })
+    }
+
+    /// Flush, then the file's length in bytes: where a resumed run cuts it back to.
+    pub fn flushed_len(&mut self) -> io::Result<u64> {
+        self.flush()?;
+        self.out.get_ref().metadata().map(|m| m.len()).map_err(|e| with_path(e, "cannot read", &self.path))
+    }
+
     pub fn path(&self) -> &Path {
         &self.path
     }

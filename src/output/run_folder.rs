@@ -19,6 +19,11 @@ impl RunFolder {
         Path::new("runs").join(stem)
     }
 
+    /// A run folder that exists already (a run being resumed); nothing is created or copied.
+    pub fn existing(dir: &Path) -> Self {
+        RunFolder { root: dir.to_path_buf() }
+    }
+
     /// Create `dir` (and its parents), copy the scenario in and create `probes/`.
     pub fn create(dir: &Path, scenario_file: &Path, force: bool) -> Result<Self, OutputError> {
         if dir.exists() {

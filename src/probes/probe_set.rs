@@ -46,37 +46,89 @@ impl ProbeSet {
     /// One recorder per declared probe. With `scene.output.probe_csv`, creates
     /// `dir/probes/<name>.csv` with its header row; otherwise samples stay in memory.
     pub fn new(scene: &Scene, dir: &Path) -> io::Result<Self> {
-        let probes_dir = dir.join("probes");
         if scene.output.probe_csv && !scene.probes.is_empty() {
-            csv::create_dir(&probes_dir)?;
+            csv::create_dir(&dir.join("probes"))?;
         }
-        let mut recorders = Vec::with_capacity(scene.probes.len());
-        for probe in &scene.probes {
-            let gauge = match probe.kind {
-                ProbeKind::Force { body } => Gauge::Force { body, filter: probe.filter },
-                ProbeKind::Velocity { at } => Gauge::Velocity { at },
-                ProbeKind::Pressure { at } => Gauge::Pressure { at },
-                ProbeKind::SurfaceHeight { x, y } => {
-                    Gauge::Surface(SurfaceGauge { x, y, spacing: scene.solver.spacing, floor: scene.tank.shape.min.z })
+        let mut set = ProbeSet::without_files(scene, dir);
+        for r in &mut set.recorders {
+            if let Some(probes_dir) = &r.dir {
+                let path = probes_dir.join(format!("{}.csv", r.name));
+                r.csv = Some(CsvWriter::create(&path, r.gauge.header())?);
+            }
+        }
+        Ok(set)
+    }
+
+    /// The recorders of `scene`, their CSV files not opened yet.
+    fn without_files(scene: &Scene, dir: &Path) -> Self {
+        let probes_dir = dir.join("probes");
+        let recorders = scene
+            .probes
+            .iter()
+            .map(|probe| {
+                let gauge = match probe.kind {
+                    ProbeKind::Force { body } => Gauge::Force { body, filter: probe.filter },
+                    ProbeKind::Velocity { at } => Gauge::Velocity { at },
+                    ProbeKind::Pressure { at } => Gauge::Pressure { at },
+                    ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge {
+                        x,
+                        y,
+                        spacing: scene.solver.spacing,
+                        floor: scene.tank.shape.min.z,
+                    }),
+                };
+                Recorder {
+                    name: probe.name.clone(),
+                    clock: SampleClock::new(probe.every),
+                    table: SampleTable::new(gauge.header()),
+                    gauge,
+                    csv: None,
+                    dir: scene.output.probe_csv.then(|| probes_dir.clone()),
                 }
+            })
+            .collect();
+        ProbeSet { recorders }
+    }
+
+    /// Append every probe's clock, samples and CSV length to `e` (flushing the CSVs first, so
+    /// the lengths are what is on disk).
+    pub fn save(&mut self, e: &mut crate::checkpoint::Encoder) -> io::Result<()> {
+        e.u64(self.recorders.len() as u64);
+        for r in &mut self.recorders {
+            e.text(&r.name);
+            e.u64(r.clock.next_index());
+            e.reals(r.table.values());
+            let len = match &mut r.csv {
+                Some(csv) => csv.flushed_len()?,
+                None => u64::MAX,
             };
-            let header = gauge.header();
-            let (csv, dir) = if scene.output.probe_csv {
-                let path = probes_dir.join(format!("{}.csv", probe.name));
-                (Some(CsvWriter::create(&path, header)?), Some(probes_dir.clone()))
-            } else {
-                (None, None)
-            };
-            recorders.push(Recorder {
-                name: probe.name.clone(),
-                gauge,
-                clock: SampleClock::new(probe.every),
-                table: SampleTable::new(header),
-                csv,
-                dir,
-            });
+            e.u64(len);
         }
-        Ok(ProbeSet { recorders })
+        Ok(())
+    }
+
+    /// The probes of `scene` as a checkpoint saved them ([`ProbeSet::save`]): the raw CSVs in
+    /// `dir/probes/` are cut back to what the checkpoint saw and appended to from there.
+    pub fn resume(scene: &Scene, dir: &Path, d: &mut crate::checkpoint::Decoder) -> Result<Self, String> {
+        let mut set = ProbeSet::without_files(scene, dir);
+        let n = d.u64()? as usize;
+        if n != set.recorders.len() {
+            return Err(format!("the checkpoint holds {n} probes, the scene declares {}", set.recorders.len()));
+        }
+        for (r, probe) in set.recorders.iter_mut().zip(&scene.probes) {
+            let name = d.text()?;
+            if name != r.name {
+                return Err(format!("the checkpoint's probe `{name}` is not the scene's `{}`", r.name));
+            }
+            r.clock = SampleClock::resumed(probe.every, d.u64()?);
+            r.table = SampleTable::from_values(r.gauge.header(), d.reals()?)?;
+            let len = d.u64()?;
+            if let Some(dir) = &r.dir {
+                let path = dir.join(format!("{}.csv", r.name));
+                r.csv = Some(CsvWriter::resume(&path, r.gauge.header().len(), len).map_err(|e| e.to_string())?);
+            }
+        }
+        Ok(set)
     }
 
     pub fn len(&self) -> usize {

@@ -16,6 +16,16 @@ impl SampleClock {
         SampleClock { every, next: 0 }
     }
 
+    /// The clock as a checkpoint saw it: `next` as [`SampleClock::next_index`] gave it.
+    pub fn resumed(every: Real, next: u64) -> Self {
+        SampleClock { every, next }
+    }
+
+    /// k of the next due time, for a checkpoint.
+    pub fn next_index(&self) -> u64 {
+        self.next
+    }
+
     /// The time at or after which the next sample is taken.
     pub fn due_time(&self) -> Real {
         self.next as Real * self.every

@@ -26,6 +26,19 @@ impl SampleTable {
         self.data.is_empty()
     }
 
+    /// Every value, row after row (for a checkpoint).
+    pub fn values(&self) -> &[Real] {
+        &self.data
+    }
+
+    /// The table a checkpoint saved with [`SampleTable::values`].
+    pub fn from_values(header: &'static [&'static str], data: Vec<Real>) -> Result<Self, String> {
+        if data.len() % header.len() != 0 {
+            return Err(format!("{} values do not make rows of {}", data.len(), header.len()));
+        }
+        Ok(SampleTable { header, data })
+    }
+
     pub fn push(&mut self, row: &[Real]) {
         assert_eq!(row.len(), self.header.len(), "row width differs from the header");
         self.data.extend_from_slice(row);

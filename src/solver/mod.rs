@@ -9,6 +9,7 @@ mod physics;
 mod rates;
 mod setup;
 mod simulation;
+mod snapshot;
 mod stage_times;
 mod state;
 mod timestep;

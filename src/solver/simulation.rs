@@ -24,14 +24,14 @@ use rayon::prelude::*;
 use std::time::Instant;
 
 /// A gate body and its prescribed motion.
-struct MovingGate {
+pub(super) struct MovingGate {
     body: u32,
     motion: GateMotion,
     /// Lift at which the gate has cleared the tank and stops.
     max_lift: Real,
     /// Lift [m] and vertical speed [m/s] at the boundary particles' current positions.
-    lift: Real,
-    speed: Real,
+    pub(super) lift: Real,
+    pub(super) speed: Real,
 }
 
 pub struct Simulation {
@@ -43,23 +43,23 @@ pub struct Simulation {
     eos: Box<dyn EquationOfState>,
     wall: Box<dyn WallModel>,
     wall_traits: WallTraits,
-    gates: Vec<MovingGate>,
+    pub(super) gates: Vec<MovingGate>,
     cfl: Real,
-    body_count: usize,
+    pub(super) body_count: usize,
     /// Simulated time of the end-of-step state.
     pub time: Real,
     pub steps: u64,
     /// The step the next `step()` will take, and what limited it.
     pub dt: Real,
     /// The step the last `step()` took (0 before the first).
-    last_dt: Real,
+    pub(super) last_dt: Real,
     pub dt_limit: StepLimit,
     /// Net force of the fluid on each body in the last evaluation.
     pub body_forces: Vec<Vec3>,
     /// Neighbour interactions counted in the last evaluation.
     pub interactions: u64,
     /// Largest |Dv/Dt| of a fluid particle in the last evaluation (for the next time step).
-    max_acceleration: Real,
+    pub(super) max_acceleration: Real,
     times: StageTimes,
 }
 
@@ -155,6 +155,13 @@ impl Simulation {
         if left > 0.0 && left < self.dt {
             self.dt = left;
         }
+    }
+
+    /// Sort the fluid by its predicted positions (after a restore: an already sorted state
+    /// keeps its order, the sort is stable) so the grid answers queries on it.
+    pub(super) fn sort_fluid(&mut self) {
+        let order = self.fluid_grid.sort(&self.fluid.pos_pred);
+        self.fluid.permute(order);
     }
 
     /// Sort by the predicted positions, then pressures and rates at the predicted state.
@@ -267,7 +274,7 @@ impl Simulation {
         }
     }
 
-    fn sort_boundary(&mut self) {
+    pub(super) fn sort_boundary(&mut self) {
         let order = self.boundary_grid.sort(&self.boundary.pos);
         self.boundary.permute(order);
         self.boundary_grid.release_scratch();

@@ -24,6 +24,16 @@ impl Collection {
         Collection { path, frames: Vec::new() }
     }
 
+    /// The frames listed so far, (time, file name), for a checkpoint.
+    pub fn frames(&self) -> &[(Real, String)] {
+        &self.frames
+    }
+
+    /// A collection that already lists `frames` (a resumed run's), rewritten at the next add.
+    pub fn resumed(path: PathBuf, frames: Vec<(Real, String)>) -> Self {
+        Collection { path, frames }
+    }
+
     /// Frames listed so far.
     pub fn len(&self) -> usize {
         self.frames.len()

@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::checkpoint::{Decoder, Encoder};
 use crate::math::Real;
 use crate::output::vtk::collection::Collection;
 use crate::output::vtk::frames::particle_frame;
@@ -72,10 +73,61 @@ impl VtkWriter {
         }
     }
 
+    /// Append the writer's clock, its collections and its last frame's time to `e`.
+    pub fn save(&self, e: &mut Encoder) {
+        let Some(a) = &self.active else {
+            e.u64(0);
+            return;
+        };
+        e.u64(1);
+        e.u64(a.clock.next_index());
+        save_frames(e, a.collection.frames());
+        save_frames(e, a.gates.as_ref().map_or(&[][..], |(_, c)| c.frames()));
+        e.reals(&a.last_time.into_iter().collect::<Vec<_>>());
+    }
+
+    /// The writer of `scene` as a checkpoint saved it ([`VtkWriter::save`]): it goes on
+    /// numbering frames where the checkpoint stood; frames written after it are written again.
+    pub fn resume(scene: &Scene, root: &Path, d: &mut Decoder) -> Result<Self, String> {
+        let mut w = VtkWriter::new(scene, root).map_err(|e| e.to_string())?;
+        let saved = d.u64()? == 1;
+        match (&mut w.active, saved, &scene.output.vtk) {
+            (Some(a), true, Some(vtk)) => {
+                a.clock = SampleClock::resumed(vtk.every, d.u64()?);
+                a.collection = Collection::resumed(a.collection.path().to_path_buf(), load_frames(d)?);
+                let plates = load_frames(d)?;
+                if let Some((_, c)) = &mut a.gates {
+                    *c = Collection::resumed(c.path().to_path_buf(), plates);
+                }
+                a.last_time = d.reals()?.first().copied();
+                Ok(w)
+            }
+            (None, false, _) => Ok(w),
+            _ => Err("the checkpoint and the scene disagree on VTK output".into()),
+        }
+    }
+
     /// Where the collection is (or will be) written; `None` without VTK output.
     pub fn collection_path(&self) -> Option<&Path> {
         self.active.as_ref().map(|a| a.collection.path())
     }
+}
+
+fn save_frames(e: &mut Encoder, frames: &[(Real, String)]) {
+    e.u64(frames.len() as u64);
+    for (t, file) in frames {
+        e.f64(*t);
+        e.text(file);
+    }
+}
+
+fn load_frames(d: &mut Decoder) -> Result<Vec<(Real, String)>, String> {
+    let n = d.u64()? as usize;
+    let mut frames = Vec::with_capacity(n.min(1 << 20));
+    for _ in 0..n {
+        frames.push((d.f64()?, d.text()?));
+    }
+    Ok(frames)
 }
 
 impl Active {

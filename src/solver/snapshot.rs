@@ -1,0 +1,117 @@
+//! The solver's part of a checkpoint: every per-particle array of the fluid and the walls in
+//! their current order, the step's scalars, and each moving gate's lift. Arrays that the next
+//! step recomputes are saved too, so a restored simulation answers `view()` exactly as the
+//! saved one did.
+
+use super::simulation::Simulation;
+use super::StepLimit;
+use crate::checkpoint::{Decoder, Encoder};
+
+impl Simulation {
+    /// Append the state to `e`.
+    pub fn save(&self, e: &mut Encoder) {
+        let f = &self.fluid;
+        e.u32s(&f.id);
+        e.vec3s(&f.pos);
+        e.stored_vec3s(&f.vel);
+        e.reals(&f.rho);
+        e.stored_vec3s(&f.pos_pred);
+        e.stored_vec3s(&f.vel_pred);
+        e.stored(&f.rho_pred);
+        e.stored(&f.pressure);
+        e.stored(&f.pressure_term);
+        e.stored_vec3s(&f.acc);
+        e.stored(&f.drho);
+        let b = &self.boundary;
+        e.stored_vec3s(&b.pos);
+        e.stored(&b.rest_z);
+        e.stored_vec3s(&b.body_vel);
+        e.stored_vec3s(&b.normal);
+        e.u32s(&b.body);
+        e.reals(&b.rho);
+        e.stored(&b.rho_pred);
+        e.stored(&b.pressure);
+        e.stored(&b.drho);
+        e.f64(self.time);
+        e.u64(self.steps);
+        e.f64(self.dt);
+        e.f64(self.last_dt);
+        e.u64(match self.dt_limit {
+            StepLimit::Acoustic => 0,
+            StepLimit::Viscous => 1,
+            StepLimit::BodyForce => 2,
+        });
+        e.vec3s(&self.body_forces);
+        e.u64(self.interactions);
+        e.f64(self.max_acceleration);
+        e.reals(&self.gates.iter().flat_map(|g| [g.lift, g.speed]).collect::<Vec<_>>());
+    }
+
+    /// Take the state saved by [`Simulation::save`] of the same scene; the simulation must have
+    /// been built from that scene (same particle counts, bodies and gates).
+    pub fn restore(&mut self, d: &mut Decoder) -> Result<(), String> {
+        let (fluid_count, boundary_count) = (self.fluid.len(), self.boundary.len());
+        let same = |what: &str, n: usize, want: usize| {
+            if n == want {
+                Ok(())
+            } else {
+                Err(format!("the checkpoint holds {n} {what}, this scene has {want}"))
+            }
+        };
+        let f = &mut self.fluid;
+        f.id = d.u32s()?;
+        same("fluid particles", f.id.len(), fluid_count)?;
+        f.pos = d.vec3s()?;
+        f.vel = d.stored_vec3s()?;
+        f.rho = d.reals()?;
+        f.pos_pred = d.stored_vec3s()?;
+        f.vel_pred = d.stored_vec3s()?;
+        f.rho_pred = d.stored()?;
+        f.pressure = d.stored()?;
+        f.pressure_term = d.stored()?;
+        f.acc = d.stored_vec3s()?;
+        f.drho = d.stored()?;
+        for (what, n) in [("positions", f.pos.len()), ("velocities", f.vel.len()), ("densities", f.rho.len())] {
+            same(&format!("fluid {what}"), n, fluid_count)?;
+        }
+        let b = &mut self.boundary;
+        let rest_z_len = b.rest_z.len();
+        let rho_len = b.rho.len();
+        b.pos = d.stored_vec3s()?;
+        same("boundary particles", b.pos.len(), boundary_count)?;
+        b.rest_z = d.stored()?;
+        b.body_vel = d.stored_vec3s()?;
+        b.normal = d.stored_vec3s()?;
+        b.body = d.u32s()?;
+        b.rho = d.reals()?;
+        b.rho_pred = d.stored()?;
+        b.pressure = d.stored()?;
+        b.drho = d.stored()?;
+        same("wall rest heights", b.rest_z.len(), rest_z_len)?;
+        same("wall densities", b.rho.len(), rho_len)?;
+        b.site = b.normal.iter().map(super::WallSite::from_normal).collect();
+        self.time = d.f64()?;
+        self.steps = d.u64()?;
+        self.dt = d.f64()?;
+        self.last_dt = d.f64()?;
+        self.dt_limit = match d.u64()? {
+            0 => StepLimit::Acoustic,
+            1 => StepLimit::Viscous,
+            2 => StepLimit::BodyForce,
+            other => return Err(format!("unknown time step limit {other}")),
+        };
+        self.body_forces = d.vec3s()?;
+        same("bodies", self.body_forces.len(), self.body_count)?;
+        self.interactions = d.u64()?;
+        self.max_acceleration = d.f64()?;
+        let lifts = d.reals()?;
+        same("gate lifts", lifts.len(), 2 * self.gates.len())?;
+        for (g, pair) in self.gates.iter_mut().zip(lifts.chunks_exact(2)) {
+            (g.lift, g.speed) = (pair[0], pair[1]);
+        }
+        // The grids index the arrays as they now stand (both already in cell order).
+        self.sort_boundary();
+        self.sort_fluid();
+        Ok(())
+    }
+}
