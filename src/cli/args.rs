@@ -188,8 +188,12 @@ pub struct StudyArgs {
     #[arg(long, value_name = "DIR")]
     pub reuse: Vec<PathBuf>,
     /// Run again even the variants whose run completed.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "no_run")]
     pub rerun: bool,
+    /// Run nothing: score what the folder holds and write the report (a run not completed is
+    /// listed as it stands).
+    #[arg(long)]
+    pub no_run: bool,
     /// The experiment's data folder (default: the scenario's `output.experiment`).
     #[arg(long, value_name = "DIR")]
     pub experiment: Option<PathBuf>,

@@ -52,7 +52,7 @@ pub fn study(args: &StudyArgs) -> Exit {
         eprintln!("error: cannot create {}: {e}", out.display());
         return Exit::Usage;
     }
-    let failed = runner.run(&planned, &parameters);
+    let failed = if args.no_run { Vec::new() } else { runner.run(&planned, &parameters) };
 
     let dir = args.experiment.clone().or_else(|| {
         let scenario_dir = args.file.parent().unwrap_or(Path::new(""));
