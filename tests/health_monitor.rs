@@ -219,3 +219,28 @@ fn a_plugin_that_starts_writing_nan_stops_the_run_naming_it_and_keeps_its_output
     let t = manifest["run"]["simulated_time_s"].as_f64().unwrap();
     assert_outputs_kept(&run_dir, t, "bottom");
 }
+
+#[test]
+fn one_particle_past_the_density_limit_is_warned_of_a_share_of_the_fluid_stops_the_run() {
+    let search = PluginSearch::from_env();
+    let (scene, layout) = scene_of(&common::scenes::still_tank(0.1), &[], &search);
+    let filled = sphwave::particles::fill(&scene, &layout);
+    let env = plugin_env(&scene);
+    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
+    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    sim.step().unwrap();
+    // A splash droplet: one particle 30 % light.
+    sim.fluid.rho[7] = 700.0;
+    let warnings = monitor.check(&sim).expect("one particle does not stop the run");
+    assert!(warnings.iter().any(|w| w.monitor == Monitor::DensityLimit), "{warnings:?}");
+    // A tenth of the fluid 30 % heavy: no longer weakly compressible.
+    let n = sim.fluid.len();
+    for rho in sim.fluid.rho.iter_mut().take(n / 10) {
+        *rho = 1300.0;
+    }
+    let failure = monitor.check(&sim).expect_err("a share of the fluid stops it");
+    assert_eq!(failure.monitor, Monitor::Density);
+    assert!(failure.message.contains(&format!("{} particles", n / 10)), "{}", failure.message);
+}

@@ -19,6 +19,8 @@ pub struct Census {
     pub non_finite: Option<usize>,
     /// The largest |ρ/ρ0 − 1| and the particle that has it.
     pub density_error: (Real, usize),
+    /// How many particles are past the density limit.
+    pub beyond_density_limit: usize,
     /// How many particles are outside the domain, and the first.
     pub outside: (usize, Option<usize>),
     /// How many particles are through a wall, and the first with its body.
@@ -34,6 +36,7 @@ impl Census {
         if other.density_error.0 > self.density_error.0 {
             self.density_error = other.density_error;
         }
+        self.beyond_density_limit += other.beyond_density_limit;
         self.outside = (self.outside.0 + other.outside.0, self.outside.1.or(other.outside.1));
         self.crossed = (self.crossed.0 + other.crossed.0, self.crossed.1.or(other.crossed.1));
         self.kinetic += other.kinetic;
@@ -45,6 +48,8 @@ impl Census {
 /// What the census compares against.
 pub struct Bounds<'a> {
     pub rho0: Real,
+    /// |ρ/ρ0 − 1| past which a particle is counted.
+    pub density_limit: Real,
     pub gravity: Vec3,
     pub domain: &'a Aabb,
     pub walls: &'a WallSurfaces,
@@ -77,6 +82,7 @@ fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Rea
         if error > c.density_error.0 {
             c.density_error = (error, i);
         }
+        c.beyond_density_limit += usize::from(error > b.density_limit);
         if !b.domain.contains_closed(p, 0.0) {
             c.outside = (c.outside.0 + 1, c.outside.1.or(Some(i)));
         } else if let Some(body) = b.walls.crossed(p) {

@@ -26,6 +26,9 @@ const NAMED: usize = 8;
 pub enum Monitor {
     NonFinite,
     Density,
+    /// A particle past the hard density limit (a warning; the run stops on [`Monitor::Density`]
+    /// when a share of the fluid is).
+    DensityLimit,
     WallCrossing,
     LeftDomain,
     TimeStepCollapse,
@@ -33,9 +36,10 @@ pub enum Monitor {
 }
 
 /// Every monitor, in a fixed order (a checkpoint stores their positions).
-const ALL: [Monitor; 6] = [
+const ALL: [Monitor; 7] = [
     Monitor::NonFinite,
     Monitor::Density,
+    Monitor::DensityLimit,
     Monitor::WallCrossing,
     Monitor::LeftDomain,
     Monitor::TimeStepCollapse,
@@ -47,6 +51,7 @@ impl Monitor {
         match self {
             Monitor::NonFinite => "non-finite values",
             Monitor::Density => "density error",
+            Monitor::DensityLimit => "density limit",
             Monitor::WallCrossing => "wall crossing",
             Monitor::LeftDomain => "particles out of the domain",
             Monitor::TimeStepCollapse => "time step collapse",
@@ -223,7 +228,13 @@ impl HealthMonitor {
     }
 
     fn census(&self, sim: &Simulation) -> Census {
-        let bounds = Bounds { rho0: self.rho0, gravity: self.gravity, domain: &self.domain, walls: &self.walls };
+        let bounds = Bounds {
+            rho0: self.rho0,
+            density_limit: self.limits.density_limit,
+            gravity: self.gravity,
+            domain: &self.domain,
+            walls: &self.walls,
+        };
         census::take(&sim.fluid, &bounds)
     }
 
@@ -274,12 +285,17 @@ impl HealthMonitor {
                 &[i],
             ));
         }
-        if c.density_error.0 > l.density_limit {
+        // One particle past the limit is a splash or a tensile clump, warned of; the fluid is
+        // no longer weakly compressible when a share of it is.
+        if share(c.beyond_density_limit) > l.density_share {
             let worst = self.worst_density(sim, l.density_limit);
             let message = format!(
-                "the density error reached {} (limit {}, health.density_limit): the fluid is no longer weakly compressible; raise the sound speed or lower the CFL factor",
+                "the density error reached {} and {} particles ({}) are past the limit {} (health.density_limit, health.density_share {}): the fluid is no longer weakly compressible; raise the sound speed or lower the CFL factor",
                 pct(c.density_error.0),
-                pct(l.density_limit)
+                c.beyond_density_limit,
+                pct(share(c.beyond_density_limit)),
+                pct(l.density_limit),
+                pct(l.density_share)
             );
             return Err(self.failure(sim, Monitor::Density, message, &worst));
         }
@@ -367,6 +383,17 @@ impl HealthMonitor {
             c.outside.1.map_or(String::new(), |i| {
                 format!("{} left the domain (the run stops past {} of the fluid)", at(i), pct(l.leaving_limit))
             }),
+        );
+        warn(
+            Monitor::DensityLimit,
+            c.beyond_density_limit > 0,
+            format!(
+                "{} is past the density limit {} ({}; the run stops past {} of the fluid)",
+                at(c.density_error.1),
+                pct(l.density_limit),
+                pct(c.density_error.0),
+                pct(l.density_share)
+            ),
         );
         warn(
             Monitor::EnergyGrowth,

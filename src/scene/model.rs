@@ -195,8 +195,11 @@ pub struct HealthLimits {
     /// Largest |ρ/ρ0 − 1| of a fluid particle before a warning: the seed's weak
     /// compressibility assumption (1 %).
     pub density_warning: Real,
-    /// ... before the run stops.
+    /// |ρ/ρ0 − 1| a particle may not pass ...
     pub density_limit: Real,
+    /// ... in more than this share of the fluid, else the run stops (one particle past it is
+    /// a splash or a tensile clump, warned of).
+    pub density_share: Real,
     /// The run stops when the time step falls below this share of the first one.
     pub dt_collapse: Real,
     /// Mechanical energy gained beyond the work of moving bodies, as a share of the fluid's
@@ -223,6 +226,7 @@ impl Default for HealthLimits {
             // 12-13 % in single particles with either boundary; far past that the sound speed is
             // too low for the flow.
             density_limit: 0.25,
+            density_share: 0.001,
             dt_collapse: 0.05,
             // The repulsive wall's force field holds energy the budget does not count: at 30 mm
             // the fluid gains up to 8 % from it in the first 50 ms.

@@ -59,7 +59,7 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
     Some((settings, boundary_span))
 }
 
-/// `health { enabled log density_warning density_limit dt_collapse energy_warning energy_limit
+/// `health { enabled log density_warning density_limit density_share dt_collapse energy_warning energy_limit
 /// crossing_limit leaving_limit }`: each a share (`1 %` or `0.01`); what is not written keeps
 /// its default. A warning level must lie below its limit.
 fn lower_health(cx: &mut Cx, v: &Value) -> Option<HealthLimits> {
@@ -74,6 +74,7 @@ fn lower_health(cx: &mut Cx, v: &Value) -> Option<HealthLimits> {
         "log",
         "density_warning",
         "density_limit",
+        "density_share",
         "dt_collapse",
         "energy_warning",
         "energy_limit",
@@ -92,6 +93,7 @@ fn lower_health(cx: &mut Cx, v: &Value) -> Option<HealthLimits> {
     for (key, slot) in [
         ("density_warning", &mut limits.density_warning),
         ("density_limit", &mut limits.density_limit),
+        ("density_share", &mut limits.density_share),
         ("dt_collapse", &mut limits.dt_collapse),
         ("energy_warning", &mut limits.energy_warning),
         ("energy_limit", &mut limits.energy_limit),
