@@ -114,14 +114,36 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
         "lift" => {
             let f = Fields::new(cx, block, "a lifting gate", word.span, &["speed", "opening_time", "start"]);
             let start = match f.get("start") {
-                Some(s) => cx.quantity(s, "start", Dim::TIME)?,
+                Some(s) => {
+                    let t = cx.quantity(s, "start", Dim::TIME)?;
+                    if t < 0.0 {
+                        return cx.fail(Diagnostic::error(
+                            DiagnosticKind::InvalidValue,
+                            s.span,
+                            format!("`start` cannot be negative, got {t} s: the run begins at 0 s"),
+                        ));
+                    }
+                    t
+                }
                 None => 0.0,
             };
             let speed = match (f.get("speed"), f.get("opening_time")) {
                 (Some(s), None) => cx.positive(s, "speed", Dim::SPEED)?,
-                (None, Some(t)) => {
-                    let t = cx.quantity(t, "opening_time", Dim::TIME)?;
-                    if t <= 0.0 {
+                (None, Some(v)) => {
+                    let t = cx.quantity(v, "opening_time", Dim::TIME)?;
+                    if t < 0.0 {
+                        return cx.fail(
+                            Diagnostic::error(
+                                DiagnosticKind::InvalidValue,
+                                v.span,
+                                format!("`opening_time` cannot be negative, got {t} s"),
+                            )
+                            .with_hint(
+                                "0 s opens the gate at once (the seed's instant gate); 0.1 s is the seed's slow gate",
+                            ),
+                        );
+                    }
+                    if t == 0.0 {
                         // An opening time of zero is the seed's gate that opens infinitely fast.
                         return Some(GateMotion::Instant);
                     }
