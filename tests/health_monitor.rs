@@ -144,7 +144,10 @@ fn a_sound_speed_far_too_low_stops_at_the_first_step_with_the_hydrostatic_compre
 #[test]
 fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it() {
     let search = PluginSearch::from_env();
-    let (scene, layout) = scene_of(&common::scenes::still_tank(0.2), &[], &search);
+    let text = common::scenes::still_tank(0.2)
+        + "probe pressure bottom { at = (0.03, 0.05, 0.02) m  every = 1 ms }\n"
+        + "output { vtk { every = 50 ms  fields = [pressure, density] } }\n";
+    let (scene, layout) = scene_of(&text, &[], &search);
     let mut filled = sphwave::particles::fill(&scene, &layout);
     // Take every layer of the floor out under an 8 x 6 cm patch.
     let inside = |p: &nalgebra::Vector3<f64>| (0.06..0.14).contains(&p.x) && (0.02..0.08).contains(&p.y);
@@ -164,6 +167,10 @@ fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it(
     let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
     let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    // The outputs as `sphwave run` writes them, through the same library calls.
+    let dir = scratch("health-gap");
+    let mut probes = sphwave::probes::ProbeSet::new(&scene, &dir).unwrap();
+    let mut vtk = sphwave::output::vtk::VtkWriter::new(&scene, &dir).unwrap();
 
     // The bottom row stands Δp/2 above the floor; it is through once Δp/2 below it (behind the
     // first layer). Falling freely that takes √(2 Δp / g); the water above only pushes harder,
@@ -172,8 +179,11 @@ fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it(
     let pushed_by_the_column = (2.0 * 0.01 / (G * (1.0 + 0.2 / 0.01))).sqrt();
     let mut first_warning = None;
     let failure = loop {
+        vtk.write_frame(&sim).unwrap();
         sim.step().unwrap();
-        match monitor.check(&sim) {
+        let verdict = monitor.check(&sim);
+        probes.sample(&sim.view()).unwrap();
+        match verdict {
             Ok(warnings) => {
                 if let Some(w) = warnings.iter().find(|w| w.monitor == Monitor::WallCrossing) {
                     first_warning.get_or_insert(w.time_s);
@@ -183,6 +193,9 @@ fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it(
         }
         assert!(sim.time < 1.0, "no failure in a second");
     };
+    vtk.write_last_frame(&sim).unwrap();
+    probes.finish().unwrap();
+    assert_outputs_kept(&dir, failure.time_s, "bottom");
     assert_eq!(failure.monitor, Monitor::WallCrossing, "{}", failure.message);
     let warned = first_warning.expect("the first particle through is warned of");
     eprintln!("gap: first through at {warned:.4} s, stopped at {:.4} s, free fall {free_fall:.4} s", failure.time_s);
