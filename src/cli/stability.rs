@@ -12,7 +12,6 @@ use super::stability_report::{write_report, StabilityRun, Sweep};
 use super::study_plan::{grid_runs, GridAxis, PlannedRun};
 use super::study_runner::Runner;
 use super::Exit;
-use crate::output::csv;
 use crate::output::hash::fnv1a64_hex;
 
 pub fn stability(args: &StabilityArgs) -> Exit {
@@ -72,14 +71,10 @@ pub fn stability(args: &StabilityArgs) -> Exit {
         failures_are_results: true,
         label: "stability",
     };
-    let parameters = match runner.check_all(&planned) {
+    let parameters = match runner.prepare(&planned) {
         Ok(p) => p,
         Err(exit) => return exit,
     };
-    if let Err(e) = csv::create_dir(&out) {
-        eprintln!("error: cannot create {}: {e}", out.display());
-        return Exit::Usage;
-    }
     // A run the monitor stops exits non-zero: that is this command's finding, not its failure.
     let _ = runner.run(&planned, &parameters);
     let read: Vec<StabilityRun> = planned.iter().map(|r| StabilityRun::read(r, &out.join(&r.name))).collect();

@@ -13,7 +13,6 @@ use super::study_plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
 use super::study_report::{write_report, ReportRequest, VariantRun};
 use super::study_runner::Runner;
 use super::Exit;
-use crate::output::csv;
 use crate::output::hash::fnv1a64_hex;
 use crate::output::plots::Experiment;
 use crate::validation::reference_scores::ReferenceScore;
@@ -44,14 +43,10 @@ pub fn study(args: &StudyArgs) -> Exit {
         failures_are_results: false,
         label: "study",
     };
-    let parameters = match runner.check_all(&planned) {
+    let parameters = match runner.prepare(&planned) {
         Ok(p) => p,
         Err(exit) => return exit,
     };
-    if let Err(e) = csv::create_dir(&out) {
-        eprintln!("error: cannot create {}: {e}", out.display());
-        return Exit::Usage;
-    }
     let failed = if args.no_run { Vec::new() } else { runner.run(&planned, &parameters) };
 
     let dir = args.experiment.clone().or_else(|| {

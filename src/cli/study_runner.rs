@@ -32,8 +32,18 @@ pub struct Runner<'a> {
 
 impl Runner<'_> {
     /// Check every planned run as a scene before anything runs (a bad grid value stops the
-    /// study now, not hours later); the parameters in force of each.
-    pub fn check_all(&self, planned: &[PlannedRun]) -> Result<Vec<Vec<ParamRecord>>, Exit> {
+    /// study now, not hours later), then create the study's folder; the parameters in force of
+    /// each run.
+    pub fn prepare(&self, planned: &[PlannedRun]) -> Result<Vec<Vec<ParamRecord>>, Exit> {
+        let parameters = self.check_all(planned)?;
+        crate::output::csv::create_dir(self.out).map_err(|e| {
+            eprintln!("error: cannot create {}: {e}", self.out.display());
+            Exit::Usage
+        })?;
+        Ok(parameters)
+    }
+
+    fn check_all(&self, planned: &[PlannedRun]) -> Result<Vec<Vec<ParamRecord>>, Exit> {
         planned
             .iter()
             .map(|run| {
