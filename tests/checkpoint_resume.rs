@@ -43,8 +43,9 @@ fn resume(out: &Path, threads: &str) -> Output {
     sphwave().args(["run", "--threads", threads, "--resume"]).arg(out).output().expect("sphwave runs")
 }
 
-/// Start the run, wait for its first checkpoint, then stop it with `signal` (`KILL`, `INT`).
-fn stop_after_a_checkpoint(out: &Path, threads: &str, signal: &str) {
+/// Start the run, wait for its first checkpoint, then stop it with SIGKILL, or with SIGINT (the
+/// signal of Ctrl-C) when `ctrl_c`.
+fn stop_after_a_checkpoint(out: &Path, threads: &str, ctrl_c: bool) {
     let mut child = test1(out, threads)
         .args(["--checkpoint-every", "1s"])
         .stdout(Stdio::null())
@@ -57,11 +58,13 @@ fn stop_after_a_checkpoint(out: &Path, threads: &str, signal: &str) {
         assert!(child.try_wait().unwrap().is_none(), "the run ended before its first checkpoint");
         std::thread::sleep(Duration::from_millis(20));
     }
-    let pid = child.id().to_string();
-    assert!(Command::new("kill").args([&format!("-{signal}"), &pid]).status().unwrap().success());
-    let status = child.wait().unwrap();
-    if signal == "INT" {
-        assert_eq!(status.code(), Some(3), "Ctrl-C: the interrupted status");
+    if ctrl_c {
+        // SAFETY: sending a signal to our own child process, which has not been waited for yet.
+        assert_eq!(unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) }, 0);
+        assert_eq!(child.wait().unwrap().code(), Some(3), "Ctrl-C: the interrupted status");
+    } else {
+        child.kill().unwrap();
+        child.wait().unwrap();
     }
 }
 
@@ -84,7 +87,7 @@ fn a_killed_run_resumed_is_the_uninterrupted_run_byte_for_byte_on_1_and_2_thread
 
     for (run_threads, resume_threads) in [("1", "2"), ("2", "1")] {
         let out = scratch(&format!("ckpt-killed-{run_threads}-{resume_threads}"));
-        stop_after_a_checkpoint(&out, run_threads, "KILL");
+        stop_after_a_checkpoint(&out, run_threads, false);
         let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
         assert!(manifest.contains("\"running\""), "a killed run never finished: {manifest}");
         let resumed = resume(&out, resume_threads);
@@ -104,7 +107,7 @@ fn ctrl_c_leaves_a_checkpoint_to_go_on_from() {
     let whole = scratch("ckpt-int-whole");
     assert!(test1(&whole, "2").output().unwrap().status.success());
     let out = scratch("ckpt-int");
-    stop_after_a_checkpoint(&out, "2", "INT");
+    stop_after_a_checkpoint(&out, "2", true);
     assert!(out.join("checkpoint.bin").is_file());
     let resumed = resume(&out, "2");
     assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
@@ -114,7 +117,7 @@ fn ctrl_c_leaves_a_checkpoint_to_go_on_from() {
 #[test]
 fn a_corrupt_foreign_or_missing_checkpoint_is_refused_with_the_reason() {
     let out = scratch("ckpt-refused");
-    stop_after_a_checkpoint(&out, "2", "KILL");
+    stop_after_a_checkpoint(&out, "2", false);
     let checkpoint = out.join("checkpoint.bin");
     let good = std::fs::read(&checkpoint).unwrap();
     let refused = |says: &str| {
