@@ -28,10 +28,10 @@ fn bench_json_reports_steps_particles_neighbours_and_stage_shares_that_sum_to_th
     assert!((20.0..=150.0).contains(&neighbours), "mean neighbours {neighbours}");
 
     let stages = r["stages"].as_array().expect("stages");
-    assert_eq!(stages.len(), 8, "{out}");
+    assert_eq!(stages.len(), 9, "the solver's 8 stages and the health monitor: {out}");
     let total: f64 = stages.iter().map(|s| s["percent"].as_f64().expect("percent")).sum();
     assert!((total - 100.0).abs() <= 5.0, "stage shares sum to {total} %: {out}");
-    for name in ["fluid pairs", "walls, gravity, forces"] {
+    for name in ["fluid pairs", "walls, gravity, forces", "health monitor"] {
         let stage = stages.iter().find(|s| s["name"] == name).unwrap_or_else(|| panic!("stage `{name}`: {out}"));
         assert!(stage["seconds"].as_f64().unwrap() > 0.0, "{out}");
     }
