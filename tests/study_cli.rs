@@ -165,3 +165,37 @@ fn a_bad_grid_stops_the_study_before_anything_runs() {
     let with_only = sphwave(&["study", "scenarios/spheric_test1.wave", "--grid", "dp=60mm", "--only", "A"], &out, &[]);
     assert_eq!(with_only.status.code(), Some(2));
 }
+
+#[test]
+fn a_study_goes_on_from_the_checkpoint_of_a_run_that_was_cut_short() {
+    let base = ["study", "scenarios/spheric_test1.wave", "--only", "A", "--set", "dp=40mm"];
+    let whole = scratch("study-ckpt-whole");
+    assert!(sphwave(&base, &whole, &[]).status.success());
+    // The same run, cut short after a checkpoint, in another study's folder with its request.
+    let cut = scratch("study-ckpt-cut");
+    std::fs::create_dir_all(&cut).unwrap();
+    std::fs::copy(whole.join("A.request"), cut.join("A.request")).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(["run", "scenarios/spheric_test1.wave", "--variant", "A", "--set", "dp=40mm", "--checkpoint-every", "1s"])
+        .arg("--out")
+        .arg(cut.join("A"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    while !cut.join("A/checkpoint.bin").is_file() {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended before its first checkpoint");
+        assert!(started.elapsed().as_secs() < 120);
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let resumed = sphwave(&base, &cut, &[]);
+    let stderr = String::from_utf8_lossy(&resumed.stderr);
+    assert!(resumed.status.success(), "{stderr}");
+    assert!(stderr.contains("study     A: resuming from its checkpoint"), "{stderr}");
+    let csv = |d: &Path| std::fs::read(d.join("A/probes/column_force.csv")).unwrap();
+    assert!(csv(&whole) == csv(&cut), "the resumed run's force differs from the whole run's");
+}

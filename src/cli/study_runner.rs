@@ -178,23 +178,37 @@ impl Runner<'_> {
     fn start(&self, run: &PlannedRun, threads: usize) -> Result<std::process::Child, String> {
         let name = run.name.as_str();
         let exe = super::this_executable::this_executable().map_err(|e| e.to_string())?;
+        let folder = self.out.join(name);
+        // A run of this very request that was cut short left a checkpoint: go on from it.
+        let resume = !self.rerun
+            && folder.join(crate::checkpoint::FILE_NAME).is_file()
+            && std::fs::read_to_string(self.request_file(run)).is_ok_and(|r| r == self.request(run));
         // The child's output goes to a file, not a pipe: a pipe nobody reads while another
-        // child is waited for would fill and stall it.
-        let log = log_file(&self.out.join(format!("{name}.log"))).map_err(|e| e.to_string())?;
+        // child is waited for would fill and stall it. A resumed run's log goes on after the old.
+        let log_path = self.out.join(format!("{name}.log"));
+        let log = if resume {
+            std::fs::OpenOptions::new().append(true).create(true).open(&log_path)
+        } else {
+            log_file(&log_path)
+        };
+        let log = log.map_err(|e| e.to_string())?;
         let log_err = log.try_clone().map_err(|e| e.to_string())?;
-        eprintln!("{:<9} {name}: running on {threads} thread(s), log in {name}.log ...", self.label);
+        let how = if resume { "resuming from its checkpoint" } else { "running" };
+        eprintln!("{:<9} {name}: {how} on {threads} thread(s), log in {name}.log ...", self.label);
         let mut command = Command::new(exe);
-        command.arg("run").arg(self.file);
-        if let Some(v) = &run.variant {
-            command.args(["--variant", v]);
-        }
-        for s in &run.sets {
-            command.args(["--set", s]);
+        if resume {
+            command.arg("run").arg("--resume").arg(&folder);
+        } else {
+            command.arg("run").arg(self.file);
+            if let Some(v) = &run.variant {
+                command.args(["--variant", v]);
+            }
+            for s in &run.sets {
+                command.args(["--set", s]);
+            }
+            command.arg("--out").arg(&folder).arg("--force");
         }
         command
-            .arg("--out")
-            .arg(self.out.join(name))
-            .arg("--force")
             .args(["--threads", &threads.to_string()])
             .args(&self.extra)
             .stdin(Stdio::null())
