@@ -8,7 +8,7 @@
 
 use std::path::Path;
 
-use super::markdown::{count, table, Align};
+use super::markdown::{count, signed_percent, table, Align};
 use super::study_report::VariantRun;
 use crate::output::plots::{draw_log_log_panels, LabelledPoint, LogLogPanel, PointSeries};
 use crate::validation::force_score::ForceScore;
@@ -106,7 +106,6 @@ fn cost_table(costs: &[Cost]) -> String {
         ("peak", Align::Right),
         ("nrmse", Align::Right),
     ];
-    let percent = |x: f64| if x.is_finite() { format!("{:+.1} %", 100.0 * x) } else { "n/a".into() };
     let rows: Vec<Vec<String>> = costs
         .iter()
         .map(|c| {
@@ -115,9 +114,9 @@ fn cost_table(costs: &[Cost]) -> String {
                 c.particles.map_or("-".into(), count),
                 c.steps.map_or("-".into(), |s| s.to_string()),
                 format!("{:.0}", c.wall_time_s),
-                percent(c.impulse_1_2),
-                percent(c.impulse_2_0),
-                percent(c.peak),
+                signed_percent(c.impulse_1_2),
+                signed_percent(c.impulse_2_0),
+                signed_percent(c.peak),
                 if c.nrmse.is_finite() { format!("{:.3}", c.nrmse) } else { "n/a".into() },
             ]
         })

@@ -45,6 +45,15 @@ pub fn table(columns: &[(&str, Align)], rows: &[Vec<String>]) -> String {
     out
 }
 
+/// A relative error as a signed percentage with one decimal (`+12.3 %`), `n/a` when not finite.
+pub fn signed_percent(x: f64) -> String {
+    if x.is_finite() {
+        format!("{:+.1} %", 100.0 * x)
+    } else {
+        "n/a".into()
+    }
+}
+
 /// A count with thousands separators: `110,468`.
 pub fn count(n: usize) -> String {
     let digits = n.to_string();

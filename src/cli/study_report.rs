@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::Serialize;
 
 use super::cost_accuracy;
-use super::markdown::{count, table, Align};
+use super::markdown::{count, signed_percent, table, Align};
 use super::study_plan::PlannedRun;
 use crate::output::plots::{Experiment, Figure, Line, Table, EXPERIMENT, RUNS};
 use crate::output::{write_atomically, Manifest, RecordedValue};
@@ -200,7 +200,6 @@ fn score_table(runs: &[VariantRun], pick: fn(&VariantRun) -> Option<&ForceScore>
         ("impulse 2.0 s", Align::Right),
         ("nrmse", Align::Right),
     ];
-    let percent = |x: f64| if x.is_finite() { format!("{:+.1} %", 100.0 * x) } else { "n/a".into() };
     let rows: Vec<Vec<String>> = runs
         .iter()
         .filter_map(|r| pick(r).map(|s| (r, s)))
@@ -209,11 +208,11 @@ fn score_table(runs: &[VariantRun], pick: fn(&VariantRun) -> Option<&ForceScore>
                 r.variant.clone(),
                 format!("{:+.4}", s.shift_s),
                 s.sim.arrival_s.map_or("never".into(), |a| format!("{a:.4}")),
-                percent(s.relative_error(|f| f.peak_n)),
-                percent(s.relative_error(|f| f.plateau_n)),
-                percent(s.relative_error(|f| f.impulse_ns[0])),
-                percent(s.relative_error(|f| f.impulse_ns[1])),
-                percent(s.relative_error(|f| f.impulse_ns[2])),
+                signed_percent(s.relative_error(|f| f.peak_n)),
+                signed_percent(s.relative_error(|f| f.plateau_n)),
+                signed_percent(s.relative_error(|f| f.impulse_ns[0])),
+                signed_percent(s.relative_error(|f| f.impulse_ns[1])),
+                signed_percent(s.relative_error(|f| f.impulse_ns[2])),
                 format!("{:.3}", s.nrmse),
             ]
         })

@@ -7,9 +7,12 @@
 mod census;
 mod monitor;
 mod report;
+mod snapshot;
+mod verdict;
 mod walls;
 
 pub use census::Census;
-pub use monitor::{Failure, HealthMonitor, Monitor, NamedParticle, StepRecord, Warning};
+pub use monitor::HealthMonitor;
 pub use report::failure_text;
+pub use verdict::{Failure, Monitor, NamedParticle, StepRecord, Warning};
 pub use walls::{nearest_body, WallSurfaces};

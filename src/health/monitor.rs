@@ -6,11 +6,9 @@
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};
 
-use serde::Serialize;
-
 use super::census::{self, Bounds, Census};
+use super::verdict::{Failure, Monitor, NamedParticle, StepRecord, Warning};
 use super::walls::{nearest_body, WallSurfaces};
-use crate::checkpoint::{Decoder, Encoder};
 use crate::math::{widen, Aabb, Real, Vec3};
 use crate::scene::{BoundaryLayout, HealthLimits, Scene};
 use crate::solver::{grid_domain, Simulation};
@@ -19,94 +17,6 @@ use crate::solver::{grid_domain, Simulation};
 const HISTORY: usize = 12;
 /// Particles a failure report names.
 const NAMED: usize = 8;
-
-/// The monitors, each a way weakly compressible SPH is known to fail.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Monitor {
-    NonFinite,
-    Density,
-    /// A particle past the hard density limit (a warning; the run stops on [`Monitor::Density`]
-    /// when a share of the fluid is).
-    DensityLimit,
-    WallCrossing,
-    LeftDomain,
-    TimeStepCollapse,
-    EnergyGrowth,
-}
-
-/// Every monitor, in a fixed order (a checkpoint stores their positions).
-const ALL: [Monitor; 7] = [
-    Monitor::NonFinite,
-    Monitor::Density,
-    Monitor::DensityLimit,
-    Monitor::WallCrossing,
-    Monitor::LeftDomain,
-    Monitor::TimeStepCollapse,
-    Monitor::EnergyGrowth,
-];
-
-impl Monitor {
-    pub fn name(self) -> &'static str {
-        match self {
-            Monitor::NonFinite => "non-finite values",
-            Monitor::Density => "density error",
-            Monitor::DensityLimit => "density limit",
-            Monitor::WallCrossing => "wall crossing",
-            Monitor::LeftDomain => "particles out of the domain",
-            Monitor::TimeStepCollapse => "time step collapse",
-            Monitor::EnergyGrowth => "energy growth",
-        }
-    }
-}
-
-/// A step as the history of a report shows it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct StepRecord {
-    pub step: u64,
-    pub time_s: Real,
-    pub dt_s: Real,
-    pub density_error: Real,
-    /// Energy gained beyond the work of moving bodies, as a share of the initial potential
-    /// energy above the floor (negative: dissipated).
-    pub energy_drift: Real,
-    /// Fluid particles through a wall, and outside the domain.
-    pub crossed: usize,
-    pub outside: usize,
-}
-
-/// A particle a report names.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct NamedParticle {
-    /// Its stable id (index in the initial fill).
-    pub id: u32,
-    pub position_m: [Real; 3],
-    /// What about it is wrong, e.g. `density error 7.2 %`.
-    pub detail: String,
-}
-
-/// Something seen that is not yet fatal.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Warning {
-    pub monitor: Monitor,
-    pub message: String,
-    pub step: u64,
-    pub time_s: Real,
-}
-
-/// Why the run must stop.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Failure {
-    pub monitor: Monitor,
-    pub message: String,
-    pub step: u64,
-    pub time_s: Real,
-    /// The body nearest to the first named particle and the distance to it [m].
-    pub nearest_body: Option<(String, Real)>,
-    pub particles: Vec<NamedParticle>,
-    /// The last steps, oldest first, the failing one last.
-    pub history: Vec<StepRecord>,
-}
 
 pub struct HealthMonitor {
     limits: HealthLimits,
@@ -117,14 +27,14 @@ pub struct HealthMonitor {
     mass: Real,
     gravity: Vec3,
     fluid_count: usize,
-    first_dt: Real,
+    pub(super) first_dt: Real,
     /// Mechanical energy at t = 0 and the potential energy above the floor it is measured by [J].
-    energy0: Real,
-    energy_scale: Real,
+    pub(super) energy0: Real,
+    pub(super) energy_scale: Real,
     /// Work done on the fluid by moving bodies so far [J].
-    work_in: Real,
-    history: VecDeque<StepRecord>,
-    warned: Vec<Monitor>,
+    pub(super) work_in: Real,
+    pub(super) history: VecDeque<StepRecord>,
+    pub(super) warned: Vec<Monitor>,
     spent: Duration,
 }
 
@@ -156,65 +66,6 @@ impl HealthMonitor {
         let g = monitor.gravity.norm();
         monitor.energy_scale = monitor.mass * g * sim.fluid.pos.iter().map(|p| p.z - floor).sum::<Real>();
         monitor
-    }
-
-    /// Append the monitor's budget, warnings given and history to `e`.
-    pub fn save(&self, e: &mut Encoder) {
-        e.reals(&[self.first_dt, self.energy0, self.energy_scale, self.work_in]);
-        let warned: Vec<u32> =
-            self.warned.iter().map(|m| ALL.iter().position(|a| a == m).unwrap_or(0) as u32).collect();
-        e.u32s(&warned);
-        let flat: Vec<Real> = self
-            .history
-            .iter()
-            .flat_map(|h| {
-                [
-                    h.step as Real,
-                    h.time_s,
-                    h.dt_s,
-                    h.density_error,
-                    h.energy_drift,
-                    h.crossed as Real,
-                    h.outside as Real,
-                ]
-            })
-            .collect();
-        e.reals(&flat);
-    }
-
-    /// Take what [`HealthMonitor::save`] wrote, in place of what `new` measured.
-    pub fn restore(&mut self, d: &mut Decoder) -> Result<(), String> {
-        let budget = d.reals()?;
-        let [first_dt, energy0, energy_scale, work_in] = budget[..] else {
-            return Err("the health monitor's budget is malformed".into());
-        };
-        (self.first_dt, self.energy0, self.energy_scale, self.work_in) = (first_dt, energy0, energy_scale, work_in);
-        self.warned = d
-            .u32s()?
-            .iter()
-            .map(|&i| ALL.get(i as usize).copied().ok_or("unknown monitor"))
-            .collect::<Result<_, _>>()?;
-        let flat = d.reals()?;
-        if flat.len() % 7 != 0 {
-            return Err("the health monitor's history is malformed".into());
-        }
-        self.history = flat
-            .chunks_exact(7)
-            .map(|h| StepRecord {
-                step: h[0] as u64,
-                time_s: h[1],
-                dt_s: h[2],
-                density_error: h[3],
-                energy_drift: h[4],
-                crossed: h[5] as usize,
-                outside: h[6] as usize,
-            })
-            .collect();
-        Ok(())
-    }
-
-    pub fn enabled(&self) -> bool {
-        self.limits.enabled
     }
 
     /// The figures of the last step checked.

@@ -1,7 +1,7 @@
 //! A failure as a person reads it: what failed, when, where, which particles, and the last
 //! steps' time step, density error and energy drift.
 
-use super::monitor::Failure;
+use super::verdict::Failure;
 
 pub fn failure_text(f: &Failure) -> String {
     let mut out = format!(
