@@ -4,12 +4,12 @@
 
 mod common;
 
+use common::hydrostatic::{hydrostatic_balance, HydrostaticPoints};
 use common::scenes::{pressure_at, simulation, simulation_with, still_tank};
 use nalgebra::Vector3;
 use sphwave::kernel::CubicSpline;
 use sphwave::math::{narrow, widen};
 use sphwave::plugin::PluginSearch;
-use sphwave::probes::SurfaceGauge;
 
 #[test]
 fn cubic_spline_integrates_to_one_in_3d_and_2d() {
@@ -57,74 +57,10 @@ fn kernel_sums_on_a_lattice_reproduce_one_and_the_identity_gradient() {
     assert!(identity_error < 0.01, "Σ V r ⊗ ∇W = {moment}");
 }
 
-/// Hydrostatic balance with one boundary model, averaged over the last half second: the vertical
-/// pressure gradient within 5% of ρ g, the pressure at mid-depth within 10% of ρ g h; no fluid particle outside the tank; velocities settled.
-/// The fluid is 50 times more viscous than water so the start-up sloshing dies out within the
-/// test; the equilibrium itself does not depend on μ.
 fn hydrostatic_with(boundary: &str) {
     let depth = 0.12;
-    let (scene, mut sim) = simulation(&still_tank(depth), &[&format!("boundary={boundary}"), "viscosity=0.05Pa*s"]);
-    let tank = scene.tank.shape;
-    let mass0 = sim.fluid_mass();
-    let n0 = sim.fluid.len();
-    let mid = Vector3::new(0.1, 0.05, depth / 2.0);
-    let (mut p_sum, mut level_sum, mut samples) = (0.0, 0.0, 0);
-    let (low, high) = (Vector3::new(0.1, 0.05, depth / 4.0), Vector3::new(0.1, 0.05, 3.0 * depth / 4.0));
-    let mut difference_sum = 0.0;
-    let gauge = SurfaceGauge { x: 0.1, y: 0.05, spacing: scene.solver.spacing, floor: tank.min.z };
-    let rms = |sim: &sphwave::solver::Simulation| {
-        (sim.fluid.vel.iter().map(|v| widen(v).norm_squared()).sum::<f64>() / sim.fluid.len() as f64).sqrt()
-    };
-    let (mut rms_early, mut rms_late_sum) = (0.0, 0.0);
-    while sim.time < 1.5 {
-        sim.step().expect("stable");
-        if sim.time > 1.0 && sim.steps % 20 == 0 {
-            p_sum += pressure_at(&sim, mid);
-            level_sum += gauge.height(&sim.view());
-            rms_late_sum += rms(&sim);
-            difference_sum += pressure_at(&sim, low) - pressure_at(&sim, high);
-            samples += 1;
-        }
-        if rms_early == 0.0 && sim.time > 0.25 {
-            rms_early = rms(&sim);
-        }
-    }
-    let g = scene.solver.gravity.norm();
-    let p = p_sum / samples as f64;
-    // Hydrostatics: p = ρ g (η − z), η the free surface the model settles at.
-    let level = level_sum / samples as f64;
-    // The gradient, ρ g, does not depend on where the surface is: the sharper test. The level
-    // read by the gauge (the highest particle over it) moves by a few mm with the repulsive
-    // wall's residual sloshing, so the absolute pressure is held to 10%.
-    let gradient = difference_sum / samples as f64 / (high.z - low.z);
-    let expected = scene.fluid.density * g * (level - mid.z);
-    let vmax = sim.fluid.vel.iter().map(|v| widen(v).norm()).fold(0.0, f64::max);
-    let rms_late = rms_late_sum / samples as f64;
-    println!(
-        "{boundary}: p(mid-depth) = {p:.1} Pa against ρ g (η − z) = {expected:.1} Pa, surface η = {level:.4} m \
-         (filled to {depth} m); dp/dz = {gradient:.1} Pa/m; |v|max = {vmax:.4} m/s, |v|rms {rms_early:.4} -> \
-         {rms_late:.4} m/s"
-    );
-    let weight = scene.fluid.density * g;
-    assert!((gradient / weight - 1.0).abs() < 0.05, "{boundary}: dp/dz = {gradient:.1} Pa/m, ρ g = {weight:.1} Pa/m");
-    assert!((p / expected - 1.0).abs() < 0.10, "{boundary}: p(mid-depth) = {p:.1} Pa, ρ g h = {expected:.1} Pa");
-    for x in &sim.fluid.pos {
-        assert!(tank.contains_closed(x, 1e-9), "{boundary}: a fluid particle crossed a wall at {x}");
-    }
-    // Settling: the mean motion, averaged over the last half second (a snapshot swings with the
-    // residual sloshing), has fallen below 40% of its start-up level and under 5% of the speed
-    // scale sqrt(2 g H). The repulsive wall keeps a residual jitter of a few cm/s (measured
-    // 0.054-0.060 m/s against 0.168 m/s at start-up, f64 and f32 storage alike, over ±0.2%
-    // changes of μ); the dynamic wall settles to under 1 mm/s. The surface stands within one
-    // spacing of where the water was poured (the repulsive wall acts a little inside its
-    // particles).
-    assert!(
-        rms_late < 0.4 * rms_early && rms_late < 0.05 * scene.fluid.max_speed,
-        "{boundary}: |v|rms {rms_early} -> {rms_late}"
-    );
-    assert!((level - depth).abs() < scene.solver.spacing, "{boundary}: surface at {level} m");
-    assert_eq!(sim.fluid.len(), n0);
-    assert_eq!(sim.fluid_mass(), mass0, "mass is exactly conserved");
+    let points = HydrostaticPoints { column: Vector3::new(0.1, 0.05, 0.0), depth };
+    hydrostatic_balance(&still_tank(depth), boundary, points);
 }
 
 #[test]

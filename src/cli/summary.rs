@@ -84,6 +84,7 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
             ProbeKind::Velocity { at } => format!("velocity at ({}, {}, {}) m", at.x, at.y, at.z),
             ProbeKind::Pressure { at } => format!("pressure at ({}, {}, {}) m", at.x, at.y, at.z),
             ProbeKind::SurfaceHeight { x, y } => format!("free-surface height at ({x}, {y}) m"),
+            ProbeKind::Front => "surge front along +x".to_string(),
         };
         let filter = match p.filter {
             Some(Filter::Triangular { width }) => format!(", triangular filter {:.1} ms", width * 1e3),
@@ -106,10 +107,16 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
 
 fn print_particles(scene: &Scene, report: &FillReport, layers: usize) {
     println!("particles ({layers} boundary layer{})", if layers == 1 { "" } else { "s" });
+    // A 2D scene's water is a slab one spacing thick: its area over spacing² is the same count.
+    let (measure, unit, power) = match scene.dimension.is_plane() {
+        true => ("area", "m^2", "2"),
+        false => ("volume", "m^3", "3"),
+    };
+    let amount =
+        if scene.dimension.is_plane() { report.water_volume / scene.solver.spacing } else { report.water_volume };
     println!(
-        "  fluid          {:>10}   (water volume {:.6} m^3 / spacing^3 = {:.0}, {:+.2}%)",
+        "  fluid          {:>10}   (water {measure} {amount:.6} {unit} / spacing^{power} = {:.0}, {:+.2}%)",
         report.fluid_count,
-        report.water_volume,
         report.expected_fluid_count,
         100.0 * report.fluid_count_relative_difference
     );
@@ -131,7 +138,9 @@ fn print_particles(scene: &Scene, report: &FillReport, layers: usize) {
     let total = report.fluid_count + boundary;
     println!("  total          {total:>10}");
     let dp = scene.solver.spacing;
-    for (seed_dp, model, n) in SEED_TOTALS {
+    // The seed's totals are of its 3D Test 1 tank: no comparison for a 2D scene.
+    let seed_totals = if scene.dimension.is_plane() { &SEED_TOTALS[..0] } else { &SEED_TOTALS[..] };
+    for &(seed_dp, model, n) in seed_totals {
         if (dp - seed_dp).abs() < 1e-9 && scene.solver.boundary.name == model {
             println!(
                 "  seed paper     {n:>10}   (Silvester & Cleary, Table 1, {model} at {:.0} mm: {:+.1}% here)",

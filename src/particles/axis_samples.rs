@@ -51,6 +51,11 @@ impl AxisSamples {
         AxisSamples { lo: at, hi: at, intervals: 0, face_at_lo: true, face_at_hi: false, first: 0, end: 1 }
     }
 
+    /// A single sample at `at` on no face: the collapsed y axis of a 2D scene.
+    pub(crate) fn in_plane(at: Real) -> Self {
+        AxisSamples { face_at_lo: false, ..AxisSamples::single(at) }
+    }
+
     /// Keeps only the samples in `[min, max]`.
     pub(crate) fn clipped(mut self, min: Real, max: Real) -> Self {
         let limit = self.intervals.saturating_add(1);

@@ -104,6 +104,11 @@ impl FillPlan {
                 }
                 BodyKind::Gate(gate) => gate_shells(gate, &tank, dp, &depths),
             };
+            // A 2D scene's walls are lines in the x-z plane: one sample across y, on no face.
+            let shells = match scene.dimension.is_plane() {
+                true => shells.into_iter().map(LayerShell::in_plane).collect(),
+                false => shells,
+            };
             plan.bodies.push((id, shells));
         }
         plan

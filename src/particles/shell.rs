@@ -28,6 +28,13 @@ pub(crate) struct LayerShell {
 }
 
 impl LayerShell {
+    /// The same shell for a 2D scene: its y axis cut down to the one sample y = 0, which lies on
+    /// no face, so normals and wall sites come from the x and z faces alone.
+    pub(crate) fn in_plane(mut self) -> Self {
+        self.axes[1] = AxisSamples::in_plane(0.0);
+        self
+    }
+
     /// Number of points on the shell, in closed form: the grid minus its interior.
     pub(crate) fn count(&self) -> u64 {
         let all = self.axes.iter().fold(1u128, |n, a| n.saturating_mul(a.kept_count() as u128));

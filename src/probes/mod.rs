@@ -1,8 +1,9 @@
-//! Probes: force on a body, velocity and pressure at a point, free-surface height, sampled after
+//! Probes: force on a body, velocity and pressure at a point, free-surface height, surge front, sampled after
 //! every step; the seed's triangular filter and cumulative impulse (`crate::signal`) applied to
 //! force histories.
 
 pub mod force;
+mod front;
 mod point;
 mod probe_set;
 mod schedule;
@@ -10,6 +11,7 @@ mod summary;
 mod surface;
 mod table;
 
+pub use front::FrontGauge;
 pub use point::{shepard_at, PointSample};
 pub use probe_set::ProbeSet;
 pub use schedule::SampleClock;

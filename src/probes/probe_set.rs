@@ -10,13 +10,14 @@ use crate::math::{Real, Vec3};
 use crate::output::csv::{self, CsvWriter};
 use crate::probes::force::{self, RAW_HEADER};
 use crate::probes::point::shepard_at;
-use crate::probes::{ProbeSummary, SampleClock, SampleTable, SurfaceGauge};
+use crate::probes::{FrontGauge, ProbeSummary, SampleClock, SampleTable, SurfaceGauge};
 use crate::scene::{BodyId, Filter, ProbeKind, Scene};
 use crate::solver::StepView;
 
 const VELOCITY_HEADER: &[&str] = &["t", "u", "v", "w", "kernel_sum"];
 const PRESSURE_HEADER: &[&str] = &["t", "p", "kernel_sum"];
 const SURFACE_HEADER: &[&str] = &["t", "height"];
+const FRONT_HEADER: &[&str] = &["t", "x_front"];
 
 /// All probes of one run.
 pub struct ProbeSet {
@@ -29,6 +30,7 @@ enum Gauge {
     Velocity { at: Vec3 },
     Pressure { at: Vec3 },
     Surface(SurfaceGauge),
+    Front(FrontGauge),
 }
 
 struct Recorder {
@@ -76,6 +78,7 @@ impl ProbeSet {
                         spacing: scene.solver.spacing,
                         floor: scene.tank.shape.min.z,
                     }),
+                    ProbeKind::Front => Gauge::Front(FrontGauge { spacing: scene.solver.spacing }),
                 };
                 Recorder {
                     name: probe.name.clone(),
@@ -206,6 +209,7 @@ impl Gauge {
             Gauge::Velocity { .. } => VELOCITY_HEADER,
             Gauge::Pressure { .. } => PRESSURE_HEADER,
             Gauge::Surface(_) => SURFACE_HEADER,
+            Gauge::Front(_) => FRONT_HEADER,
         }
     }
 
@@ -215,6 +219,7 @@ impl Gauge {
             Gauge::Velocity { .. } => "velocity",
             Gauge::Pressure { .. } => "pressure",
             Gauge::Surface(_) => "surface",
+            Gauge::Front(_) => "front",
         }
     }
 
@@ -232,6 +237,7 @@ impl Gauge {
                 row.extend([s.pressure, s.kernel_sum]);
             }
             Gauge::Surface(g) => row.push(g.height(view)),
+            Gauge::Front(g) => row.push(g.position(view)),
         }
     }
 }
@@ -257,6 +263,7 @@ impl Recorder {
                 peak_and_wet(t, t.rows().map(|r| r[1]), ["max_pressure_Pa", "max_pressure_t_s"], Some(2))
             }
             Gauge::Surface(_) => peak_and_wet(t, t.rows().map(|r| r[1]), ["max_height_m", "max_height_t_s"], None),
+            Gauge::Front(_) => peak_and_wet(t, t.rows().map(|r| r[1]), ["max_front_m", "max_front_t_s"], None),
         };
         ProbeSummary { name: self.name.clone(), kind: self.gauge.kind().into(), samples: t.len(), figures }
     }

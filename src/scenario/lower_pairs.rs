@@ -32,7 +32,7 @@ impl Lowering<'_> {
         Ident { text: pair.as_str().to_string(), span: self.span(pair) }
     }
 
-    /// A `title_item`, `param_item` or `entity_item`.
+    /// A `title_item`, `param_item`, `dimension_item` or `entity_item`.
     pub(super) fn item(&mut self, pair: Pair<Rule>) -> Option<Item> {
         let inner = pair.into_inner().next()?;
         match inner.as_rule() {
@@ -44,6 +44,11 @@ impl Lowering<'_> {
                 let name = self.ident(&child(&inner, Rule::param_name)?);
                 let value = self.value(child(&inner, Rule::value)?)?;
                 Some(Item::Param(ParamDecl { name, value, span: self.span(&inner) }))
+            }
+            Rule::dimension_decl => {
+                let number = child(&inner, Rule::quantity)?;
+                let value = Value { span: self.span(&number), kind: self.quantity(&number)? };
+                Some(Item::Dimension { value, span: self.span(&inner) })
             }
             Rule::entity => {
                 let keyword = self.ident(&child(&inner, Rule::entity_keyword)?);

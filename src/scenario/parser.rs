@@ -17,7 +17,19 @@ use super::top_level_errors::{stray_token, unknown_keyword};
 
 /// The words that begin a top-level item.
 pub const TOP_LEVEL_KEYWORDS: &[&str] = &[
-    "scenario", "param", "fluid", "plugin", "tank", "obstacle", "water", "gate", "solver", "probe", "output", "variant",
+    "scenario",
+    "param",
+    "dimension",
+    "fluid",
+    "plugin",
+    "tank",
+    "obstacle",
+    "water",
+    "gate",
+    "solver",
+    "probe",
+    "output",
+    "variant",
 ];
 
 /// Parses a whole scenario: the tree of everything readable, and all syntax diagnostics.
@@ -56,6 +68,7 @@ fn parse_item(
     let rule = match ident_at(text, pos) {
         Some("scenario") => Rule::title_item,
         Some("param") => Rule::param_item,
+        Some("dimension") => Rule::dimension_item,
         Some(word) if TOP_LEVEL_KEYWORDS.contains(&word) => Rule::entity_item,
         Some(word) => {
             diagnostics.push(unknown_keyword(text, pos, word));

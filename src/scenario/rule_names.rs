@@ -15,6 +15,8 @@ pub(super) fn describe(rule: Rule) -> &'static str {
         Rule::value_only | Rule::value => "a value such as `12 mm`",
         Rule::kw_scenario => "`scenario`",
         Rule::kw_param => "`param`",
+        Rule::dimension_item | Rule::dimension_decl => "a dimension such as `dimension 2`",
+        Rule::kw_dimension => "`dimension`",
         Rule::entity_keyword => "a top-level keyword such as `tank` or `water`",
         Rule::label => "a name such as `column`",
         Rule::param_name => "a parameter name such as `dp`",

@@ -25,6 +25,8 @@ pub enum Item {
     Title { text: String, span: Span },
     /// `param NAME = VALUE`: a named value that `--set NAME=VALUE` may override.
     Param(ParamDecl),
+    /// `dimension 2`: how many space dimensions the scene has (2: the x-z plane; 3 unless given).
+    Dimension { value: Value, span: Span },
     /// `KEYWORD LABEL* { ... }`: `tank { }`, `obstacle column { }`, `probe force f { }`.
     Entity(Entity),
 }

@@ -3,7 +3,7 @@
 
 use super::checks::{check_scene, EntitySpans};
 use super::context::Cx;
-use super::entities::{bodies, fluid, gate, output, probe, solver, tank};
+use super::entities::{bodies, dimension, fluid, gate, output, probe, solver, tank};
 use super::layout::{PluginCatalog, PluginRole};
 use super::model::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, PluginChoice, PluginSetting, Scene};
 use super::params::{read_variants, Override, ParamTable};
@@ -135,9 +135,13 @@ fn lower_entities(
         );
     }
 
-    let tank = tank::lower_tank(cx, tank_e?);
+    cx.dimension = dimension::read_dimension(cx, doc);
+    // The solver first: a 2D scene's boxes are as thick as its spacing.
     let solver = solver_e.and_then(|e| solver::lower_solver(cx, e));
-    let tank = tank?;
+    if let Some((s, _)) = &solver {
+        cx.slab_half_width = 0.5 * s.spacing;
+    }
+    let tank = tank::lower_tank(cx, tank_e?)?;
     let mut spans = EntitySpans { bodies: vec![tank_e?.keyword.span], ..Default::default() };
     let mut bodies_out = vec![Body { name: "tank".into(), kind: BodyKind::Tank }];
 
@@ -235,6 +239,7 @@ fn lower_entities(
     let scene = Scene {
         name,
         params: cx.params.resolved(),
+        dimension: cx.dimension,
         fluid,
         tank,
         bodies: bodies_out,

@@ -19,10 +19,21 @@ pub const MAX_PARTICLES: f64 = 100.0e6;
 
 const TOL: Real = 1e-9;
 
+/// A box's thinnest side; a 2D scene's slab is one spacing thick by construction, so only x and
+/// z count there.
+fn thinnest_side(scene: &Scene, shape: &crate::math::Aabb) -> Real {
+    let size = shape.size();
+    if scene.dimension.is_plane() {
+        size.x.min(size.z)
+    } else {
+        size.min()
+    }
+}
+
 pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
     let tank = scene.tank.shape;
     let dp = scene.solver.spacing;
-    let smallest_tank_side = tank.size().min();
+    let smallest_tank_side = thinnest_side(scene, &tank);
     if dp * 4.0 > smallest_tank_side {
         cx.error(
             DiagnosticKind::InvalidValue,
@@ -41,7 +52,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
                 spans.water[i],
                 format!("water `{}` reaches outside the tank", w.name),
             );
-        } else if w.region.size().min() < 2.0 * dp {
+        } else if thinnest_side(scene, &w.region) < 2.0 * dp {
             cx.warn(
                 DiagnosticKind::TooCoarse,
                 spans.water[i],
@@ -114,7 +125,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
                     None
                 }
             }
-            ProbeKind::Force { .. } => None,
+            ProbeKind::Force { .. } | ProbeKind::Front => None,
         };
         if let Some(problem) = problem {
             cx.error(DiagnosticKind::ProbeOutside, spans.probes[i], format!("probe `{}` {problem}", p.name));

@@ -1,5 +1,6 @@
 //! What every lowering step shares: the parameters in force and the list of findings.
 
+use super::model::Dimension;
 use super::params::ParamTable;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 
@@ -7,11 +8,15 @@ use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 pub struct Cx<'a> {
     pub params: &'a ParamTable,
     pub diags: Vec<Diagnostic>,
+    /// The scene's dimension: in 2D, points are written `(x, z)`.
+    pub dimension: Dimension,
+    /// Half the thickness of a 2D scene's slab (half the particle spacing); unused in 3D.
+    pub slab_half_width: f64,
 }
 
 impl<'a> Cx<'a> {
     pub fn new(params: &'a ParamTable) -> Self {
-        Cx { params, diags: Vec::new() }
+        Cx { params, diags: Vec::new(), dimension: Dimension::Three, slab_half_width: 0.5 }
     }
 
     /// Record a diagnostic and return `None`, so readers can write `return cx.fail(...)`.

@@ -14,6 +14,8 @@ pub struct Scene {
     pub name: String,
     /// Every declared parameter with the value in force (after `--set` / variant overrides).
     pub params: Vec<ResolvedParam>,
+    /// 3, or 2 for a scene in the x-z plane (`dimension 2`).
+    pub dimension: Dimension,
     pub fluid: Fluid,
     pub tank: Tank,
     /// Solids in order: the tank is body 0, then obstacles, then gates, as declared.
@@ -25,6 +27,30 @@ pub struct Scene {
     pub output: OutputSettings,
     /// Named parameter sets (`variant A { ... }`) for studies; not applied unless chosen.
     pub variants: Vec<Variant>,
+}
+
+/// How many space dimensions a scene has.
+///
+/// A 2D scene lies in the x-z plane. Its boxes are stored as slabs one particle spacing thick
+/// (y from -dp/2 to dp/2), so the fluid lattice holds one row at y = 0, a volume divided by dp³
+/// counts particles as in 3D, and ParaView draws the solids as thin plates around the particles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dimension {
+    Two,
+    Three,
+}
+
+impl Dimension {
+    pub fn count(self) -> u32 {
+        match self {
+            Dimension::Two => 2,
+            Dimension::Three => 3,
+        }
+    }
+
+    pub fn is_plane(self) -> bool {
+        self == Dimension::Two
+    }
 }
 
 /// A parameter and the value in force, with where that value came from.
@@ -269,6 +295,8 @@ pub enum ProbeKind {
     Pressure {
         at: Vec3,
     },
+    /// The x of the surge front, the foremost fluid with a neighbour (`probes::FrontGauge`).
+    Front,
     /// Free-surface height at (x, y).
     SurfaceHeight {
         x: Real,

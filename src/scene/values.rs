@@ -125,8 +125,33 @@ impl Cx<'_> {
         )
     }
 
-    /// A 3-vector (`(a, b, c) unit`) of dimension `dim`, in SI.
+    /// A point or direction of dimension `dim`, in SI: `(x, y, z) unit`, or `(x, z) unit` in a
+    /// 2D scene (y = 0).
     pub fn vec3(&mut self, v: &Value, key: &str, dim: Dim) -> Option<Vec3> {
+        let written = match &v.kind {
+            ValueKind::Vector { elements, .. } => elements.len(),
+            _ => 0,
+        };
+        if self.dimension.is_plane() {
+            if written == 3 {
+                return self.fail(
+                    Diagnostic::error(
+                        DiagnosticKind::WrongValueType,
+                        v.span,
+                        format!("`{key}` has three values, but this scene is 2D (`dimension 2`)"),
+                    )
+                    .with_hint("a 2D scene lies in the x-z plane: write `(x, z)`, without y"),
+                );
+            }
+            let xs = self.vector(v, key, &[dim, dim])?;
+            return Some(Vec3::new(xs[0], 0.0, xs[1]));
+        }
+        if written == 2 {
+            return self.fail(
+                Diagnostic::error(DiagnosticKind::WrongValueType, v.span, format!("`{key}` needs 3 values, found 2"))
+                    .with_hint("write `(x, y, z)`; a scene in the x-z plane says `dimension 2` first"),
+            );
+        }
         let xs = self.vector(v, key, &[dim, dim, dim])?;
         Some(Vec3::new(xs[0], xs[1], xs[2]))
     }

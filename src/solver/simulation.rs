@@ -71,7 +71,7 @@ impl Simulation {
         wall: Box<dyn WallModel>,
     ) -> Result<Self, SolverError> {
         let at_start = |message: String| SolverError { message, step: 0, time: 0.0, particle: None };
-        let physics = Physics::from_scene(scene, 3);
+        let physics = Physics::from_scene(scene, scene.dimension.count());
         let wall_traits = wall.traits();
         // The fill is used up here: its arrays become the state or are freed before the first
         // evaluation, so the fill and the state never both stand at full size.
@@ -345,6 +345,10 @@ pub fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
     // A gate may be lifted clear of the tank.
     if scene.bodies.iter().any(|b| matches!(&b.kind, BodyKind::Gate(g) if g.motion != GateMotion::Instant)) {
         domain.max.z = domain.max.z.max(2.0 * tank.max.z - tank.min.z + 6.0 * dp);
+    }
+    // A 2D scene is one slab thick: one row of cells across y.
+    if scene.dimension.is_plane() {
+        (domain.min.y, domain.max.y) = (tank.min.y, tank.max.y);
     }
     domain
 }

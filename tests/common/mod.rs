@@ -58,6 +58,7 @@ pub fn build_out_of_tree_plugin() -> PathBuf {
     .clone()
 }
 pub mod frames;
+pub mod hydrostatic;
 pub mod scenes;
 
 /// Run the `sphwave` binary of this build in the repository root and collect its output.

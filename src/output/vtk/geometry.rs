@@ -73,7 +73,7 @@ pub fn probe_points(scene: &Scene) -> Option<Vtk> {
         .filter_map(|(i, p)| match p.kind {
             ProbeKind::Velocity { at } | ProbeKind::Pressure { at } => Some((i as i32, at)),
             ProbeKind::SurfaceHeight { x, y } => Some((i as i32, Vec3::new(x, y, floor))),
-            ProbeKind::Force { .. } => None,
+            ProbeKind::Force { .. } | ProbeKind::Front => None,
         })
         .collect();
     if located.is_empty() {

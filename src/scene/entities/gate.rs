@@ -30,6 +30,16 @@ pub fn lower_gate(cx: &mut Cx, e: &Entity, tank: &Aabb, water: &[WaterVolume]) -
             )
         }
     };
+    if axis == 1 && cx.dimension.is_plane() {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                pos_v.span,
+                format!("{what} is across y, which a 2D scene has not"),
+            )
+            .with_hint("a 2D scene lies in the x-z plane: a gate there is `x = ...`"),
+        );
+    }
     let position = cx.quantity(pos_v, if axis == 0 { "x" } else { "y" }, Dim::LENGTH)?;
     if position <= tank.min[axis] || position >= tank.max[axis] {
         return cx.fail(Diagnostic::error(

@@ -1,4 +1,5 @@
-//! `probe KIND NAME { ... }`: force on a body, velocity or pressure at a point, surface height.
+//! `probe KIND NAME { ... }`: force on a body, velocity or pressure at a point, surface height,
+//! surge front.
 
 use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
@@ -7,7 +8,7 @@ use crate::scene::fields::Fields;
 use crate::scene::model::{Body, BodyId, Filter, Probe, ProbeKind};
 use crate::units::Dim;
 
-const KINDS: [&str; 4] = ["force", "velocity", "pressure", "surface"];
+const KINDS: [&str; 5] = ["force", "velocity", "pressure", "surface", "front"];
 
 /// Lower a probe; `bodies` are the solids a force probe may name. Returns the probe and the
 /// span of its location (for the domain checks that follow).
@@ -34,23 +35,39 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
     }
     let what = format!("probe `{}`", name.text);
     let place_key = if kind_id.text == "force" { "body" } else { "at" };
-    let f = Fields::new(cx, &e.body, what, name.span, &[place_key, "every", "filter"]);
+    let keys: &[&str] = if kind_id.text == "front" { &["every"] } else { &[place_key, "every", "filter"] };
+    let f = Fields::new(cx, &e.body, what, name.span, keys);
     let every = f.require(cx, "every", "1 ms").and_then(|v| cx.positive(v, "every", Dim::TIME));
     let filter = match f.get("filter") {
         Some(v) => Some(lower_filter(cx, v)?),
         None => None,
     };
+    if kind_id.text == "front" {
+        return Some((Probe { name: name.text.clone(), kind: ProbeKind::Front, every: every?, filter }, name.span));
+    }
     let place = f.require(cx, place_key, if place_key == "body" { "column" } else { "(0.8, 0.3, 0.03) m" })?;
     let kind = match kind_id.text.as_str() {
         "force" => ProbeKind::Force { body: body_named(cx, place, bodies)? },
         "velocity" => ProbeKind::Velocity { at: cx.vec3(place, "at", Dim::LENGTH)? },
         "pressure" => ProbeKind::Pressure { at: cx.vec3(place, "at", Dim::LENGTH)? },
+        _ if cx.dimension.is_plane() => ProbeKind::SurfaceHeight { x: surface_x(cx, place)?, y: 0.0 },
         _ => {
             let xy = cx.vector(place, "at", &[Dim::LENGTH, Dim::LENGTH])?;
             ProbeKind::SurfaceHeight { x: xy[0], y: xy[1] }
         }
     };
     Some((Probe { name: name.text.clone(), kind, every: every?, filter }, place.span))
+}
+
+/// Where a 2D surface probe stands: `at = 0.3 m`, an x alone.
+fn surface_x(cx: &mut Cx, place: &Value) -> Option<f64> {
+    if let ValueKind::Vector { .. } = place.kind {
+        return cx.fail(
+            Diagnostic::error(DiagnosticKind::WrongValueType, place.span, "a 2D surface probe stands at one x")
+                .with_hint("write `at = 0.3 m`: in the x-z plane the height is measured along z at that x"),
+        );
+    }
+    cx.quantity(place, "at", Dim::LENGTH)
 }
 
 fn body_named(cx: &mut Cx, v: &Value, bodies: &[Body]) -> Option<BodyId> {

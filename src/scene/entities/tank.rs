@@ -26,7 +26,13 @@ pub fn lower_box(cx: &mut Cx, f: &Fields) -> Option<Aabb> {
     let max_v = f.require(cx, "max", "(1, 1, 1) m");
     let min = cx.vec3(min_v?, "min", Dim::LENGTH);
     let max = cx.vec3(max_v?, "max", Dim::LENGTH)?;
-    let min = min?;
+    let mut min = min?;
+    let mut max = max;
+    // A 2D scene's boxes are slabs one spacing thick around y = 0 (see `Dimension`).
+    if cx.dimension.is_plane() {
+        min.y = -cx.slab_half_width;
+        max.y = cx.slab_half_width;
+    }
     if (0..3).any(|i| max[i] <= min[i]) {
         let span = min_v?.span.join(max_v?.span);
         cx.error(
