@@ -165,7 +165,7 @@ fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it(
     let env = plugin_env(&scene);
     let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
     let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
     // The outputs as `sphwave run` writes them, through the same library calls.
     let dir = scratch("health-gap");
@@ -241,7 +241,7 @@ fn one_particle_past_the_density_limit_is_warned_of_a_share_of_the_fluid_stops_t
     let env = plugin_env(&scene);
     let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
     let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
     sim.step().unwrap();
     // A splash droplet: one particle 30 % light.

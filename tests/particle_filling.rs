@@ -46,10 +46,12 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
     Scene {
         name: "test".into(),
         params: vec![],
+        dimension: Dimension::Three,
         fluid,
         tank: Tank { body: BodyId(0), shape: tank, open_top },
         bodies: bodies.map(|(i, kind)| body(i, kind)).collect(),
         water: water.collect(),
+        symmetry: vec![],
         boundary: plugin("repulsive"),
         solver,
         probes: vec![],

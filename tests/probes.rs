@@ -34,6 +34,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
     Scene {
         name: "probe test".into(),
         params: vec![],
+        dimension: Dimension::Three,
         fluid: Fluid {
             name: "water".into(),
             density: RHO,
@@ -49,6 +50,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             Body { name: "column".into(), kind: BodyKind::Obstacle { shape: column } },
         ],
         water: vec![],
+        symmetry: vec![],
         boundary: plugin("repulsive"),
         solver: SolverSettings {
             spacing: DP,

@@ -114,6 +114,13 @@ pub struct BenchArgs {
     /// Print the results as JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Time the same steps five times (the solver alone; with the scene's probes; with its VTK
+    /// output; with the health monitor; with all three) and print what each part costs.
+    #[arg(long, conflicts_with = "json")]
+    pub share: bool,
+    /// With --share: rounds through the five runs; each keeps its fastest.
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub rounds: u32,
 }
 
 impl BenchArgs {

@@ -18,6 +18,9 @@ pub fn bench(args: &BenchArgs) -> Exit {
         Ok(l) => l,
         Err(exit) => return exit,
     };
+    if args.share {
+        return super::cost_share::cost_share(args, &loaded);
+    }
     let scene = &loaded.scene;
     let particles = fill(scene, &loaded.layout);
     let mut sim = match load_plugins(scene).and_then(|p| start_simulation(scene, particles, p)) {

@@ -5,6 +5,7 @@ mod bench;
 mod bench_report;
 mod check;
 mod cost_accuracy;
+mod cost_share;
 mod load;
 mod markdown;
 mod performance_page;

@@ -2,9 +2,9 @@
 
 use super::Exit;
 use crate::particles::FilledParticles;
-use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginSearch};
+use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, ImagePlugin, PluginSearch};
 use crate::scene::Scene;
-use crate::solver::Simulation;
+use crate::solver::{ImageModel, Simulation};
 
 /// Size rayon's global pool for the particle loops; `None` keeps one thread per core.
 pub fn set_threads(threads: Option<usize>) {
@@ -15,25 +15,34 @@ pub fn set_threads(threads: Option<usize>) {
     }
 }
 
-/// The scene's EOS and wall plugins, found and created; a failure is printed (exit 4).
-pub fn load_plugins(scene: &Scene) -> Result<(EosPlugin, BoundaryPlugin), Exit> {
+/// The plugins a scene uses: its equation of state, its wall model, one image model per
+/// symmetry plane.
+pub type ScenePlugins = (EosPlugin, BoundaryPlugin, Vec<ImagePlugin>);
+
+/// The scene's plugins, found and created; a failure is printed (exit 4).
+pub fn load_plugins(scene: &Scene) -> Result<ScenePlugins, Exit> {
     let search = PluginSearch::from_env();
     let env = plugin_env(scene);
-    EosPlugin::load(&search, &scene.fluid.eos, &env)
-        .and_then(|eos| BoundaryPlugin::load(&search, &scene.solver.boundary, &env).map(|wall| (eos, wall)))
-        .map_err(|e| {
-            eprintln!("error: {e}");
-            Exit::RunFailed
-        })
+    let loaded = EosPlugin::load(&search, &scene.fluid.eos, &env).and_then(|eos| {
+        let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env)?;
+        let images: Result<Vec<ImagePlugin>, _> =
+            scene.symmetry.iter().map(|p| ImagePlugin::load(&search, &p.model, &env)).collect();
+        Ok((eos, wall, images?))
+    });
+    loaded.map_err(|e| {
+        eprintln!("error: {e}");
+        Exit::RunFailed
+    })
 }
 
 /// The simulation at t = 0 (first evaluation and time step done); a failure is printed (exit 4).
 pub fn start_simulation(
     scene: &Scene,
     particles: FilledParticles,
-    (eos, wall): (EosPlugin, BoundaryPlugin),
+    (eos, wall, images): ScenePlugins,
 ) -> Result<Simulation, Exit> {
-    Simulation::new(scene, particles, Box::new(eos), Box::new(wall)).map_err(|e| {
+    let images = images.into_iter().map(|i| Box::new(i) as Box<dyn ImageModel>).collect();
+    Simulation::new(scene, particles, Box::new(eos), Box::new(wall), images).map_err(|e| {
         eprintln!("error: the simulation could not start: {e}");
         Exit::RunFailed
     })

@@ -6,6 +6,7 @@ use crate::scene::{BodyId, BodyKind, BoundaryLayout, Scene};
 use super::filled::{BodyCount, FillReport, FillWarning, FilledParticles};
 use super::lattice::FluidLattice;
 use super::shell::LayerShell;
+use super::symmetry_walls::{whole_solid, whole_tank, within_reach};
 use super::wall_shells::{gate_shells, obstacle_shells, tank_shells};
 use super::water_volume::exact_water_volume;
 
@@ -87,12 +88,17 @@ impl FillPlan {
             plan.warnings.push(FillWarning::TooManyLayers { wanted: layout.layers, placed: layers });
         }
         let depths: Vec<Real> = (0..layers).map(|k| (layout.first_layer_depth + k as Real) * dp).collect();
+        // A half scene's walls are those of the whole, kept within reach of the half's fluid.
+        let planes = &scene.symmetry;
+        let whole = whole_tank(&scene.tank, planes);
+        let reach = 2.0 * scene.solver.smoothing_length + dp;
         for (i, body) in scene.bodies.iter().enumerate() {
             let id = BodyId(i);
             let shells = match &body.kind {
-                BodyKind::Tank => tank_shells(&scene.tank, dp, &depths),
+                BodyKind::Tank => tank_shells(&whole, dp, &depths),
                 BodyKind::Obstacle { shape } => {
-                    let shells = obstacle_shells(shape, &tank, dp, &depths);
+                    let shape = whole_solid(shape, planes, 1e-9 * dp);
+                    let shells = obstacle_shells(&shape, &whole.shape, dp, &depths);
                     if shells.len() < layers {
                         plan.warnings.push(FillWarning::ObstacleTooThin {
                             body: id,
@@ -102,8 +108,9 @@ impl FillPlan {
                     }
                     shells
                 }
-                BodyKind::Gate(gate) => gate_shells(gate, &tank, dp, &depths),
+                BodyKind::Gate(gate) => gate_shells(gate, &whole.shape, dp, &depths),
             };
+            let shells: Vec<LayerShell> = shells.into_iter().map(|s| within_reach(s, planes, reach)).collect();
             // A 2D scene's walls are lines in the x-z plane: one sample across y, on no face.
             let shells = match scene.dimension.is_plane() {
                 true => shells.into_iter().map(LayerShell::in_plane).collect(),

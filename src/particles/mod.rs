@@ -6,6 +6,7 @@ mod filled;
 mod lattice;
 mod monotone;
 mod shell;
+mod symmetry_walls;
 mod wall_shells;
 mod water_volume;
 

@@ -35,6 +35,12 @@ impl LayerShell {
         self
     }
 
+    /// The same shell without its samples outside `[min, max]` along `axis`.
+    pub(crate) fn clipped_along(mut self, axis: usize, min: Real, max: Real) -> Self {
+        self.axes[axis] = self.axes[axis].clipped(min, max);
+        self
+    }
+
     /// Number of points on the shell, in closed form: the grid minus its interior.
     pub(crate) fn count(&self) -> u64 {
         let all = self.axes.iter().fold(1u128, |n, a| n.saturating_mul(a.kept_count() as u128));

@@ -26,6 +26,7 @@ pub const TOP_LEVEL_KEYWORDS: &[&str] = &[
     "obstacle",
     "water",
     "gate",
+    "symmetry",
     "solver",
     "probe",
     "output",

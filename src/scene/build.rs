@@ -3,7 +3,7 @@
 
 use super::checks::{check_scene, EntitySpans};
 use super::context::Cx;
-use super::entities::{bodies, dimension, fluid, gate, output, probe, solver, tank};
+use super::entities::{bodies, dimension, fluid, gate, output, probe, solver, symmetry, tank};
 use super::layout::{PluginCatalog, PluginRole};
 use super::model::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, PluginChoice, PluginSetting, Scene};
 use super::params::{read_variants, Override, ParamTable};
@@ -175,6 +175,24 @@ fn lower_entities(
         }
     }
 
+    let mut planes = Vec::new();
+    for e in entities(doc, "symmetry") {
+        if let Some((plane, span)) = symmetry::lower_symmetry(cx, e, &tank.shape) {
+            if planes
+                .iter()
+                .any(|(p, _): &(super::model::SymmetryPlane, Span)| p.axis == plane.axis && p.at == plane.at)
+            {
+                cx.error(
+                    DiagnosticKind::DuplicateName,
+                    e.labels[0].span,
+                    "this face of the tank is already a symmetry plane",
+                );
+                continue;
+            }
+            planes.push((plane, span));
+        }
+    }
+
     let (mut solver, boundary_span) = solver?;
     let g = solver.gravity.norm();
     let column = water.iter().map(|w| w.region.max.z - tank.shape.min.z).fold(0.0, f64::max);
@@ -188,6 +206,10 @@ fn lower_entities(
     let boundary_ok =
         attach_plugin(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &boundary_models, PluginRole::Boundary);
     let eos_ok = attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &equations_of_state, PluginRole::Eos);
+    let mut planes_ok = true;
+    for (plane, span) in &mut planes {
+        planes_ok &= attach_plugin(cx, &mut plane.model, *span, &plugin_blocks, &boundary_models, PluginRole::Boundary);
+    }
     // Settings for a known plugin that this scene does not pick are kept for a one-word switch;
     // a block whose name no plugin has is most likely a typo.
     let known: Vec<&str> = boundary_models.iter().chain(&equations_of_state).map(String::as_str).collect();
@@ -233,9 +255,10 @@ fn lower_entities(
         })
         .unwrap_or_else(|| options.name.clone());
 
-    if !(boundary_ok && eos_ok) {
+    if !(boundary_ok && eos_ok && planes_ok) {
         return None;
     }
+    let plane_spans: Vec<Span> = planes.iter().map(|(_, span)| *span).collect();
     let scene = Scene {
         name,
         params: cx.params.resolved(),
@@ -244,6 +267,7 @@ fn lower_entities(
         tank,
         bodies: bodies_out,
         water,
+        symmetry: planes.into_iter().map(|(p, _)| p).collect(),
         boundary: solver.boundary.clone(),
         solver,
         probes,
@@ -257,6 +281,11 @@ fn lower_entities(
     };
     if let Err(why) = catalog.check_eos(&scene) {
         return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, eos_span, why));
+    }
+    for (plane, span) in scene.symmetry.iter().zip(plane_spans) {
+        if let Err(why) = catalog.check_images(&scene, &plane.model) {
+            return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, span, why));
+        }
     }
     check_scene(cx, &scene, &layout, &spans);
     Some((scene, layout))

@@ -77,10 +77,12 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         .collect();
     for (n, &(i, shape)) in solids.iter().enumerate() {
         let name = &scene.bodies[i].name;
-        if !tank.contains_box(&shape, TOL) {
+        // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
+        let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
+        if !whole.contains_box(&shape, TOL) {
             cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], format!("`{name}` reaches outside the tank"));
         }
-        if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && shape.size().min() < 2.0 * dp {
+        if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && thinnest_side(scene, &shape) < 2.0 * dp {
             cx.warn(
                 DiagnosticKind::TooCoarse,
                 spans.bodies[i],

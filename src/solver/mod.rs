@@ -3,6 +3,7 @@
 mod error;
 mod fluid_pairs;
 mod gate_motion;
+mod images;
 mod integrate;
 mod models;
 mod physics;
@@ -16,7 +17,7 @@ mod timestep;
 mod view;
 
 pub use error::SolverError;
-pub use models::{EquationOfState, WallModel, WallTraits};
+pub use models::{EquationOfState, ImageModel, WallModel, WallTraits};
 pub use physics::{xi, Physics};
 pub use rates::RateSummary;
 pub use simulation::{grid_domain, Simulation};

@@ -7,10 +7,11 @@
 //! ([`StageTimes`]).
 
 use super::gate_motion::lift_at;
+use super::images::{add_boundary_image_terms, add_fluid_image_terms, return_crossed, ImagePlane};
 use super::integrate::{correct, correct_boundary, predict, predict_boundary};
-use super::models::{EquationOfState, WallModel, WallTraits};
+use super::models::{EquationOfState, ImageModel, WallModel, WallTraits};
 use super::physics::Physics;
-use super::rates::{boundary_density_rates, fluid_rates, RateInputs};
+use super::rates::{boundary_density_rates, fluid_rates, RateInputs, RateSummary};
 use super::setup::{initial_boundary, initial_fluid};
 use super::stage_times::StageTimes;
 use super::state::{BoundaryState, FluidState};
@@ -43,6 +44,8 @@ pub struct Simulation {
     eos: Box<dyn EquationOfState>,
     wall: Box<dyn WallModel>,
     wall_traits: WallTraits,
+    /// Symmetry planes and their image models (none unless the scene declares one).
+    planes: Vec<ImagePlane>,
     pub(super) gates: Vec<MovingGate>,
     cfl: Real,
     pub(super) body_count: usize,
@@ -69,8 +72,14 @@ impl Simulation {
         filled: FilledParticles,
         eos: Box<dyn EquationOfState>,
         wall: Box<dyn WallModel>,
+        images: Vec<Box<dyn ImageModel>>,
     ) -> Result<Self, SolverError> {
         let at_start = |message: String| SolverError { message, step: 0, time: 0.0, particle: None };
+        if images.len() != scene.symmetry.len() {
+            let (n, declared) = (images.len(), scene.symmetry.len());
+            return Err(at_start(format!("{n} image models for the scene's {declared} symmetry planes")));
+        }
+        let planes = scene.symmetry.iter().zip(images).map(|(p, m)| ImagePlane::new(p, m)).collect();
         let physics = Physics::from_scene(scene, scene.dimension.count());
         let wall_traits = wall.traits();
         // The fill is used up here: its arrays become the state or are freed before the first
@@ -94,7 +103,7 @@ impl Simulation {
             })
             .collect();
         let mut sim = Simulation {
-            fluid_grid: CellGrid::new(&domain, cell),
+            fluid_grid: CellGrid::new(&fluid_grid_domain(scene, &domain, cell), cell),
             boundary_grid: CellGrid::new(&domain, cell),
             physics,
             fluid,
@@ -102,6 +111,7 @@ impl Simulation {
             eos,
             wall,
             wall_traits,
+            planes,
             gates,
             cfl: scene.solver.cfl,
             body_count: scene.bodies.len(),
@@ -140,6 +150,7 @@ impl Simulation {
         if self.wall_traits.joins_sums {
             correct_boundary(&mut self.boundary, dt);
         }
+        return_crossed(&mut self.fluid, &self.planes).map_err(|m| self.error(m, None))?;
         self.times.integration += t.elapsed();
         self.time += dt;
         self.last_dt = dt;
@@ -184,6 +195,7 @@ impl Simulation {
             body_count: self.body_count,
         };
         let summary = fluid_rates(&mut self.fluid, &inputs);
+        let summary = summary.and_then(|s| self.add_image_terms(s));
         let elapsed = t.elapsed();
         let summary = summary.map_err(|m| self.error(m, None))?;
         self.times.fluid_pairs += summary.fluid_pairs_time;
@@ -191,6 +203,8 @@ impl Simulation {
         if self.wall_traits.joins_sums {
             let t = Instant::now();
             boundary_density_rates(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics);
+            add_boundary_image_terms(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics, &self.planes)
+                .map_err(|m| self.error(m, None))?;
             self.times.boundary_density += t.elapsed();
         }
         self.body_forces = summary.body_forces;
@@ -204,6 +218,17 @@ impl Simulation {
             return Err(self.error("the acceleration of a particle is not finite".into(), Some(who)));
         }
         Ok(())
+    }
+
+    /// The symmetry planes' image terms on top of the fluid rates; the largest acceleration
+    /// again, since the images changed some.
+    fn add_image_terms(&mut self, mut summary: RateSummary) -> Result<RateSummary, String> {
+        if self.planes.is_empty() {
+            return Ok(summary);
+        }
+        summary.interactions += add_fluid_image_terms(&mut self.fluid, &self.fluid_grid, &self.physics, &self.planes)?;
+        summary.max_acceleration = self.fluid.acc.par_iter().map(|a| widen(a).norm()).reduce(|| 0.0, Real::max);
+        Ok(summary)
     }
 
     /// The EOS plugin on the predicted densities, in parallel chunks; for the fluid also P/ρ².
@@ -351,6 +376,19 @@ pub fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
         (domain.min.y, domain.max.y) = (tank.min.y, tank.max.y);
     }
     domain
+}
+
+/// The fluid's grid: `domain` cut down in height to where the water can climb, the top of the
+/// highest water volume plus the rise of the scene's expected maximum speed, v²/2g (for a dam
+/// break, as high again as the column), plus a cell. A splash above it is clamped into the top
+/// row of cells: found all the same, only slower. Test 1 at 12 mm: 23 rows of cells instead of 53.
+fn fluid_grid_domain(scene: &Scene, domain: &Aabb, cell: Real) -> Aabb {
+    let g = scene.solver.gravity.norm().max(1e-12);
+    let water_top = scene.water.iter().map(|w| w.region.max.z).fold(scene.tank.shape.min.z, Real::max);
+    let reach = water_top + scene.fluid.max_speed.powi(2) / (2.0 * g) + cell;
+    let mut fluid = *domain;
+    fluid.max.z = fluid.max.z.min(reach).max(fluid.min.z + cell);
+    fluid
 }
 
 /// The plugin's pressures for one chunk of stored densities: the plugin ABI is f64.

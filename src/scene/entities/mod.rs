@@ -7,4 +7,5 @@ pub mod gate;
 pub mod output;
 pub mod probe;
 pub mod solver;
+pub mod symmetry;
 pub mod tank;
