@@ -10,7 +10,7 @@ use crate::output::atomic::write_atomically;
 use crate::output::OutputError;
 
 /// zlib level: 6 is zlib's own default, most of the size gain for a fraction of level 9's time.
-const ZLIB_LEVEL: u32 = 6;
+const ZLIB_LEVEL: u32 = 1;
 
 /// Write `vtk` to `path` (`.vtu`, `.vtp`: the data set type decides) as zlib-compressed XML.
 /// zlib rather than lz4 or lzma: every VTK reader has it, and ParaView's Python readers, among
