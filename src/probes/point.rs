@@ -23,10 +23,13 @@ pub struct PointSample {
 pub fn shepard_at(view: &StepView, point: &Vec3) -> PointSample {
     let kernel = view.kernel;
     let (mut u, mut p, mut sum): (Vec3, Real, Real) = (Vec3::zeros(), 0.0, 0.0);
+    // A scene without pressure output stores no pressures (`Scene::reads_fluid_pressure`): the
+    // pressure then reads 0 and only the velocity means anything.
+    let pressures = view.pressures;
     view.grid.for_each_within(view.positions, point, kernel.radius(), |b, r2| {
         let vw = view.particle_mass / view.densities[b] as Real * kernel.w(r2.sqrt());
         u += widen(&view.velocities[b]) * vw;
-        p += view.pressures[b] as Real * vw;
+        p += pressures.get(b).map_or(0.0, |&x| x as Real) * vw;
         sum += vw;
     });
     if sum > 0.0 {

@@ -404,6 +404,13 @@ impl Scene {
     }
 
     /// The obstacles, with their ids.
+    /// Whether anything reads the fluid's pressure after a step (a pressure probe, or VTK's
+    /// `pressure` field); if not, the solver keeps only P/ρ², the factor its sums need.
+    pub fn reads_fluid_pressure(&self) -> bool {
+        let probe = self.probes.iter().any(|p| matches!(p.kind, ProbeKind::Pressure { .. }));
+        probe || self.output.vtk.as_ref().is_some_and(|v| v.fields.contains(&Field::Pressure))
+    }
+
     pub fn obstacles(&self) -> impl Iterator<Item = (BodyId, &Aabb)> {
         self.bodies.iter().enumerate().filter_map(|(i, b)| match &b.kind {
             BodyKind::Obstacle { shape } => Some((BodyId(i), shape)),

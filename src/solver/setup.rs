@@ -77,7 +77,8 @@ pub fn initial_fluid(scene: &Scene, filled: FluidSet, eos: &dyn EquationOfState)
         vel_pred: vec![StoredVec3::zeros(); n],
         rho_pred: rho.iter().map(|&r| r as Stored).collect(),
         rho,
-        pressure: vec![0.0; n],
+        // Stored only for the output that reads it (`Scene::reads_fluid_pressure`).
+        pressure: if scene.reads_fluid_pressure() { vec![0.0; n] } else { Vec::new() },
         pressure_term: vec![0.0; n],
         acc: vec![StoredVec3::zeros(); n],
         drho: vec![0.0; n],

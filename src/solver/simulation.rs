@@ -236,19 +236,30 @@ impl Simulation {
         const CHUNK: usize = 4096;
         let eos = self.eos.as_ref();
         let fluid = &mut self.fluid;
-        let r: Result<(), String> = fluid
-            .rho_pred
-            .par_chunks(CHUNK)
-            .zip(fluid.pressure.par_chunks_mut(CHUNK))
-            .zip(fluid.pressure_term.par_chunks_mut(CHUNK))
-            .try_for_each(|((rho, p), term)| {
-                pressures_of(eos, rho, p)?;
-                for ((t, &p), &rho) in term.iter_mut().zip(p.iter()).zip(rho) {
-                    let rho = rho as Real;
-                    *t = (p as Real / (rho * rho)) as Stored;
-                }
-                Ok(())
-            });
+        // P itself is kept only when the scene's output reads it; P/ρ² always.
+        let keep = !fluid.pressure.is_empty();
+        let pressure_terms = |rho: &[Stored], p: &mut [Stored], term: &mut [Stored]| -> Result<(), String> {
+            pressures_of(eos, rho, p)?;
+            for ((t, &p), &rho) in term.iter_mut().zip(p.iter()).zip(rho) {
+                let rho = rho as Real;
+                *t = (p as Real / (rho * rho)) as Stored;
+            }
+            Ok(())
+        };
+        let r: Result<(), String> = if keep {
+            fluid
+                .rho_pred
+                .par_chunks(CHUNK)
+                .zip(fluid.pressure.par_chunks_mut(CHUNK))
+                .zip(fluid.pressure_term.par_chunks_mut(CHUNK))
+                .try_for_each(|((rho, p), term)| pressure_terms(rho, p, term))
+        } else {
+            fluid
+                .rho_pred
+                .par_chunks(CHUNK)
+                .zip(fluid.pressure_term.par_chunks_mut(CHUNK))
+                .try_for_each(|(rho, term)| pressure_terms(rho, &mut vec![0.0; rho.len()], term))
+        };
         r.map_err(|m| self.error(m, None))?;
         if self.wall_traits.joins_sums {
             let b = &mut self.boundary;

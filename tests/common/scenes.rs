@@ -40,12 +40,15 @@ pub fn simulation(text: &str, sets: &[&str]) -> (Scene, Simulation) {
 }
 
 /// Shepard-normalised SPH interpolation of the pressure at `point` in the last evaluated state.
+/// The pressure is read back from P/ρ², which the solver always keeps (P itself only when the
+/// scene's output asks for it).
 pub fn pressure_at(sim: &Simulation, point: nalgebra::Vector3<f64>) -> f64 {
     let v = sim.view();
     let (mut num, mut den) = (0.0, 0.0);
     v.grid.for_each_within(v.positions, &point, v.kernel.radius(), |j, r2| {
-        let w = v.kernel.w(r2.sqrt()) / v.densities[j] as f64;
-        num += w * v.pressures[j] as f64;
+        let rho = v.densities[j] as f64;
+        let w = v.kernel.w(r2.sqrt()) / rho;
+        num += w * sim.fluid.pressure_term[j] as f64 * rho * rho;
         den += w;
     });
     num / den

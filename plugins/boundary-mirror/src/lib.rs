@@ -48,7 +48,9 @@ impl BoundaryModel for Mirror {
         velocities_out: &mut [f64],
     ) -> Result<(), Failure> {
         let norm: f64 = plane.normal.iter().map(|c| c * c).sum::<f64>().sqrt();
-        if !((norm - 1.0).abs() < 1e-9) {
+        // A NaN length is not a unit one either.
+        let unit = (norm - 1.0).abs() < 1e-9;
+        if !unit {
             return Err(Failure::failed(format!("the plane's normal has length {norm}, not 1")));
         }
         for (i, (p, v)) in points.chunks_exact(3).zip(velocities.chunks_exact(3)).enumerate() {
