@@ -33,6 +33,9 @@ impl Rng {
 const VOCABULARY: &[&str] = &[
     "scenario",
     "param",
+    "dimension",
+    "dimension 2",
+    "symmetry",
     "fluid",
     "plugin",
     "tank",

@@ -1,6 +1,7 @@
 //! Which plots a run folder gets, from the probe files it holds (recognised by their header, so
 //! no scenario is needed): for each force probe `probes/<name>.force.png` and
-//! `probes/<name>.impulse.png`; for each velocity probe `probes/<name>.velocity.png`.
+//! `probes/<name>.impulse.png`; for each velocity probe `probes/<name>.velocity.png`; for each
+//! surge-front probe `probes/<name>.front.png`.
 
 use std::path::{Path, PathBuf};
 
@@ -12,6 +13,7 @@ use crate::signal::impulse;
 
 const FORCE_HEADER: &[&str] = &["t", "fx", "fy", "fz"];
 const VELOCITY_HEADER: &[&str] = &["t", "u", "v", "w", "kernel_sum"];
+const FRONT_HEADER: &[&str] = &["t", "x_front"];
 /// Suffixes of the files derived from a raw probe file (`<name>.<suffix>.csv`).
 const DERIVED: [&str; 2] = ["filtered", "impulse"];
 const TIME: &str = "time t [s]";
@@ -51,6 +53,12 @@ fn plot_probe(dir: &Path, name: &str, experiment: Option<&Experiment>) -> Result
         force_plots(dir, name, &raw, experiment)
     } else if raw.has_header(VELOCITY_HEADER) {
         velocity_plot(dir, name, &raw, experiment.and_then(|e| e.velocity.as_ref())).map(|p| vec![p])
+    } else if raw.has_header(FRONT_HEADER) {
+        let png = dir.join(format!("{name}.front.png"));
+        let line = Line { label: "simulation, x of the front".into(), t: col(&raw, "t"), v: col(&raw, "x_front"), color: SIMULATION, width: 2 };
+        let title = format!("{name}: surge front");
+        Figure { title, x_label: TIME, y_label: "front position x [m]", lines: vec![line] }.draw(&png)?;
+        Ok(vec![png])
     } else {
         Ok(Vec::new()) // pressure and surface-height probes have no plot yet
     }
