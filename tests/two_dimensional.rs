@@ -113,6 +113,17 @@ fn the_2d_dam_break_front_probe_follows_the_surge() {
     ]);
     assert!(result.status.success(), "{}", String::from_utf8_lossy(&result.stderr));
     let text = std::fs::read_to_string(out.join("probes/surge_front.csv")).expect("front probe written");
+    // The VTK frames of a 2D run: points in the x-z plane, y = 0 (ParaView shows them flat).
+    let frame = std::fs::read_dir(out.join("vtk"))
+        .expect("VTK written")
+        .filter_map(Result::ok)
+        .find(|e| e.path().extension().is_some_and(|x| x == "vtu"))
+        .expect("a particle frame");
+    let vtk = vtkio::Vtk::import(frame.path()).expect("the frame reads back");
+    let vtkio::model::DataSet::UnstructuredGrid { pieces, .. } = vtk.data else { panic!("an unstructured grid") };
+    let vtkio::model::Piece::Inline(piece) = &pieces[0] else { panic!("an inline piece") };
+    let points: Vec<f64> = piece.points.clone().cast_into::<f64>().expect("points");
+    assert!(points.len() > 3 && points.chunks(3).all(|p| p[1] == 0.0), "every point at y = 0");
     let rows: Vec<(f64, f64)> = text
         .lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with('t'))

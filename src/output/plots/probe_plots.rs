@@ -55,7 +55,13 @@ fn plot_probe(dir: &Path, name: &str, experiment: Option<&Experiment>) -> Result
         velocity_plot(dir, name, &raw, experiment.and_then(|e| e.velocity.as_ref())).map(|p| vec![p])
     } else if raw.has_header(FRONT_HEADER) {
         let png = dir.join(format!("{name}.front.png"));
-        let line = Line { label: "simulation, x of the front".into(), t: col(&raw, "t"), v: col(&raw, "x_front"), color: SIMULATION, width: 2 };
+        let line = Line {
+            label: "simulation, x of the front".into(),
+            t: col(&raw, "t"),
+            v: col(&raw, "x_front"),
+            color: SIMULATION,
+            width: 2,
+        };
         let title = format!("{name}: surge front");
         Figure { title, x_label: TIME, y_label: "front position x [m]", lines: vec![line] }.draw(&png)?;
         Ok(vec![png])
