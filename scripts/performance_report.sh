@@ -2,7 +2,8 @@
 # Regenerate docs/performance.md and its figures with one command:
 #   scripts/performance_report.sh [ARGS FOR sphwave scaling...]
 # 1. builds the release binary and plugins;
-# 2. runs the spacing sweep into docs/performance/ (scaling.json, scaling.md, scaling.png);
+# 2. runs the spacing sweep into docs/performance/ (scaling.json, scaling.md, scaling.png), and
+#    again with the dynamic wall into docs/performance/dynamic/;
 # 3. times SPHERIC Test 1 at 12 mm, 100 steps, on 1 and 2 threads, the fastest of 3 runs each
 #    (bench_12mm_1t.json, _2t.json);
 # 4. writes docs/performance.md from docs/performance.template.md (sphwave performance-page).
@@ -30,6 +31,13 @@ cargo build --release --workspace
 
 echo "== spacing sweep into $out/"
 "$exe" scaling scenarios/spheric_test1.wave --out "$out" --steps "$sweep_steps" --repeat "$repeat" "$@"
+
+# The same scene with the dynamic wall (case H's boundary), whose wall particles do work of their
+# own (density, pressure): 24 to 5 mm is about 20 k to 1 M particles with its two layers.
+echo "== spacing sweep with the dynamic wall into $out/dynamic/"
+"$exe" scaling scenarios/spheric_test1.wave --set boundary=dynamic --out "$out/dynamic" \
+  --spacings "${DYNAMIC_SPACINGS:-24mm,20mm,16mm,12mm,10mm,8mm,6.5mm,5mm}" \
+  --steps "$sweep_steps" --repeat "$repeat" "$@"
 
 # A bench's report goes to FILE (the fastest of the runs given); its stderr (scenario warnings)
 # is shown only if it fails.
