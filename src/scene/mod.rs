@@ -9,6 +9,7 @@ mod fields;
 mod layout;
 mod model;
 mod params;
+mod space;
 mod values;
 
 pub use build::{build, BuildOptions, BuildOutcome};

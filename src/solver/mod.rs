@@ -1,5 +1,6 @@
 //! The weakly compressible SPH solver of the seed paper: stages of a step, time step, integrator.
 
+mod domain;
 mod error;
 mod fluid_pairs;
 mod gate_motion;
@@ -16,11 +17,12 @@ mod state;
 mod timestep;
 mod view;
 
+pub use domain::grid_domain;
 pub use error::SolverError;
 pub use models::{EquationOfState, ImageModel, WallModel, WallTraits};
 pub use physics::{xi, Physics};
 pub use rates::RateSummary;
-pub use simulation::{grid_domain, Simulation};
+pub use simulation::Simulation;
 pub use stage_times::StageTimes;
 pub use state::{BoundaryState, FluidState, WallSite};
 pub use timestep::{time_step, StepLimit};

@@ -30,6 +30,7 @@
 mod abi;
 mod export;
 mod guard;
+mod macros;
 mod plugin;
 mod settings;
 
