@@ -62,6 +62,14 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
         };
         println!("gate      {} at {} = {} m: {motion}", scene.body(id).name, ["x", "y"][g.axis], g.position);
     }
+    if scene.dimension.is_plane() {
+        println!("space     2D, the x-z plane (forces per metre of width)");
+    }
+    for p in &scene.symmetry {
+        let side = if p.inward > 0.0 { "low" } else { "high" };
+        let axis = ["x", "y"][p.axis];
+        println!("symmetry  {}: the tank's {side} face {axis} = {} m, images by {}", p.name, p.at, plugin(&p.model));
+    }
     let particles = fill(scene, layout);
     print_particles(scene, &particles.report, layout.layers);
 
