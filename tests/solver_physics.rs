@@ -127,3 +127,33 @@ fn a_plugin_built_out_of_tree_runs_a_scene() {
     // The stiffened gas adds a background pressure (zero by default): hydrostatic within 10%.
     assert!((p / expected - 1.0).abs() < 0.1, "p = {p}, ρ g h = {expected}");
 }
+
+/// The rim of an open tank (and the top of the column, which reaches it) is an edge for the
+/// repulsive wall: a fluid particle just over the rim is pushed by its distance to the rim, not
+/// by its vanishing distance to the wall's plane (which put S(q) at its 10²⁴ cap and blew case J
+/// up at 10 mm when the splash reached the rim).
+#[test]
+fn an_open_rim_is_an_edge_and_a_particle_over_it_is_held_at_its_distance_to_the_rim() {
+    use sphwave::solver::WallSite;
+    let text = std::fs::read_to_string(common::repo_root().join("scenarios/spheric_test1.wave")).unwrap();
+    let (scene, sim) = simulation(&text, &["dp=20mm"]);
+    let top = scene.tank.shape.max.z;
+    let b = &sim.boundary;
+    let (mut rim, mut below) = (0, 0);
+    for k in 0..b.pos.len() {
+        let z = b.pos[k].z as f64;
+        if (z - top).abs() < 1e-6 {
+            rim += 1;
+            assert!(matches!(b.site[k], WallSite::Edge(0 | 1) | WallSite::Vertex), "rim particle {k}: {:?}", b.site[k]);
+        } else if z < top - 0.5 * scene.solver.spacing && matches!(b.site[k], WallSite::Face) {
+            below += 1;
+        }
+    }
+    assert!(rim > 100 && below > 1000, "{rim} rim particles, {below} face particles below it");
+    // A rim particle of the wall at x = 0 (normal +x), a fluid particle 1 µm inside the wall's
+    // plane and 4 mm above the rim: 4 mm from the wall, pushed up and in, not sideways at q ~ 0.
+    let (d, along, push) = WallSite::Edge(1)
+        .wall_distances(&Vector3::new(1e-6, 0.002, 0.004), &narrow(&Vector3::new(1.0, 0.0, 0.0)))
+        .expect("in front of the wall");
+    assert!((d - 0.004).abs() < 1e-6 && (along - 0.002).abs() < 1e-12 && push.z > 0.99, "{d} {along} {push}");
+}

@@ -6,7 +6,7 @@ use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
 use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
-use crate::scene::{GateMotion, Scene};
+use crate::scene::{BodyId, BodyKind, GateMotion, Scene};
 
 /// The hydrostatic pressure ρ0 |g| (H − z) at `p`, H the top of the tallest water volume whose
 /// footprint covers p (0 where no water stands above).
@@ -110,7 +110,13 @@ pub fn initial_boundary(
         rest_z: if gates_move { pos.iter().map(|p| p.z).collect() } else { Vec::new() },
         pos,
         body_vel: vec![StoredVec3::zeros(); scene.bodies.len()],
-        site: normal.iter().map(WallSite::from_normal).collect(),
+        site: b
+            .positions
+            .iter()
+            .zip(&normal)
+            .zip(&b.body)
+            .map(|((p, n), body)| site_of(scene, *body, p, n, ph))
+            .collect(),
         normal,
         body: b.body.iter().map(|id| id.0 as u32).collect(),
         rho_pred: rho.iter().map(|&r| r as Stored).collect(),
@@ -119,4 +125,32 @@ pub fn initial_boundary(
         rho,
         rest_density: scene.fluid.density,
     })
+}
+
+/// The wall site of a boundary particle: from its normal, and one dimension up on a free top
+/// edge (the rim of an open tank, the top of a solid that reaches it, a gate plate's top), where
+/// fluid can pass over the wall. There a face particle is an edge along the rim and a corner
+/// edge a vertex, so a particle flowing over the rim is pushed by its distance to the rim, not
+/// by its (vanishing) distance to the wall's plane: the face distance of eq. (9) goes to zero
+/// just above the rim, where S(q) is at its cap (10²⁴ for s = 8).
+fn site_of(scene: &Scene, body: BodyId, p: &Vec3, n: &StoredVec3, ph: &Physics) -> WallSite {
+    let site = WallSite::from_normal(n);
+    let tol = 1e-6 * ph.spacing;
+    let tank_top = scene.tank.shape.max.z;
+    let open = scene.tank.open_top;
+    let top = match &scene.body(body).kind {
+        BodyKind::Tank if open => Some(tank_top),
+        BodyKind::Obstacle { shape } if open && shape.max.z >= tank_top - tol => Some(shape.max.z),
+        BodyKind::Gate(g) if !(g.top >= tank_top - tol && !open) => Some(g.top),
+        _ => None,
+    };
+    if !top.is_some_and(|top| p.z >= top - tol) {
+        return site;
+    }
+    match site {
+        WallSite::Face if n.x.abs() > n.y.abs() => WallSite::Edge(1),
+        WallSite::Face if n.y.abs() > 0.0 => WallSite::Edge(0),
+        WallSite::Edge(2) => WallSite::Vertex,
+        other => other,
+    }
 }
