@@ -72,7 +72,12 @@ impl WallModel for BoundaryPlugin {
 
     fn traits(&self) -> WallTraits {
         let t = BoundaryPlugin::traits(self);
-        WallTraits { joins_sums: t.joins_sums, pair_forces: t.pair_forces, force_range: t.force_range }
+        WallTraits {
+            joins_sums: t.joins_sums,
+            pair_forces: t.pair_forces,
+            force_range: t.force_range,
+            first_layer_depth: self.layout().first_layer_depth,
+        }
     }
 
     fn wall_acceleration(&self, perpendicular: &[f64], tangential: &[f64], accel: &mut [f64]) -> Result<(), String> {

@@ -22,6 +22,9 @@ pub struct WallTraits {
     pub pair_forces: bool,
     /// Largest perpendicular distance, in units of h, at which the pair force acts.
     pub force_range: Real,
+    /// Depth of the first boundary layer behind the wall surface, in units of Δp: where the
+    /// wall surface lies in front of the particles.
+    pub first_layer_depth: Real,
 }
 
 /// A boundary model.

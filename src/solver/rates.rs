@@ -119,6 +119,12 @@ fn chunk_wall_rates(
     let b = inputs.boundary;
     let traits = inputs.wall_traits;
     let wall_reach = traits.force_range * kernel.h();
+    // A fluid particle past the wall surface (between it and the particles behind it) gets the
+    // force it would at the surface, not more: eq. (9) grows without bound as |r⊥| → 0 (to
+    // 10²⁴ at the plugin's cap for s = 8), and such a particle has come over a rim or through a
+    // corner, where a kick of that size throws it out at hundreds of m/s. At the surface the
+    // force already stops a particle of about 10 m/s within the layer's range.
+    let surface = traits.first_layer_depth * ph.spacing;
     let mut out =
         ChunkOut { body_forces: vec![Vec3::zeros(); inputs.body_count], max_acceleration: 0.0, interactions: 0 };
     let mut batch = WallBatch::default();
@@ -155,7 +161,7 @@ fn chunk_wall_rates(
                 if traits.pair_forces {
                     if let Some((perpendicular, tangential, push)) = b.site[k].wall_distances(&rak, &b.normal[k]) {
                         if perpendicular < wall_reach && tangential < ph.spacing {
-                            batch.perpendicular.push(perpendicular);
+                            batch.perpendicular.push(perpendicular.max(surface));
                             batch.tangential.push(tangential);
                             batch.pairs.push((local as u32, k as u32));
                             batch.push.push(push);
