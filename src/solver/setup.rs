@@ -141,7 +141,8 @@ fn site_of(scene: &Scene, body: BodyId, p: &Vec3, n: &StoredVec3, ph: &Physics) 
     let top = match &scene.body(body).kind {
         BodyKind::Tank if open => Some(tank_top),
         BodyKind::Obstacle { shape } if open && shape.max.z >= tank_top - tol => Some(shape.max.z),
-        BodyKind::Gate(g) if !(g.top >= tank_top - tol && !open) => Some(g.top),
+        // A gate plate's top is free unless it meets a closed lid.
+        BodyKind::Gate(g) if g.top < tank_top - tol || open => Some(g.top),
         _ => None,
     };
     if !top.is_some_and(|top| p.z >= top - tol) {
