@@ -98,10 +98,8 @@ fn timed_run(args: &BenchArgs, loaded: &Loaded, parts: Parts, folder: &Path) -> 
     for _ in 0..args.steps {
         if let Some(vtk) = vtk.as_mut() {
             let at = Instant::now();
-            let before = vtk_frames(folder);
             vtk.write_frame(&sim).map_err(|e| e.to_string())?;
             t.vtk += at.elapsed();
-            t.frames += vtk_frames(folder).saturating_sub(before);
         }
         step(&mut sim)?;
         if let Some(health) = health.as_mut() {
@@ -119,6 +117,8 @@ fn timed_run(args: &BenchArgs, loaded: &Loaded, parts: Parts, folder: &Path) -> 
         probes.flush().map_err(|e| e.to_string())?;
     }
     t.wall = started.elapsed();
+    // Counted once, after the clock: the frames on disk are the ones these steps wrote.
+    t.frames = vtk_frames(folder);
     Ok(t)
 }
 
@@ -126,7 +126,7 @@ fn step(sim: &mut Simulation) -> Result<(), String> {
     sim.step().map_err(|e| e.to_string())
 }
 
-/// Frames written so far into `folder/vtk` (read only around a frame, outside the solver's time).
+/// Frames written into `folder/vtk`.
 fn vtk_frames(folder: &Path) -> u64 {
     let dir: PathBuf = folder.join("vtk");
     std::fs::read_dir(dir).map_or(0, |d| {

@@ -4,13 +4,11 @@
 //! through the study runner, so a sweep stopped half-way resumes, and a run the health monitor
 //! stopped is a result, kept like a finished one.
 
-use std::path::PathBuf;
-
 use super::args::{ScenarioArgs, ScenarioChanges, StabilityArgs};
 use super::load::load;
 use super::stability_report::{write_report, StabilityRun, Sweep};
 use super::study_plan::{grid_runs, GridAxis, PlannedRun};
-use super::study_runner::Runner;
+use super::study_runner::{default_out, Runner};
 use super::Exit;
 use crate::output::hash::fnv1a64_hex;
 
@@ -57,8 +55,7 @@ pub fn stability(args: &StabilityArgs) -> Exit {
         }
         per_sweep.push(indices);
     }
-    let stem = args.file.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned());
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(format!("{stem}-stability")));
+    let out = args.out.clone().unwrap_or_else(|| default_out(&args.file, "stability"));
     let extra = args.until.as_ref().map_or(Vec::new(), |t| vec!["--until".to_string(), t.clone()]);
     let runner = Runner {
         file: &args.file,

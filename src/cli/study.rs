@@ -5,13 +5,13 @@
 //! completed run is scored against the experiment and its cost set against its accuracy
 //! (`study_report`).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use super::args::{ScenarioArgs, ScenarioChanges, StudyArgs};
 use super::load::{load, Loaded};
 use super::study_plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
 use super::study_report::{write_report, ReportRequest, VariantRun};
-use super::study_runner::Runner;
+use super::study_runner::{default_out, Runner};
 use super::Exit;
 use crate::output::hash::fnv1a64_hex;
 use crate::output::plots::Experiment;
@@ -30,8 +30,7 @@ pub fn study(args: &StudyArgs) -> Exit {
             return Exit::Usage;
         }
     };
-    let stem = args.file.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned());
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(format!("{stem}-study")));
+    let out = args.out.clone().unwrap_or_else(|| default_out(&args.file, "study"));
     let runner = Runner {
         file: &args.file,
         out: &out,

@@ -13,6 +13,12 @@ use super::study_reuse::{copy_run, find_same_run};
 use super::Exit;
 use crate::output::{log_file, param_record, write_atomically, Manifest, ParamRecord, RunStatus};
 
+/// Where the runs of `file` go unless told: `runs/<file stem>-<suffix>`.
+pub fn default_out(file: &Path, suffix: &str) -> PathBuf {
+    let stem = file.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned());
+    PathBuf::from("runs").join(format!("{stem}-{suffix}"))
+}
+
 pub struct Runner<'a> {
     pub file: &'a Path,
     pub out: &'a Path,

@@ -116,12 +116,10 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
 fn print_particles(scene: &Scene, report: &FillReport, layers: usize) {
     println!("particles ({layers} boundary layer{})", if layers == 1 { "" } else { "s" });
     // A 2D scene's water is a slab one spacing thick: its area over spacing² is the same count.
-    let (measure, unit, power) = match scene.dimension.is_plane() {
-        true => ("area", "m^2", "2"),
-        false => ("volume", "m^3", "3"),
+    let (measure, unit, power, amount) = match scene.dimension.is_plane() {
+        true => ("area", "m^2", "2", report.water_volume / scene.solver.spacing),
+        false => ("volume", "m^3", "3", report.water_volume),
     };
-    let amount =
-        if scene.dimension.is_plane() { report.water_volume / scene.solver.spacing } else { report.water_volume };
     println!(
         "  fluid          {:>10}   (water {measure} {amount:.6} {unit} / spacing^{power} = {:.0}, {:+.2}%)",
         report.fluid_count,

@@ -75,10 +75,10 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
             BodyKind::Tank => None,
         })
         .collect();
+    // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
+    let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
     for (n, &(i, shape)) in solids.iter().enumerate() {
         let name = &scene.bodies[i].name;
-        // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
-        let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
         if !whole.contains_box(&shape, TOL) {
             cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], format!("`{name}` reaches outside the tank"));
         }
