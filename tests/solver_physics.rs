@@ -157,3 +157,47 @@ fn an_open_rim_is_an_edge_and_a_particle_over_it_is_held_at_its_distance_to_the_
         .expect("in front of the wall");
     assert!((d - 0.004).abs() < 1e-6 && (along - 0.002).abs() < 1e-12 && push.z > 0.99, "{d} {along} {push}");
 }
+
+#[test]
+fn dynamic_wall_densities_change_by_eq_3_summed_over_every_fluid_neighbour() {
+    // Water against the floor and four walls, stirred with random velocities so that every
+    // term is non-zero; after a step each wall particle's dρ/dt, which the solver takes from
+    // the fluid side's wall pass, must be eq. (3) summed over every fluid particle in reach:
+    // m Σ_a (v_k − v_a)·(r_k − r_a) ∇W/r, at the state the step evaluated (predicted fluid).
+    let (_, mut sim) = simulation(&still_tank(0.06), &["dp=12mm"]);
+    let mut seed = 0x2545f4914f6cdd1du64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2001) as f64 / 1000.0 - 1.0
+    };
+    for v in sim.fluid.vel.iter_mut() {
+        *v = narrow(&(Vector3::new(rnd(), rnd(), rnd()) * 0.2));
+    }
+    sim.step().expect("stable");
+    let (b, f, m) = (&sim.boundary, &sim.fluid, sim.physics.mass);
+    let kernel = &sim.physics.kernel;
+    let radius2 = kernel.radius().powi(2);
+    let (mut touched, mut largest) = (0, 0.0f64);
+    for k in 0..b.len() {
+        let (rk, vk) = (widen(&b.pos[k]), widen(&b.velocity(k)));
+        let (mut sum, mut scale) = (0.0, 0.0);
+        for a in 0..f.len() {
+            let r = rk - widen(&f.pos_pred[a]);
+            if r.norm_squared() < radius2 {
+                let term = m * (vk - widen(&f.vel_pred[a])).dot(&r) * kernel.grad_over_r(r.norm());
+                sum += term;
+                scale += term.abs();
+            }
+        }
+        let got = b.drho[k] as f64;
+        // Stored as f32: a few parts in 10⁷ of the terms' magnitudes.
+        assert!((got - sum).abs() <= 1e-6 * scale + 1e-12, "wall particle {k}: dρ/dt {got} against {sum}");
+        touched += (scale > 0.0) as usize;
+        largest = largest.max(sum.abs());
+    }
+    // The floor and the walls' lower fifth (3 layers of a closed 0.25 m tank, 6 cm of water).
+    assert!(touched > b.len() / 6, "{touched} of {} wall particles have fluid in reach", b.len());
+    assert!(largest > 1.0, "the stirred water changes the wall densities: largest |dρ/dt| {largest}");
+}

@@ -5,7 +5,10 @@
 //! Two passes: the fluid–fluid sums, each pair once (`fluid_pairs`), then the walls, where each
 //! fluid particle gathers from its boundary neighbours, parallel over chunks without atomics.
 //! Chunk results are reduced in chunk order, so the sums are the same whatever the number of
-//! threads.
+//! threads. A wall whose particles evolve a density (one that joins the sums) gets its
+//! continuity terms from the same pass: each fluid–wall pair's term is the same for both sides,
+//! so the wall pass lists it once and `boundary_continuity` adds the lists up, instead of every
+//! wall particle searching the fluid grid for the pairs the fluid side has just found.
 
 use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
@@ -30,6 +33,16 @@ pub struct RateSummary {
     pub interactions: u64,
     /// Wall time of the fluid–fluid pass, for the stage profile.
     pub fluid_pairs_time: std::time::Duration,
+}
+
+/// The continuity terms m (v_a − v_k)·r_ak ∇W/r of one chunk's fluid–wall pairs, in the order
+/// the pairs were found (fluid particles ascending): wall particle `wall[n]` gets `term[n]`.
+/// Two columns rather than one of pairs, 12 bytes a pair instead of 16. Empty unless the wall
+/// joins the sums.
+#[derive(Debug, Clone, Default)]
+pub struct WallContinuity {
+    wall: Vec<u32>,
+    term: Vec<Real>,
 }
 
 /// Fluid–boundary pairs in a chunk that the wall plugin must see.
@@ -61,8 +74,14 @@ pub struct RateInputs<'a> {
     pub body_count: usize,
 }
 
-/// Fill `fluid.acc` and `fluid.drho` from the predicted state.
-pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSummary, String> {
+/// Fill `fluid.acc` and `fluid.drho` from the predicted state, and `wall_continuity` (one list
+/// per chunk, in chunk order) for `boundary_continuity`. The lists are the caller's, kept from
+/// one evaluation to the next, so they do not grow anew every step.
+pub fn fluid_rates(
+    fluid: &mut FluidState,
+    inputs: &RateInputs,
+    wall_continuity: &mut Vec<WallContinuity>,
+) -> Result<RateSummary, String> {
     let pair_inputs = PairInputs {
         pos: &fluid.pos_pred,
         vel: &fluid.vel_pred,
@@ -75,12 +94,17 @@ pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSu
     let pairs = fluid_pair_sums(&pair_inputs, &mut fluid.acc, &mut fluid.drho);
     let fluid_pairs_time = started.elapsed();
     let (pos, vel, rho, pterm) = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure_term);
+    wall_continuity.resize_with(fluid.acc.len().div_ceil(CHUNK), WallContinuity::default);
     let outs: Vec<Result<ChunkOut, String>> = fluid
         .acc
         .par_chunks_mut(CHUNK)
         .zip(fluid.drho.par_chunks_mut(CHUNK))
+        .zip(wall_continuity.par_iter_mut())
         .enumerate()
-        .map(|(c, (acc, drho))| chunk_wall_rates(c * CHUNK, acc, drho, pos, vel, rho, pterm, inputs))
+        .map(|(c, ((acc, drho), continuity))| {
+            let fields: FluidFields = (pos, vel, rho, pterm);
+            chunk_wall_rates(c * CHUNK, acc, drho, continuity, fields, inputs)
+        })
         .collect();
     let mut summary = RateSummary {
         body_forces: vec![Vec3::zeros(); inputs.body_count],
@@ -99,16 +123,17 @@ pub fn fluid_rates(fluid: &mut FluidState, inputs: &RateInputs) -> Result<RateSu
     Ok(summary)
 }
 
-/// Add the wall terms and gravity to the fluid–fluid sums of one chunk of fluid particles.
-#[allow(clippy::too_many_arguments)]
+/// The predicted fluid state the wall pass reads: positions, velocities, densities, P/ρ².
+type FluidFields<'a> = (&'a [StoredVec3], &'a [StoredVec3], &'a [Stored], &'a [Stored]);
+
+/// Add the wall terms and gravity to the fluid–fluid sums of one chunk of fluid particles, and
+/// list the chunk's wall continuity terms in `continuity`.
 fn chunk_wall_rates(
     start: usize,
     acc: &mut [StoredVec3],
     drho: &mut [Stored],
-    pos: &[StoredVec3],
-    vel: &[StoredVec3],
-    rho: &[Stored],
-    pressure_term: &[Stored],
+    continuity: &mut WallContinuity,
+    (pos, vel, rho, pressure_term): FluidFields,
     inputs: &RateInputs,
 ) -> Result<ChunkOut, String> {
     let ph = inputs.physics;
@@ -127,6 +152,8 @@ fn chunk_wall_rates(
     let surface = traits.first_layer_depth * ph.spacing;
     let mut out =
         ChunkOut { body_forces: vec![Vec3::zeros(); inputs.body_count], max_acceleration: 0.0, interactions: 0 };
+    continuity.wall.clear();
+    continuity.term.clear();
     let mut batch = WallBatch::default();
 
     for (local, (acc_a, drho_a)) in acc.iter_mut().zip(drho.iter_mut()).enumerate() {
@@ -152,7 +179,10 @@ fn chunk_wall_rates(
                 let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho_k * (r2 + ph.eta2));
                 let mut coef = pi;
                 if traits.joins_sums {
-                    d += m * v_dot_r * g;
+                    let term = m * v_dot_r * g;
+                    d += term;
+                    continuity.wall.push(k as u32);
+                    continuity.term.push(term);
                     coef += pterm_a + b.pressure_of(k) / (rho_k * rho_k);
                 }
                 let fa = rak * (-m * coef * g);
@@ -191,23 +221,19 @@ fn chunk_wall_rates(
 }
 
 /// Continuity (eq. 3) for boundary particles that join the sums: their density follows the
-/// fluid around them.
-pub fn boundary_density_rates(boundary: &mut BoundaryState, fluid: &FluidState, fluid_grid: &CellGrid, ph: &Physics) {
-    let kernel = &ph.kernel;
-    let radius = kernel.radius();
-    let m = ph.mass;
-    // Taken out while the rest of the boundary state is read.
-    let mut drho = std::mem::take(&mut boundary.drho);
-    let b = &*boundary;
-    drho.par_iter_mut().enumerate().for_each(|(k, dk)| {
-        let (rk, vk) = (widen(&b.pos[k]), widen(&b.velocity(k)));
-        let mut d = 0.0;
-        fluid_grid.for_each_within(&fluid.pos_pred, &rk, radius, |j, r2| {
-            let rkb = rk - widen(&fluid.pos_pred[j]);
-            let g = kernel.grad_over_r(r2.sqrt());
-            d += m * (vk - widen(&fluid.vel_pred[j])).dot(&rkb) * g;
-        });
-        *dk = d as Stored;
-    });
-    boundary.drho = drho;
+/// fluid around them. The terms are the wall pass's (`RateSummary::wall_continuity`): a pair's
+/// term m (v_k − v_a)·r_ka ∇W/r is the fluid side's, both differences negated. They are added
+/// chunk by chunk in order, so each wall particle sums its fluid neighbours in ascending order,
+/// the order a search of the fluid grid from the wall particle visits them in: the same sums,
+/// to the last bit, without the search.
+pub fn boundary_continuity(boundary: &mut BoundaryState, wall_continuity: &[WallContinuity]) {
+    let mut sums = vec![0.0 as Real; boundary.drho.len()];
+    for chunk in wall_continuity {
+        for (&k, &term) in chunk.wall.iter().zip(&chunk.term) {
+            sums[k as usize] += term;
+        }
+    }
+    for (drho, sum) in boundary.drho.iter_mut().zip(sums) {
+        *drho = sum as Stored;
+    }
 }

@@ -12,7 +12,7 @@ use super::images::{add_boundary_image_terms, add_fluid_image_terms, return_cros
 use super::integrate::{correct, correct_boundary, predict, predict_boundary};
 use super::models::{EquationOfState, ImageModel, WallModel, WallTraits};
 use super::physics::Physics;
-use super::rates::{boundary_density_rates, fluid_rates, RateInputs, RateSummary};
+use super::rates::{boundary_continuity, fluid_rates, RateInputs, RateSummary, WallContinuity};
 use super::setup::{initial_boundary, initial_fluid};
 use super::stage_times::StageTimes;
 use super::state::{BoundaryState, FluidState};
@@ -64,6 +64,9 @@ pub struct Simulation {
     pub interactions: u64,
     /// Largest |Dv/Dt| of a fluid particle in the last evaluation (for the next time step).
     pub(super) max_acceleration: Real,
+    /// The wall pass's continuity terms for a wall that joins the sums, a list per chunk of
+    /// fluid: scratch, kept so that the lists keep their room from one step to the next.
+    wall_continuity: Vec<WallContinuity>,
     times: StageTimes,
 }
 
@@ -124,6 +127,7 @@ impl Simulation {
             body_forces: vec![Vec3::zeros(); scene.bodies.len()],
             interactions: 0,
             max_acceleration: 0.0,
+            wall_continuity: Vec::new(),
             times: StageTimes::default(),
         };
         sim.sort_boundary();
@@ -195,7 +199,7 @@ impl Simulation {
             wall_traits: self.wall_traits,
             body_count: self.body_count,
         };
-        let summary = fluid_rates(&mut self.fluid, &inputs);
+        let summary = fluid_rates(&mut self.fluid, &inputs, &mut self.wall_continuity);
         let summary = summary.and_then(|s| self.add_image_terms(s));
         let elapsed = t.elapsed();
         let summary = summary.map_err(|m| self.error(m, None))?;
@@ -203,7 +207,7 @@ impl Simulation {
         self.times.rates += elapsed.saturating_sub(summary.fluid_pairs_time);
         if self.wall_traits.joins_sums {
             let t = Instant::now();
-            boundary_density_rates(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics);
+            boundary_continuity(&mut self.boundary, &self.wall_continuity);
             add_boundary_image_terms(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics, &self.planes)
                 .map_err(|m| self.error(m, None))?;
             self.times.boundary_density += t.elapsed();
