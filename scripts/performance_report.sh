@@ -4,7 +4,7 @@
 # 1. builds the release binary and plugins;
 # 2. runs the spacing sweep into docs/performance/ (scaling.json, scaling.md, scaling.png), and
 #    again with the dynamic wall into docs/performance/dynamic/;
-# 3. times SPHERIC Test 1 at 12 mm, 100 steps, on 1 and 2 threads, the fastest of 3 runs each
+# 3. times SPHERIC Test 1 at 12 mm, 100 steps, on 1 and 2 threads, the fastest of 5 runs each
 #    (bench_12mm_1t.json, _2t.json);
 # 4. writes docs/performance.md from docs/performance.template.md (sphwave performance-page).
 # Arguments go to `sphwave scaling`, e.g. `--spacings 40mm,30mm` (with SWEEP_STEPS=3) for a quick try.
@@ -23,7 +23,7 @@ warmup="${BENCH_WARMUP:-20}"
 sweep_steps="${SWEEP_STEPS:-30}"
 # Runs of each measurement, 1 and 2 threads taking turns; the fastest is kept: on a shared
 # virtual machine the slower runs measure the neighbours, not the code.
-repeat="${REPEAT:-3}"
+repeat="${REPEAT:-5}"
 exe="${CARGO_TARGET_DIR:-target}/release/sphwave"
 
 echo "== build (release)"
