@@ -73,6 +73,16 @@ fn still_tank_reaches_hydrostatic_pressure_with_the_repulsive_boundary() {
     hydrostatic_with("repulsive");
 }
 
+/// Numbers in [−1, 1] from a xorshift generator: the same sequence on every run.
+fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2001) as f64 / 1000.0 - 1.0
+    }
+}
+
 #[test]
 fn pair_forces_conserve_momentum() {
     // A block of water far from every wall, no gravity: only fluid pairs act.
@@ -84,13 +94,7 @@ solver { spacing = 10 mm  end_time = 1 s  gravity = (0, 0, 0) m/s^2  boundary = 
 "#;
     let (_, mut sim) = simulation(text, &[]);
     // Random velocities and densities, so pressure and viscosity both act.
-    let mut seed = 0x9e3779b97f4a7c15u64;
-    let mut rnd = || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed % 2001) as f64 / 1000.0 - 1.0
-    };
+    let mut rnd = uniform(0x9e3779b97f4a7c15);
     for i in 0..sim.fluid.len() {
         sim.fluid.vel[i] = narrow(&(Vector3::new(rnd(), rnd(), rnd()) * 0.1));
         sim.fluid.rho[i] = 1000.0 * (1.0 + 0.002 * rnd());
@@ -165,13 +169,7 @@ fn dynamic_wall_densities_change_by_eq_3_summed_over_every_fluid_neighbour() {
     // the fluid side's wall pass, must be eq. (3) summed over every fluid particle in reach:
     // m Σ_a (v_k − v_a)·(r_k − r_a) ∇W/r, at the state the step evaluated (predicted fluid).
     let (_, mut sim) = simulation(&still_tank(0.06), &["dp=12mm"]);
-    let mut seed = 0x2545f4914f6cdd1du64;
-    let mut rnd = || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed % 2001) as f64 / 1000.0 - 1.0
-    };
+    let mut rnd = uniform(0x2545f4914f6cdd1d);
     for v in sim.fluid.vel.iter_mut() {
         *v = narrow(&(Vector3::new(rnd(), rnd(), rnd()) * 0.2));
     }
