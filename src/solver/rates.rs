@@ -93,7 +93,7 @@ pub fn fluid_rates(
     let started = std::time::Instant::now();
     let pairs = fluid_pair_sums(&pair_inputs, &mut fluid.acc, &mut fluid.drho);
     let fluid_pairs_time = started.elapsed();
-    let (pos, vel, rho, pterm) = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure_term);
+    let fields: FluidFields = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure_term);
     wall_continuity.resize_with(fluid.acc.len().div_ceil(CHUNK), WallContinuity::default);
     let outs: Vec<Result<ChunkOut, String>> = fluid
         .acc
@@ -101,10 +101,7 @@ pub fn fluid_rates(
         .zip(fluid.drho.par_chunks_mut(CHUNK))
         .zip(wall_continuity.par_iter_mut())
         .enumerate()
-        .map(|(c, ((acc, drho), continuity))| {
-            let fields: FluidFields = (pos, vel, rho, pterm);
-            chunk_wall_rates(c * CHUNK, acc, drho, continuity, fields, inputs)
-        })
+        .map(|(c, ((acc, drho), continuity))| chunk_wall_rates(c * CHUNK, acc, drho, continuity, fields, inputs))
         .collect();
     let mut summary = RateSummary {
         body_forces: vec![Vec3::zeros(); inputs.body_count],
@@ -221,7 +218,7 @@ fn chunk_wall_rates(
 }
 
 /// Continuity (eq. 3) for boundary particles that join the sums: their density follows the
-/// fluid around them. The terms are the wall pass's (`RateSummary::wall_continuity`): a pair's
+/// fluid around them. The terms are the wall pass's (the lists `fluid_rates` fills): a pair's
 /// term m (v_k − v_a)·r_ka ∇W/r is the fluid side's, both differences negated. They are added
 /// chunk by chunk in order, so each wall particle sums its fluid neighbours in ascending order,
 /// the order a search of the fluid grid from the wall particle visits them in: the same sums,
