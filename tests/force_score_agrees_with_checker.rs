@@ -1,20 +1,34 @@
-//! sphwave's own SPHERIC Test 1 force score equals the independent checker's
-//! (`../shared/checks/test1_force.py`) on a recorded run, figure for figure, with the arrivals
-//! lined up and with no shift. The checker is run with `python3` (standard library only); the
-//! test fails, saying so, where there is none.
+//! sphwave's own SPHERIC Test 1 force score (`validation::force_score`, and `sphwave score`)
+//! equals the independent checker's (`test1_force.py`) on a recorded run, figure for figure,
+//! with the arrivals lined up and with no shift.
+//!
+//! The checker lives outside the repository (`../shared/checks/`), which a user's clone does not
+//! have. Its outputs on the recorded run are committed under `tests/data/checker/` with the
+//! SHA-256 of the checker file they came from (`scripts/record_checker_outputs.sh` writes them),
+//! and sphwave is compared with those. Where the checker is present (CI), it is also run live:
+//! a checker whose file or figures differ from the committed ones fails the suite.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use serde_json::Value;
+use sha2::{Digest, Sha256};
 use sphwave::output::plots::Experiment;
 use sphwave::validation::force_score::{score, ForceFigures, ForceScore, Samples, Shift};
 
 const RECORDED: &str = "tests/data/test1_30mm_column_force.csv";
-const CHECKER: &str = "../shared/checks/test1_force.py";
+const COMMITTED: &str = "tests/data/checker";
+const LIVE_CHECKER: &str = "../shared/checks/test1_force.py";
+/// The checker's `--shift` argument and the committed file of its output.
+const SHIFTS: [(&str, &str); 2] =
+    [("auto", "test1_30mm_column_force.shift-auto.json"), ("0", "test1_30mm_column_force.shift-0.json")];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
 
 fn recorded() -> (Vec<f64>, Vec<f64>) {
-    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(RECORDED)).expect("recorded run");
+    let text = std::fs::read_to_string(root().join(RECORDED)).expect("recorded run");
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("t,fx"));
     lines
@@ -25,31 +39,28 @@ fn recorded() -> (Vec<f64>, Vec<f64>) {
         .unzip()
 }
 
-fn checker(shift: &str) -> Value {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let script = root.join(CHECKER);
-    assert!(script.is_file(), "the independent checker is at {}", script.display());
-    let out = Command::new("python3")
-        .arg(&script)
-        .arg(root.join(RECORDED))
-        .args(["--json", "--shift", shift])
-        .output()
-        .expect("python3 runs (the checker needs it)");
-    assert!(out.status.success(), "checker failed: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).expect("the checker's JSON")
+/// The checker's output as committed.
+fn committed(file: &str) -> Value {
+    let text = std::fs::read_to_string(root().join(COMMITTED).join(file)).expect("committed checker output");
+    serde_json::from_str(&text).expect("the committed checker JSON")
 }
 
 fn ours(shift: Shift) -> ForceScore {
     let (t, fx) = recorded();
-    let experiment = Experiment::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("data/spheric-test1")).unwrap();
+    let experiment = Experiment::load(&root().join("data/spheric-test1")).unwrap();
     let force = experiment.force.expect("measured force");
     score(Samples { t: &t, v: &fx }, Samples { t: &force.t, v: &force.v }, shift)
 }
 
+/// Equal to `tolerance` of the value's size.
+fn assert_close(what: &str, ours: f64, theirs: &Value, tolerance: f64) {
+    let theirs = theirs.as_f64().unwrap_or_else(|| panic!("{what}: the checker gave {theirs}"));
+    assert!((ours - theirs).abs() <= tolerance * theirs.abs().max(1.0), "{what}: sphwave {ours}, checker {theirs}");
+}
+
 /// Equal to 1e-9 of the value's size (the checker sums in the same order, in double precision).
 fn assert_same(what: &str, ours: f64, theirs: &Value) {
-    let theirs = theirs.as_f64().unwrap_or_else(|| panic!("{what}: the checker gave {theirs}"));
-    assert!((ours - theirs).abs() <= 1e-9 * theirs.abs().max(1.0), "{what}: sphwave {ours}, checker {theirs}");
+    assert_close(what, ours, theirs, 1e-9);
 }
 
 fn assert_figures(side: &str, ours: &ForceFigures, theirs: &Value) {
@@ -72,14 +83,117 @@ fn assert_agree(ours: &ForceScore, theirs: &Value) {
     assert_same("impulse error at 1.2 s", ours.relative_error(|f| f.impulse_ns[1]), &theirs["err_impulse_1.2_Ns"]);
 }
 
+/// Every number of `theirs` (keys and nesting) found in `ours` within `tolerance`.
+fn assert_json_agrees(what: &str, ours: &Value, theirs: &Value, tolerance: f64) {
+    match theirs {
+        Value::Object(map) => {
+            for (key, value) in map {
+                let got = ours.get(key).unwrap_or_else(|| panic!("{what}: no key `{key}` in {ours}"));
+                assert_json_agrees(&format!("{what}.{key}"), got, value, tolerance);
+            }
+            let extra: Vec<&String> =
+                ours.as_object().map_or(vec![], |o| o.keys().filter(|k| !map.contains_key(*k)).collect());
+            assert!(extra.is_empty(), "{what}: keys the checker does not write: {extra:?}");
+        }
+        Value::Array(items) => {
+            let got = ours.as_array().unwrap_or_else(|| panic!("{what}: {ours} is not a list"));
+            assert_eq!(got.len(), items.len(), "{what}");
+            for (i, (a, b)) in got.iter().zip(items).enumerate() {
+                assert_json_agrees(&format!("{what}[{i}]"), a, b, tolerance);
+            }
+        }
+        Value::Number(_) => assert_close(what, ours.as_f64().unwrap_or(f64::NAN), theirs, tolerance),
+        other => assert_eq!(ours, other, "{what}"),
+    }
+}
+
 #[test]
 fn the_score_with_arrivals_lined_up_is_the_checkers() {
     let s = ours(Shift::AlignArrivals);
     assert!(s.shift_s.abs() > 0.01, "the recorded run arrives early, so the shift is exercised: {}", s.shift_s);
-    assert_agree(&s, &checker("auto"));
+    assert_agree(&s, &committed(SHIFTS[0].1));
 }
 
 #[test]
 fn the_unshifted_score_is_the_checkers() {
-    assert_agree(&ours(Shift::Seconds(0.0)), &checker("0"));
+    assert_agree(&ours(Shift::Seconds(0.0)), &committed(SHIFTS[1].1));
+}
+
+#[test]
+fn a_score_that_drifts_from_the_checker_is_caught() {
+    // The comparison itself can fail: the checker's figures against a score with 0.1 % more
+    // impulse (what a trapezoid cut one sample late would give) must be refused.
+    let mut drifted = ours(Shift::AlignArrivals);
+    drifted.sim.impulse_ns[1] *= 1.001;
+    let theirs = committed(SHIFTS[0].1);
+    let caught = std::panic::catch_unwind(|| assert_agree(&drifted, &theirs));
+    assert!(caught.is_err(), "a 0.1 % drift in the impulse went unnoticed");
+}
+
+/// A run folder of Test 1 at 30 mm whose column force is the recorded history.
+fn run_folder_with_the_recorded_force() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("score-run-{}", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .current_dir(root())
+        .args(["run", "scenarios/spheric_test1.wave", "--set", "dp=30mm", "--until", "0.02s", "--force", "--out"])
+        .arg(&dir)
+        .env("SPHWAVE_PROGRESS", "plain")
+        .output()
+        .expect("sphwave runs");
+    assert!(out.status.success(), "the short run failed: {}", String::from_utf8_lossy(&out.stderr));
+    std::fs::copy(root().join(RECORDED), dir.join("probes/column_force.csv")).expect("the recorded force copied in");
+    dir
+}
+
+#[test]
+fn sphwave_score_json_gives_the_checkers_figures() {
+    let dir = run_folder_with_the_recorded_force();
+    for (shift, file) in SHIFTS {
+        // From another working directory: the run's manifest says where its experiment is.
+        let out = Command::new(env!("CARGO_BIN_EXE_sphwave"))
+            .current_dir(std::env::temp_dir())
+            .arg("score")
+            .arg(&dir)
+            .args(["--json", "--shift", shift])
+            .output()
+            .expect("sphwave score runs");
+        assert!(out.status.success(), "sphwave score failed: {}", String::from_utf8_lossy(&out.stderr));
+        let ours: Value = serde_json::from_slice(&out.stdout).expect("sphwave score's JSON");
+        assert_json_agrees(&format!("--shift {shift}"), &ours, &committed(file), 1e-9);
+    }
+    let table = Command::new(env!("CARGO_BIN_EXE_sphwave")).arg("score").arg(&dir).output().unwrap();
+    let text = String::from_utf8_lossy(&table.stdout);
+    for line in ["shift applied to simulation: +0.0620 s (auto)", "impulse_1.2_Ns", "nrmse (filtered force"] {
+        assert!(text.contains(line), "the table lacks `{line}`:\n{text}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_live_checker_is_the_one_the_committed_outputs_came_from() {
+    let script = root().join(LIVE_CHECKER);
+    if !script.is_file() {
+        eprintln!("no {LIVE_CHECKER} beside this clone: compared with the committed outputs only");
+        return;
+    }
+    let hash: String = Sha256::digest(std::fs::read(&script).unwrap()).iter().map(|b| format!("{b:02x}")).collect();
+    let recorded_hash = std::fs::read_to_string(root().join(COMMITTED).join("test1_force.py.sha256")).unwrap();
+    assert_eq!(
+        hash,
+        recorded_hash.trim(),
+        "{LIVE_CHECKER} is not the checker tests/data/checker/ was recorded with: check what changed, \
+         then run scripts/record_checker_outputs.sh"
+    );
+    for (shift, file) in SHIFTS {
+        let out = Command::new("python3")
+            .arg(&script)
+            .arg(root().join(RECORDED))
+            .args(["--json", "--shift", shift])
+            .output()
+            .expect("python3 runs (the checker needs it)");
+        assert!(out.status.success(), "checker failed: {}", String::from_utf8_lossy(&out.stderr));
+        let live: Value = serde_json::from_slice(&out.stdout).expect("the checker's JSON");
+        assert_json_agrees(&format!("live checker --shift {shift}"), &live, &committed(file), 1e-12);
+        assert_agree(&ours(if shift == "auto" { Shift::AlignArrivals } else { Shift::Seconds(0.0) }), &live);
+    }
 }

@@ -18,6 +18,10 @@ pub enum Command {
     Run(RunArgs),
     /// Redraw a run folder's plots (`probes/*.png`) from its probe CSV files.
     Plot(PlotArgs),
+    /// Score a run's column force against the experiment (SPHERIC Test 1's figures: arrival,
+    /// peak, plateau, trough, impulses, nrmse), as the independent checker `test1_force.py`
+    /// scores it, with the same table and, with --json, the same keys.
+    Score(ScoreArgs),
     /// Time the solver on a scenario: a fixed number of steps, no output, time per stage.
     Bench(BenchArgs),
     /// Time the solver at several spacings, on 1 thread and on all threads: cost against size.
@@ -251,6 +255,25 @@ pub struct PerformancePageArgs {
     /// The page to write (replaced).
     #[arg(long, value_name = "FILE", default_value = "docs/performance.md")]
     pub out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct ScoreArgs {
+    /// The run folder (it holds `manifest.json` and `probes/`).
+    pub run_dir: PathBuf,
+    /// The force probe to score (default: the run's only force probe).
+    #[arg(long, value_name = "NAME")]
+    pub probe: Option<String>,
+    /// Time added to the simulation before comparing: `auto` lines up the arrivals (the first
+    /// time the filtered force passes 5 N), a number is seconds (`0`: as simulated).
+    #[arg(long, value_name = "auto|SECONDS", default_value = "auto", allow_hyphen_values = true)]
+    pub shift: String,
+    /// The measured data (default: the folder the run compared with, as its manifest records).
+    #[arg(long, value_name = "DIR")]
+    pub experiment: Option<PathBuf>,
+    /// Print the result as JSON, with the independent checker's keys.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]

@@ -1,4 +1,4 @@
-//! The command line: `check`, `run`, `plot`, `bench`, `scaling`, `study` and `performance-page`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot`, `score`, `bench`, `scaling`, `study` and `performance-page`. `main.rs` only calls [`main`].
 
 mod args;
 mod bench;
@@ -19,6 +19,7 @@ mod run_summary;
 mod scaling;
 mod scaling_child;
 mod scaling_report;
+mod score;
 mod setup;
 mod stability;
 mod stability_report;
@@ -80,6 +81,7 @@ pub fn main() -> ExitCode {
         Command::Check(a) => check::check(a),
         Command::Run(a) => run::run(a),
         Command::Plot(a) => plot::plot(a),
+        Command::Score(a) => score::score(a),
         Command::Bench(a) => bench::bench(a),
         Command::Scaling(a) => scaling::scaling(a),
         Command::Study(a) => study::study(a),

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use super::args::PlotArgs;
 use super::Exit;
 use crate::output::plots::{plot_run, Experiment, PlotReport, SCENARIO_PREFIX};
+use crate::scene::Scene;
 
 pub fn plot(args: &PlotArgs) -> Exit {
     let dir = args.experiment.clone().or_else(|| default_experiment_for_run(&args.run_dir));
@@ -28,12 +29,22 @@ pub fn plot(args: &PlotArgs) -> Exit {
     }
 }
 
-/// Draw the plots of a run that has just ended. Nothing here fails the run: every problem is
-/// printed as a warning.
-pub(super) fn plot_after_run(run_dir: &Path, experiment: Option<&Path>, scenario_file: &Path) {
+/// The experiment a run of `scenario_file` compares with: the command line's folder, else the
+/// scenario's `output.experiment` (relative to the scenario file), else the repository's copy
+/// of the SPHERIC Test 1 data for a scenario named `spheric_test1*`.
+pub(super) fn experiment_for(command_line: Option<&Path>, scene: &Scene, scenario_file: &Path) -> Option<PathBuf> {
+    let scenario_dir = scenario_file.parent().unwrap_or(Path::new(""));
     let name = scenario_file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let dir = experiment.map(Path::to_path_buf).or_else(|| Experiment::default_dir(&name));
-    let experiment = match dir.as_deref().map(Experiment::load).transpose() {
+    command_line
+        .map(Path::to_path_buf)
+        .or_else(|| scene.output.experiment.as_ref().map(|p| scenario_dir.join(p)))
+        .or_else(|| Experiment::default_dir(&name))
+}
+
+/// Draw the plots of a run that has just ended, beside the experiment in `dir` if any. Nothing
+/// here fails the run: every problem is printed as a warning.
+pub(super) fn plot_after_run(run_dir: &Path, dir: Option<&Path>) {
+    let experiment = match dir.map(Experiment::load).transpose() {
         Ok(e) => e,
         Err(e) => {
             eprintln!("warning: plots drawn without the experiment: {e}");

@@ -5,7 +5,7 @@
 //! cleanly and keep everything written so far.
 
 use super::args::RunArgs;
-use super::plot::plot_after_run;
+use super::plot::{experiment_for, plot_after_run};
 use super::progress::Progress;
 use super::run_checkpoint::{remove_checkpoint, write_checkpoint};
 use super::run_session::{fresh, resumed, Session};
@@ -15,6 +15,7 @@ use super::Exit;
 use crate::health::{failure_text, Failure};
 use crate::output::{write_atomically, RunStatus};
 use crate::units::{parse_unit, Dim};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -159,11 +160,13 @@ fn drive(s: &mut Session, args: &RunArgs, until: Option<f64>, every: Option<Dura
 
     // Drawn from the CSV files just written, whatever the status: a stopped run is worth a look too.
     if summaries.is_ok() && s.scene.output.probe_csv && !s.scene.probes.is_empty() {
-        // The command line's folder wins over the scenario's, which is relative to its file.
-        let scenario_dir = s.scenario_path.parent().unwrap_or(std::path::Path::new(""));
-        let experiment =
-            args.experiment.clone().or_else(|| s.scene.output.experiment.as_ref().map(|p| scenario_dir.join(p)));
-        plot_after_run(s.folder.root(), experiment.as_deref(), &s.scenario_path);
+        // The folder the manifest recorded when the run started (kept by a resumed run).
+        let experiment = args
+            .experiment
+            .clone()
+            .or_else(|| s.manifest.experiment.as_ref().map(PathBuf::from))
+            .or_else(|| experiment_for(None, &s.scene, &s.scenario_path));
+        plot_after_run(s.folder.root(), experiment.as_deref());
     }
     let mut outputs = vec![("run folder", s.folder.root().to_path_buf()), ("manifest", s.folder.manifest_path())];
     outputs.extend(s.probes.files().into_iter().map(|p| ("probe", p)));

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 use super::args::{RunArgs, ScenarioArgs, ScenarioChanges};
 use super::load::{load, Loaded};
+use super::plot::experiment_for;
 use super::setup::{load_plugins, start_simulation};
 use super::summary::print_summary;
 use super::Exit;
@@ -59,7 +60,11 @@ pub fn fresh(args: &RunArgs, file: &Path) -> Result<Session, Exit> {
     let particles = fill(&scene, &layout);
     let plugins = load_plugins(&scene)?;
     let name = file.file_name().map_or_else(|| "scenario.wave".into(), |n| n.to_string_lossy().into_owned());
-    let manifest = Manifest::new(&scene, &name, &bytes, args.changes.variant.as_deref(), &particles.report);
+    let mut manifest = Manifest::new(&scene, &name, &bytes, args.changes.variant.as_deref(), &particles.report);
+    // Absolute, so that `sphwave score` finds it from any working directory.
+    manifest.experiment = experiment_for(args.experiment.as_deref(), &scene, file)
+        .filter(|d| d.is_dir())
+        .map(|d| std::fs::canonicalize(&d).unwrap_or(d).display().to_string());
     let probes = ProbeSet::new(&scene, folder.root())
         .map_err(|e| fail(format!("cannot create the probe files in {}: {e}", folder.root().display()), Exit::Usage))?;
     folder.write_manifest(&manifest).map_err(|e| fail(e.to_string(), Exit::Usage))?;

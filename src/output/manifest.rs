@@ -27,6 +27,10 @@ pub struct Manifest {
     pub run: RunRecord,
     /// Filled at the end.
     pub probes: Vec<ProbeSummary>,
+    /// The folder of measured data the run's probes are compared with (`sphwave score` reads
+    /// it), absolute; absent when there is none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub experiment: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -158,6 +162,7 @@ impl Manifest {
                 warnings: Vec::new(),
             },
             probes: Vec::new(),
+            experiment: None,
         }
     }
 

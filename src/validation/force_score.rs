@@ -58,6 +58,8 @@ pub struct ForceScore {
     pub exp: ForceFigures,
     /// NaN when the simulation covers no point of the comparison grid.
     pub nrmse: Real,
+    /// The first and last points of the comparison grid the shifted simulation covers [s].
+    pub covered_s: Option<(Real, Real)>,
 }
 
 impl ForceScore {
@@ -94,8 +96,8 @@ pub fn score(sim: Samples, exp: Samples, shift: Shift) -> ForceScore {
     let sim_t: Vec<Real> = sim.t.iter().map(|t| t + shift_s).collect();
     let sim_figures = figures(&sim_t, &sim_filtered, sim.v);
     let exp_figures = figures(exp.t, &exp_filtered, exp.v);
-    let nrmse = nrmse(&sim_t, &sim_filtered, exp.t, &exp_filtered, exp_figures.peak_n);
-    ForceScore { shift_s, sim: sim_figures, exp: exp_figures, nrmse }
+    let (nrmse, covered_s) = nrmse(&sim_t, &sim_filtered, exp.t, &exp_filtered, exp_figures.peak_n);
+    ForceScore { shift_s, sim: sim_figures, exp: exp_figures, nrmse, covered_s }
 }
 
 /// The figures of a history from its filtered and raw values at times `t`.
@@ -157,20 +159,27 @@ fn interpolate(t: &[Real], v: &[Real], at: Real) -> Real {
     }
 }
 
-fn nrmse(sim_t: &[Real], sim_f: &[Real], exp_t: &[Real], exp_f: &[Real], exp_peak: Real) -> Real {
+/// The nrmse and the span of the grid it was taken over (NaN and `None` when nothing is covered).
+fn nrmse(
+    sim_t: &[Real],
+    sim_f: &[Real],
+    exp_t: &[Real],
+    exp_f: &[Real],
+    exp_peak: Real,
+) -> (Real, Option<(Real, Real)>) {
     if sim_t.is_empty() || exp_t.is_empty() {
-        return Real::NAN;
+        return (Real::NAN, None);
     }
     let points = ((NRMSE_SPAN.1 - NRMSE_SPAN.0) / NRMSE_STEP) as usize + 1;
     let (first, last) = (sim_t[0], sim_t[sim_t.len() - 1]);
     let covered: Vec<Real> =
         (0..points).map(|k| NRMSE_SPAN.0 + NRMSE_STEP * k as Real).filter(|&t| first <= t && t <= last).collect();
-    if covered.is_empty() {
-        return Real::NAN;
-    }
+    let (Some(&from), Some(&to)) = (covered.first(), covered.last()) else {
+        return (Real::NAN, None);
+    };
     let sum: Real =
         covered.iter().map(|&t| (interpolate(sim_t, sim_f, t) - interpolate(exp_t, exp_f, t)).powi(2)).sum();
-    (sum / covered.len() as Real).sqrt() / exp_peak
+    ((sum / covered.len() as Real).sqrt() / exp_peak, Some((from, to)))
 }
 
 #[cfg(test)]
