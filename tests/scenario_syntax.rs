@@ -282,8 +282,16 @@ fn command_line_values() {
 #[test]
 fn grammar_and_parser_agree_on_the_keywords() {
     let grammar = include_str!("../grammar/scenario.pest");
-    let rule = grammar.split("top_keyword = _{").nth(1).and_then(|r| r.split('}').next()).expect("rule");
-    let mut in_grammar: Vec<&str> = rule.split('|').map(|k| k.trim().trim_matches('"')).collect();
+    let rule = |name: &str| {
+        grammar.split(&format!("{name} = _{{")).nth(1).and_then(|r| r.split("\n}").next()).expect("rule").to_string()
+    };
+    // The entity keywords, then the items `next_item` names itself (`"param" ~ !ident_char ...`).
+    let entities = rule("entity_keyword_word");
+    let mut in_grammar: Vec<&str> = entities.split('|').map(|k| k.trim().trim_matches('"')).collect();
+    let next_item = rule("next_item");
+    in_grammar.extend(next_item.split('"').collect::<Vec<_>>().windows(2).filter_map(|w| {
+        (w[1].trim_start().starts_with("~ !ident_char") && w[0].chars().all(|c| c.is_ascii_lowercase())).then_some(w[0])
+    }));
     let mut in_parser = TOP_LEVEL_KEYWORDS.to_vec();
     in_grammar.sort_unstable();
     in_parser.sort_unstable();
@@ -296,4 +304,33 @@ fn regression_unit_hint_after_multibyte_char_did_not_panic() {
     assert!(parse_value("\n0Pa·s^Pa·").is_err());
     let (_, _, diagnostics) = parse_text("fluid w { mu = 1 Pa·s ^ 2 }");
     assert!(!diagnostics.is_empty());
+}
+
+#[test]
+fn a_word_value_that_is_a_keyword_may_be_followed_by_the_next_entry_on_its_line() {
+    // Issue 15, item 1: the example scenarios name their gate `gate`, so this is what users write.
+    for text in [
+        "probe force f { body = gate  every = 1 ms }",
+        "probe force f { body = gate every = 1 ms filter = triangular { width = 13 ms } }",
+        "probe force f {\n  body = water\n  every = 1 ms\n}",
+        "solver { boundary = probe  spacing = 12 mm }",
+    ] {
+        let (_, document, diagnostics) = parse_text(text);
+        assert!(diagnostics.is_empty(), "{text}: {diagnostics:#?}");
+        let Item::Entity(e) = &document.items[0] else { panic!("{text}: not an entity") };
+        assert_eq!(e.body.entries.len(), if text.contains("filter") { 3 } else { 2 }, "{text}");
+        assert!(matches!(&e.body.entries[0].value.kind, ValueKind::Word { .. }), "{text}: {:?}", e.body.entries[0]);
+    }
+    // A value that is missing before the next item is still caught there, not taken as a word.
+    for text in [
+        "solver { boundary =\ngate g { x = 1 m }",
+        "solver { boundary =\nparam dp = 12 mm",
+        "solver { boundary =\nscenario \"t\"",
+        "solver { boundary =\ndimension 2",
+    ] {
+        let (source, _, diagnostics) = parse_text(text);
+        let first = diagnostics.first().unwrap_or_else(|| panic!("{text}: no error"));
+        assert!(first.message.contains("expected"), "{text}: {first:?}");
+        assert!(source.line_col(first.span.start).0 <= 2, "{text}: {first:?}");
+    }
 }

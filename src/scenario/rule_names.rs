@@ -56,7 +56,7 @@ pub(super) fn describe(rule: Rule) -> &'static str {
         Rule::inline_space => "a space",
         Rule::trivia => "a space or a comment",
         Rule::next_item => "the next top-level item",
-        Rule::top_keyword => "a top-level keyword such as `tank` or `water`",
+        Rule::entity_keyword_word => "a top-level keyword such as `tank` or `water`",
     }
 }
 
