@@ -232,3 +232,50 @@ fn the_experiment_folder_is_text_in_quotes() {
     let checked = check_scenario("s.wave", BASE.as_bytes(), &options(), &catalog());
     assert_eq!(checked.scene.unwrap().output.experiment.as_deref(), Some("../data/spheric-test1"));
 }
+
+/// Every finding for `text` with its hints: (kind, line, column, severity, message, hints).
+fn findings_with_hints(text: &str) -> Vec<(K, usize, usize, Severity, String, Vec<String>)> {
+    let checked = check_scenario("case.wave", text.as_bytes(), &options(), &catalog());
+    checked
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let (l, c) = checked.source.line_col(d.span.start);
+            (d.kind, l, c, d.severity, d.message.clone(), d.hints.clone())
+        })
+        .collect()
+}
+
+#[test]
+fn every_plugin_block_is_checked_against_its_plugin_used_or_not() {
+    // Issue 15, item 2. The base scene uses `repulsive`; its `dynamic` block is kept for a
+    // one-word switch, and a typo in it is an error at the block, with a "did you mean".
+    for (from, to, kind, marker, hint) in [
+        ("plugin dynamic { layers = 2 }", "plugin dynamic { layerz = 2 }", K::UnknownKey, "layerz", "`layers`"),
+        ("plugin dynamic { layers = 2 }", "plugin dynamic { layers = 2.5 }", K::InvalidValue, "2.5", ""),
+        ("plugin dynamic { layers = 2 }", "plugin dynamc { layers = 2 }", K::UnknownPlugin, "dynamc", "`dynamic`"),
+        ("plugin dynamic { layers = 2 }", "plugin mirror { layers = 2 }", K::UnknownKey, "layers", "takes no settings"),
+        ("plugin tait { gamma = 7 }", "plugin linear { gamma = 7 }", K::UnknownKey, "gamma", ""),
+        ("plugin repulsive { s = 8  b = 1 }", "plugin repulsive { s = 8  bb = 1 }", K::UnknownKey, "bb", "`b`"),
+    ] {
+        let text = BASE.replacen(from, to, 1);
+        let (line, col) = position_of(&text, marker);
+        let got = findings_with_hints(&text);
+        let found = got.iter().find(|f| f.0 == kind && f.1 == line && f.2 == col && f.3 == Severity::Error);
+        let Some(f) = found else { panic!("`{to}`: expected an error {kind:?} at {line}:{col}, got {got:#?}") };
+        assert!(
+            hint.is_empty() || f.5.iter().any(|h| h.contains(hint)),
+            "`{to}`: hint `{hint}` expected, got {:?}",
+            f.5
+        );
+        // Reported once, at the block, even when the scene switches to the plugin.
+        let switched = BuildOptions { overrides: vec![Override::parse("boundary=dynamic", 0).unwrap()], ..options() };
+        if to.contains("dynamic {") {
+            let checked = check_scenario("case.wave", text.as_bytes(), &switched, &catalog());
+            let at_block: Vec<_> =
+                checked.diagnostics.iter().filter(|d| checked.source.line_col(d.span.start).0 == line).collect();
+            assert_eq!(at_block.len(), 1, "`{to}` with boundary=dynamic: {:#?}", checked.diagnostics);
+            assert_eq!(checked.diagnostics.len(), 1, "`{to}` with boundary=dynamic: {:#?}", checked.diagnostics);
+        }
+    }
+}

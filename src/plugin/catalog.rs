@@ -1,8 +1,8 @@
 //! The scene layer's view of the installed plugins (`scene::PluginCatalog`), and the adapters
 //! that let the solver call loaded plugins through its own traits.
 
-use super::{available, BoundaryPlugin, EosPlugin, ImagePlugin, PluginEnv, PluginSearch, Role};
-use crate::scene::{BoundaryLayout, PluginCatalog, PluginChoice, PluginRole, Scene};
+use super::{available, check_settings, BoundaryPlugin, EosPlugin, ImagePlugin, PluginEnv, PluginSearch, Role};
+use crate::scene::{BoundaryLayout, PluginCatalog, PluginChoice, PluginRole, PluginSetting, Scene, SettingsVerdict};
 use crate::solver::{EquationOfState, ImageModel, WallModel, WallTraits};
 
 /// Plugins found through a [`PluginSearch`].
@@ -45,6 +45,16 @@ impl PluginCatalog for HostCatalog {
 
     fn check_images(&self, scene: &Scene, model: &PluginChoice) -> Result<(), String> {
         ImagePlugin::load(&self.search, model, &plugin_env(scene)).map(|_| ()).map_err(|e| e.to_string())
+    }
+
+    fn check_settings(
+        &self,
+        role: PluginRole,
+        name: &str,
+        settings: &[PluginSetting],
+        scene: &Scene,
+    ) -> SettingsVerdict {
+        check_settings(&self.search, role_of(role), name, settings, &plugin_env(scene))
     }
 }
 

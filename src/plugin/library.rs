@@ -28,6 +28,22 @@ pub(crate) struct PluginLibrary {
     pub descriptor: PluginDescriptor,
 }
 
+impl PluginLibrary {
+    /// The setting keys the plugin declares, or `None` when it was built before descriptors had
+    /// them.
+    pub fn setting_keys(&self) -> Option<Vec<String>> {
+        let d = &self.descriptor;
+        if d.setting_keys.is_null() {
+            return None;
+        }
+        // SAFETY: the descriptor's key array is static data of the never-unloaded library, of
+        // `setting_key_count` strings by the ABI.
+        let keys = unsafe { std::slice::from_raw_parts(d.setting_keys, d.setting_key_count) };
+        // SAFETY: as above, each string is static.
+        Some(keys.iter().map(|k| unsafe { k.as_str() }.unwrap_or("(not UTF-8)").to_string()).collect())
+    }
+}
+
 type VersionFn = unsafe extern "C" fn() -> u32;
 type DescriptorFn = unsafe extern "C" fn() -> *const PluginDescriptor;
 

@@ -10,6 +10,7 @@ mod images;
 mod instance;
 mod library;
 mod search;
+mod settings_check;
 
 pub use boundary::{BoundaryPlugin, BoundaryTraits};
 pub use catalog::{plugin_env, HostCatalog};
@@ -18,3 +19,4 @@ pub use error::{PluginError, PluginErrorKind};
 pub use images::ImagePlugin;
 pub use instance::PluginEnv;
 pub use search::{available, library_file_name, PluginSearch, Role, PLUGIN_PATH_VAR};
+pub use settings_check::check_settings;

@@ -42,7 +42,6 @@ pub enum DiagnosticKind {
     UnknownParam,
     UnknownName,
     UnknownPlugin,
-    UnusedPlugin,
     // Values and units.
     UnknownUnit,
     UnitMismatch,

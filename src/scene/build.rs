@@ -5,8 +5,9 @@ use super::checks::{check_scene, EntitySpans};
 use super::context::Cx;
 use super::entities::{bodies, dimension, fluid, gate, output, probe, solver, symmetry, tank};
 use super::layout::{PluginCatalog, PluginRole};
-use super::model::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, PluginChoice, PluginSetting, Scene};
+use super::model::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, Scene};
 use super::params::{read_variants, Override, ParamTable};
+use super::plugin_blocks::{self, KnownPlugins};
 use crate::scenario::syntax::{Document, Entity, Item};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Origin, Span};
 
@@ -200,32 +201,14 @@ fn lower_entities(
     let default_max_speed = (2.0 * g * column).sqrt().max(1e-3);
     let (mut fluid, eos_span) = fluid::lower_fluid(cx, fluid_e?, default_max_speed)?;
 
-    let plugin_blocks = plugin_settings(cx, doc);
-    let boundary_models = catalog.names(PluginRole::Boundary);
-    let equations_of_state = catalog.names(PluginRole::Eos);
+    let known = KnownPlugins::of(catalog);
+    let plugin_blocks = plugin_blocks::gather(cx, doc, &known);
     let boundary_ok =
-        attach_plugin(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &boundary_models, PluginRole::Boundary);
-    let eos_ok = attach_plugin(cx, &mut fluid.eos, eos_span, &plugin_blocks, &equations_of_state, PluginRole::Eos);
+        plugin_blocks::attach(cx, &mut solver.boundary, boundary_span, &plugin_blocks, &known, PluginRole::Boundary);
+    let eos_ok = plugin_blocks::attach(cx, &mut fluid.eos, eos_span, &plugin_blocks, &known, PluginRole::Eos);
     let mut planes_ok = true;
     for (plane, span) in &mut planes {
-        planes_ok &= attach_plugin(cx, &mut plane.model, *span, &plugin_blocks, &boundary_models, PluginRole::Boundary);
-    }
-    // Settings for a known plugin that this scene does not pick are kept for a one-word switch;
-    // a block whose name no plugin has is most likely a typo.
-    let known: Vec<&str> = boundary_models.iter().chain(&equations_of_state).map(String::as_str).collect();
-    for (name, span, _) in &plugin_blocks {
-        if !known.contains(&name.as_str()) {
-            let hint =
-                did_you_mean(name, known.iter().copied()).unwrap_or_else(|| format!("plugins: {}", known.join(", ")));
-            cx.diags.push(
-                Diagnostic::warning(
-                    DiagnosticKind::UnusedPlugin,
-                    *span,
-                    format!("settings for `{name}`, which is not a known plugin"),
-                )
-                .with_hint(hint),
-            );
-        }
+        planes_ok &= plugin_blocks::attach(cx, &mut plane.model, *span, &plugin_blocks, &known, PluginRole::Boundary);
     }
     let mut probes = Vec::new();
     for e in entities(doc, "probe") {
@@ -274,7 +257,18 @@ fn lower_entities(
         output,
         variants,
     };
-    // The chosen plugins judge their own settings; their messages name them.
+    // Every block's settings are judged by its plugin, at the block; the chosen plugins then
+    // judge what only the scene's choice decides (a wall model that is a symmetry model). A
+    // refused block of a plugin the scene does not use leaves the rest of the scene to check.
+    let refused = plugin_blocks::check_all(cx, &plugin_blocks, &known, catalog, &scene);
+    let chosen = |name: &String| {
+        *name == scene.solver.boundary.name
+            || *name == scene.fluid.eos.name
+            || scene.symmetry.iter().any(|p| p.model.name == *name)
+    };
+    if refused.iter().any(chosen) {
+        return None;
+    }
     let layout = match catalog.boundary_layout(&scene) {
         Ok(l) => l,
         Err(why) => return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, boundary_span, why)),
@@ -306,60 +300,4 @@ fn add_body(cx: &mut Cx, bodies: &mut Vec<Body>, spans: &mut Vec<Span>, body: Bo
     }
     bodies.push(body);
     spans.push(span);
-}
-
-fn plugin_settings(cx: &mut Cx, doc: &Document) -> Vec<(String, Span, Vec<PluginSetting>)> {
-    let mut out: Vec<(String, Span, Vec<PluginSetting>)> = Vec::new();
-    for e in entities(doc, "plugin") {
-        if let Some((name, span, settings)) = fluid::lower_plugin_settings(cx, e) {
-            if let Some((_, first, _)) = out.iter().find(|(n, _, _)| n == &name) {
-                let first = *first;
-                cx.diags.push(
-                    Diagnostic::error(
-                        DiagnosticKind::DuplicateName,
-                        span,
-                        format!("plugin `{name}` has two settings blocks"),
-                    )
-                    .with_label(first, "the first"),
-                );
-                continue;
-            }
-            out.push((name, span, settings));
-        }
-    }
-    out
-}
-
-/// Check a chosen plugin's name and hand it the settings of its `plugin` block.
-fn attach_plugin(
-    cx: &mut Cx,
-    choice: &mut PluginChoice,
-    span: Span,
-    blocks: &[(String, Span, Vec<PluginSetting>)],
-    known: &[String],
-    role: PluginRole,
-) -> bool {
-    if !known.contains(&choice.name) {
-        let hint = did_you_mean(&choice.name, known.iter().map(String::as_str)).unwrap_or_else(|| {
-            if known.is_empty() {
-                "no plugin of this kind was found: build them with `cargo build --workspace`, or set SPHWAVE_PLUGIN_PATH"
-                    .to_string()
-            } else {
-                format!("available: {}", known.join(", "))
-            }
-        });
-        cx.diags.push(
-            Diagnostic::error(
-                DiagnosticKind::UnknownPlugin,
-                span,
-                format!("no {} plugin called `{}`", role.describe(), choice.name),
-            )
-            .with_hint(hint),
-        );
-        return false;
-    }
-    if let Some((_, _, settings)) = blocks.iter().find(|(n, _, _)| n == &choice.name) {
-        choice.settings = settings.clone();
-    }
-    true
 }

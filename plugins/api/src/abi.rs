@@ -209,6 +209,13 @@ pub struct PluginDescriptor {
     /// Boundary models that make images across a plane (symmetry planes) only. Appended after
     /// the first release of ABI version 1: absent from a plugin whose `size` does not cover it.
     pub images: Option<ImagesFn>,
+    /// The keys `create` accepts (`setting_key_count` strings, static data), so that the host can
+    /// check a scenario's `plugin NAME { ... }` block, and point at a misspelt key with a "did you
+    /// mean", before it creates anything. Appended after `images`: null and 0 (absent) in a
+    /// plugin whose `size` does not cover them; the host then learns of an unknown key only from
+    /// `create`'s message.
+    pub setting_keys: *const StrRef,
+    pub setting_key_count: usize,
 }
 
 // SAFETY: a descriptor is immutable static data; its pointers refer to static strings and its
@@ -231,5 +238,7 @@ impl PluginDescriptor {
         layout: None,
         wall_acceleration: None,
         images: None,
+        setting_keys: std::ptr::null(),
+        setting_key_count: 0,
     };
 }

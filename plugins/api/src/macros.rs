@@ -20,6 +20,7 @@ macro_rules! eos_plugin {
         pub static DESCRIPTOR: $crate::PluginDescriptor = {
             const NAME: &str = $name;
             const KEYS: &[&str] = &[$($key),*];
+            const KEY_REFS: &[$crate::StrRef] = &[$($crate::StrRef::new($key)),*];
 
             unsafe extern "C" fn create(
                 settings: *const $crate::Setting,
@@ -55,6 +56,8 @@ macro_rules! eos_plugin {
                 create: Some(create),
                 destroy: Some(destroy),
                 pressure: Some(pressure),
+                setting_keys: KEY_REFS.as_ptr(),
+                setting_key_count: KEY_REFS.len(),
                 ..$crate::PluginDescriptor::EMPTY
             }
         };
@@ -80,6 +83,7 @@ macro_rules! boundary_plugin {
         pub static DESCRIPTOR: $crate::PluginDescriptor = {
             const NAME: &str = $name;
             const KEYS: &[&str] = &[$($key),*];
+            const KEY_REFS: &[$crate::StrRef] = &[$($crate::StrRef::new($key)),*];
 
             unsafe extern "C" fn create(
                 settings: *const $crate::Setting,
@@ -140,6 +144,8 @@ macro_rules! boundary_plugin {
                     None
                 },
                 images: if <$state as $crate::BoundaryModel>::IMAGES { Some(images) } else { None },
+                setting_keys: KEY_REFS.as_ptr(),
+                setting_key_count: KEY_REFS.len(),
                 ..$crate::PluginDescriptor::EMPTY
             }
         };

@@ -1,12 +1,11 @@
-//! `fluid NAME { density viscosity sound_speed max_speed eos }` and `plugin NAME { ... }`.
+//! `fluid NAME { density viscosity sound_speed max_speed eos }`.
 
 use crate::math::Real;
 use crate::scenario::syntax::{Entity, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{Fluid, ParamValue, PluginChoice, PluginSetting, PluginValue, SoundSpeedRule};
-use crate::scene::values::{describe, wrong_type};
+use crate::scene::model::{Fluid, PluginChoice, SoundSpeedRule};
 use crate::units::Dim;
 
 /// The fluid, and the span of its EOS plugin's name. `default_max_speed` is sqrt(2 g H) of the
@@ -58,38 +57,4 @@ pub fn lower_fluid(cx: &mut Cx, e: &Entity, default_max_speed: Real) -> Option<(
         eos: PluginChoice { name: eos, settings: Vec::new() },
     };
     Some((fluid, eos_span))
-}
-
-/// `plugin NAME { key = value ... }`: settings handed to that plugin if the scene uses it.
-/// Numbers are converted to SI; the plugin itself judges which keys it accepts.
-pub fn lower_plugin_settings(cx: &mut Cx, e: &Entity) -> Option<(String, Span, Vec<PluginSetting>)> {
-    let name = super::bodies::name_label(cx, e, "plugin repulsive { b = 1  s = 8 }")?;
-    let mut settings = Vec::new();
-    for (i, entry) in e.body.entries.iter().enumerate() {
-        let key = entry.key.text.as_str();
-        if let Some(first) = e.body.entries[..i].iter().find(|x| x.key.text == key) {
-            cx.diags.push(
-                Diagnostic::error(
-                    DiagnosticKind::DuplicateKey,
-                    entry.key.span,
-                    format!("`{key}` is set twice for plugin `{}`", name.text),
-                )
-                .with_label(first.key.span, "first set here"),
-            );
-            continue;
-        }
-        let value = match &entry.value.kind {
-            ValueKind::Word { word, settings: None } => Some(PluginValue::Word(word.text.clone())),
-            ValueKind::Number { .. } => cx.any_quantity(&entry.value, key).map(|q| PluginValue::Number(q.value)),
-            ValueKind::ParamRef(id) => cx.param(&id.text, entry.value.span).map(|p| match p {
-                ParamValue::Quantity(q) => PluginValue::Number(q.value),
-                ParamValue::Word(w) => PluginValue::Word(w),
-            }),
-            other => cx.fail(wrong_type(entry.value.span, key, "a number or a word", describe(other))),
-        };
-        if let Some(value) = value {
-            settings.push(PluginSetting { key: key.to_string(), value });
-        }
-    }
-    Some((name.text.clone(), name.span, settings))
 }

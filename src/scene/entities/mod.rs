@@ -5,6 +5,7 @@ pub mod dimension;
 pub mod fluid;
 pub mod gate;
 pub mod output;
+pub mod plugin;
 pub mod probe;
 pub mod solver;
 pub mod symmetry;
