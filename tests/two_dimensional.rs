@@ -181,3 +181,55 @@ fn a_gate_across_y_and_a_dimension_of_4_are_refused_in_words() {
     let twice = DAM_BREAK.replace("dimension 2", "dimension 2\ndimension 2");
     assert!(errors_of(&twice).iter().any(|(m, _)| m.contains("one `dimension`")), "{:?}", errors_of(&twice));
 }
+
+/// The text between the first pair of backticks.
+fn quoted(text: &str) -> &str {
+    text.split('`').nth(1).unwrap_or_else(|| panic!("nothing quoted in `{text}`"))
+}
+
+#[test]
+fn hints_in_a_2d_scene_give_2d_values_that_lead_to_a_valid_file() {
+    // Issue 15, item 3: each hint, followed to the letter, gives a valid 2D file.
+    let without_min = DAM_BREAK.replacen("tank {\n  min = (0, 0) m\n", "tank {\n", 1);
+    let errors = errors_of(&without_min);
+    let hint = errors[0].1.clone().expect("a hint");
+    assert_eq!(quoted(&hint), "min = (0, 0) m", "{errors:?}");
+    let fixed = without_min.replacen("tank {\n", &format!("tank {{\n  {}\n", quoted(&hint)), 1);
+    assert!(errors_of(&fixed).is_empty(), "{:?}", errors_of(&fixed));
+
+    let probe = "probe velocity v { every = 1 ms }\n";
+    let errors = errors_of(&format!("{DAM_BREAK}\n{probe}"));
+    let hint = errors[0].1.clone().expect("a hint");
+    assert_eq!(quoted(&hint), "at = (0.8, 0.03) m", "{errors:?}");
+    let fixed = format!("{DAM_BREAK}\nprobe velocity v {{ every = 1 ms  {} }}\n", quoted(&hint));
+    assert!(errors_of(&fixed).is_empty(), "{:?}", errors_of(&fixed));
+
+    let errors = errors_of(&format!("{DAM_BREAK}\nprobe velocity v {{ every = 1 ms  at = 0.3 m }}\n"));
+    assert!(errors[0].0.contains("`(0, 1) m`"), "{errors:?}");
+
+    let without_tank = DAM_BREAK.replacen("tank {\n  min = (0, 0) m\n  max = (1.5, 0.5) m\n  top = closed\n}", "", 1);
+    let errors = errors_of(&without_tank);
+    let hint = errors[0].1.clone().expect("a hint");
+    let fixed = format!("{without_tank}\n{}\n", quoted(&hint));
+    assert!(errors_of(&fixed).is_empty(), "{hint}: {:?}", errors_of(&fixed));
+
+    let without_water = DAM_BREAK.replacen("water column {\n  min = (0, 0) m\n  max = (0.25, 0.25) m\n}", "", 1);
+    let errors = errors_of(&without_water);
+    let hint = errors[0].1.clone().expect("a hint");
+    let fixed = format!("{without_water}\n{}\n", quoted(&hint));
+    assert!(errors_of(&fixed).is_empty(), "{hint}: {:?}", errors_of(&fixed));
+}
+
+#[test]
+fn check_writes_a_2d_gauge_and_point_as_the_scenario_does() {
+    let text = format!("{DAM_BREAK}\nprobe velocity v {{ every = 1 ms  at = (0.8, 0.03) m }}\n");
+    let dir = std::env::temp_dir().join(format!("sphwave-2d-check-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("d.wave"), text).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sphwave")).arg("check").arg(dir.join("d.wave")).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("free-surface height at x = 0.5 m"), "{stdout}");
+    assert!(stdout.contains("velocity at (0.8, 0.03) m"), "{stdout}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

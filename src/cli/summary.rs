@@ -89,9 +89,11 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     for p in &scene.probes {
         let what = match &p.kind {
             ProbeKind::Force { body } => format!("force on `{}`", scene.body(*body).name),
-            ProbeKind::Velocity { at } => format!("velocity at ({}, {}, {}) m", at.x, at.y, at.z),
-            ProbeKind::Pressure { at } => format!("pressure at ({}, {}, {}) m", at.x, at.y, at.z),
-            ProbeKind::SurfaceHeight { x, y } => format!("free-surface height at ({x}, {y}) m"),
+            ProbeKind::Velocity { at } => format!("velocity at {}", scene.dimension.write_point([at.x, at.y, at.z])),
+            ProbeKind::Pressure { at } => format!("pressure at {}", scene.dimension.write_point([at.x, at.y, at.z])),
+            ProbeKind::SurfaceHeight { x, y } => {
+                format!("free-surface height at {}", scene.dimension.write_gauge(*x, *y))
+            }
             ProbeKind::Front => "surge front along +x".to_string(),
         };
         let filter = match p.filter {

@@ -115,7 +115,14 @@ fn lower_entities(
     catalog: &dyn PluginCatalog,
     variants: Vec<super::model::Variant>,
 ) -> Option<(Scene, BoundaryLayout)> {
-    let tank_e = single(cx, doc, "tank", true, "tank { min = (0, 0, 0) m  max = (1.6, 0.61, 0.75) m }");
+    // First: the dimension decides how every point, and every example in a hint, is written.
+    cx.dimension = dimension::read_dimension(cx, doc);
+    let tank_example = format!(
+        "tank {{ min = {}  max = {} }}",
+        cx.example_point([0.0, 0.0, 0.0]),
+        cx.example_point([1.6, 0.61, 0.75])
+    );
+    let tank_e = single(cx, doc, "tank", true, &tank_example);
     let solver_e = single(cx, doc, "solver", true, "solver { spacing = 12 mm  end_time = 2 s  boundary = repulsive }");
     let fluid_e = single(
         cx,
@@ -132,11 +139,14 @@ fn lower_entities(
                 Span::default(),
                 "the scenario has no `water`: nothing would move",
             )
-            .with_hint("add `water reservoir { min = (0, 0, 0) m  max = (0.4, 0.61, 0.3) m }`"),
+            .with_hint(format!(
+                "add `water reservoir {{ min = {}  max = {} }}`",
+                cx.example_point([0.0, 0.0, 0.0]),
+                cx.example_point([0.4, 0.61, 0.3])
+            )),
         );
     }
 
-    cx.dimension = dimension::read_dimension(cx, doc);
     // The solver first: a 2D scene's boxes are as thick as its spacing.
     let solver = solver_e.and_then(|e| solver::lower_solver(cx, e));
     if let Some((s, _)) = &solver {

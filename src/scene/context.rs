@@ -33,6 +33,11 @@ impl<'a> Cx<'a> {
         self.diags.push(Diagnostic::warning(kind, span, message));
     }
 
+    /// An example point for a hint, in the scene's dimension: `(x, z) m` in 2D.
+    pub fn example_point(&self, p: [f64; 3]) -> String {
+        self.dimension.write_point(p)
+    }
+
     pub fn has_errors(&self) -> bool {
         self.diags.iter().any(Diagnostic::is_error)
     }

@@ -26,6 +26,22 @@ impl Dimension {
     pub fn is_plane(self) -> bool {
         self == Dimension::Two
     }
+
+    /// A point as a scenario writes it: `(x, z) m` in 2D, `(x, y, z) m` in 3D.
+    pub fn write_point(self, p: [Real; 3]) -> String {
+        match self {
+            Dimension::Two => format!("({}, {}) m", p[0], p[2]),
+            Dimension::Three => format!("({}, {}, {}) m", p[0], p[1], p[2]),
+        }
+    }
+
+    /// Where a surface gauge stands, as a scenario writes it: `x m` in 2D, `(x, y) m` in 3D.
+    pub fn write_gauge(self, x: Real, y: Real) -> String {
+        match self {
+            Dimension::Two => format!("x = {x} m"),
+            Dimension::Three => format!("({x}, {y}) m"),
+        }
+    }
 }
 
 /// A face of the tank that is a plane of symmetry (`symmetry NAME { normal = y  at = 0.305 m

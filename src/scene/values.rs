@@ -159,7 +159,7 @@ impl Cx<'_> {
     /// A tuple whose elements have the given dimensions, e.g. `(0.1 s, 0.3 m)`.
     pub fn vector(&mut self, v: &Value, key: &str, dims: &[Dim]) -> Option<Vec<f64>> {
         let ValueKind::Vector { elements, unit } = &v.kind else {
-            let want = format!("a vector of {} values such as `(0, 0, 1) m`", dims.len());
+            let want = format!("a vector of {} values such as `{}`", dims.len(), example_vector(dims));
             return self.fail(wrong_type(v.span, key, &want, describe(&v.kind)));
         };
         if elements.len() != dims.len() {
@@ -222,4 +222,19 @@ impl Cx<'_> {
 
 pub fn wrong_type(span: Span, key: &str, wanted: &str, found: &str) -> Diagnostic {
     Diagnostic::error(DiagnosticKind::WrongValueType, span, format!("`{key}` needs {wanted}, found {found}"))
+}
+
+/// A vector of the given dimensions for a hint: `(0, 1) m`, `(0, 0, 1) m`, `(0 s, 1 m)`.
+fn example_vector(dims: &[Dim]) -> String {
+    let values: Vec<&str> = (0..dims.len()).map(|i| if i + 1 == dims.len() { "1" } else { "0" }).collect();
+    match dims.first() {
+        Some(&d) if dims.iter().all(|&x| x == d) => {
+            let unit = d.si_symbol();
+            format!("({}){}{unit}", values.join(", "), if unit.is_empty() { "" } else { " " })
+        }
+        _ => {
+            let parts: Vec<String> = values.iter().zip(dims).map(|(v, d)| format!("{v} {}", d.si_symbol())).collect();
+            format!("({})", parts.join(", "))
+        }
+    }
 }

@@ -45,7 +45,12 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
     if kind_id.text == "front" {
         return Some((Probe { name: name.text.clone(), kind: ProbeKind::Front, every: every?, filter }, name.span));
     }
-    let place = f.require(cx, place_key, if place_key == "body" { "column" } else { "(0.8, 0.3, 0.03) m" })?;
+    let example = match kind_id.text.as_str() {
+        "force" => example_body(bodies),
+        "surface" => cx.dimension.write_gauge(0.8, 0.3).trim_start_matches("x = ").to_string(),
+        _ => cx.example_point([0.8, 0.3, 0.03]),
+    };
+    let place = f.require(cx, place_key, &example)?;
     let kind = match kind_id.text.as_str() {
         "force" => ProbeKind::Force { body: body_named(cx, place, bodies)? },
         "velocity" => ProbeKind::Velocity { at: cx.vec3(place, "at", Dim::LENGTH)? },
@@ -57,6 +62,11 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
         }
     };
     Some((Probe { name: name.text.clone(), kind, every: every?, filter }, place.span))
+}
+
+/// A body to name in a hint: the first obstacle or gate of the scene, else the tank.
+fn example_body(bodies: &[Body]) -> String {
+    bodies.iter().find(|b| b.name != "tank").or(bodies.first()).map_or_else(|| "tank".into(), |b| b.name.clone())
 }
 
 /// Where a 2D surface probe stands: `at = 0.3 m`, an x alone.

@@ -22,8 +22,8 @@ pub fn lower_tank(cx: &mut Cx, e: &Entity) -> Option<Tank> {
 
 /// `min` and `max` corners of a box, each a vector of lengths, with a positive size.
 pub fn lower_box(cx: &mut Cx, f: &Fields) -> Option<Aabb> {
-    let min_v = f.require(cx, "min", "(0, 0, 0) m");
-    let max_v = f.require(cx, "max", "(1, 1, 1) m");
+    let min_v = f.require(cx, "min", &cx.example_point([0.0, 0.0, 0.0]));
+    let max_v = f.require(cx, "max", &cx.example_point([1.0, 1.0, 1.0]));
     let min = cx.vec3(min_v?, "min", Dim::LENGTH);
     let max = cx.vec3(max_v?, "max", Dim::LENGTH)?;
     let mut min = min?;
