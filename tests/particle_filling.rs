@@ -313,6 +313,8 @@ fn obstacle_too_thin_for_all_layers_stops_and_warns() {
     let s = scene(0.01, aabb([0.0; 3], [1.0, 0.5, 0.75]), true, &[water], vec![thin]);
     let filled = fill(&s, &layout(3));
     assert!(boundary_of(&filled, BodyId(1)).all(|(_, _, k)| k == 0));
-    let warning = FillWarning::ObstacleTooThin { body: BodyId(1), placed: 1, wanted: 3 };
-    assert_eq!(filled.report.warnings, vec![warning]);
+    let warning = FillWarning::ObstacleTooThin { body: BodyId(1), name: "body1".into(), placed: 1, wanted: 3 };
+    assert_eq!(filled.report.warnings, vec![warning.clone()]);
+    // Issue 15, item 4: the note names the body, as the scenario does.
+    assert_eq!(warning.to_string(), "obstacle `body1` is too thin for 3 boundary layers; only 1 laid");
 }

@@ -279,3 +279,16 @@ fn every_plugin_block_is_checked_against_its_plugin_used_or_not() {
         }
     }
 }
+
+#[test]
+fn hints_name_a_body_the_scene_has() {
+    // Issue 15, item 4: the scene's obstacle is `pile`, not the seed's `column`.
+    let text = BASE.replace("obstacle column", "obstacle pile").replace("body = column\n", "");
+    let got = findings_with_hints(&text);
+    let missing = got.iter().find(|f| f.0 == K::MissingKey).unwrap_or_else(|| panic!("{got:#?}"));
+    assert_eq!(missing.5, vec!["add `body = pile`".to_string()], "{missing:?}");
+    let unnamed = text.replace("probe force column_force {", "probe column_force {");
+    let got = findings_with_hints(&unnamed);
+    let f = got.iter().find(|f| f.4.contains("needs a kind and a name")).unwrap_or_else(|| panic!("{got:#?}"));
+    assert!(f.5[0].contains("body = pile"), "{f:?}");
+}

@@ -102,6 +102,7 @@ impl FillPlan {
                     if shells.len() < layers {
                         plan.warnings.push(FillWarning::ObstacleTooThin {
                             body: id,
+                            name: body.name.clone(),
                             placed: shells.len(),
                             wanted: layers,
                         });

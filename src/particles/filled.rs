@@ -70,7 +70,7 @@ pub enum FillWarning {
     /// The spacing is not a positive finite length: nothing was filled.
     InvalidSpacing(Real),
     /// An obstacle is too thin for all the layers: only the outer `placed` were laid.
-    ObstacleTooThin { body: BodyId, placed: usize, wanted: usize },
+    ObstacleTooThin { body: BodyId, name: String, placed: usize, wanted: usize },
     /// More layers were asked than a layer tag can hold; only `placed` were laid.
     TooManyLayers { wanted: usize, placed: usize },
 }
@@ -81,8 +81,8 @@ impl fmt::Display for FillWarning {
             FillWarning::InvalidSpacing(dp) => {
                 write!(f, "particle spacing {dp} m is not a positive length; nothing filled")
             }
-            FillWarning::ObstacleTooThin { body, placed, wanted } => {
-                write!(f, "body {} is too thin for {wanted} boundary layers; only {placed} laid", body.0)
+            FillWarning::ObstacleTooThin { name, placed, wanted, .. } => {
+                write!(f, "obstacle `{name}` is too thin for {wanted} boundary layers; only {placed} laid")
             }
             FillWarning::TooManyLayers { wanted, placed } => {
                 write!(f, "{wanted} boundary layers asked; only {placed} laid")

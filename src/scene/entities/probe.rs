@@ -18,7 +18,10 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
         _ => {
             return cx.fail(
                 Diagnostic::error(DiagnosticKind::MissingKey, e.keyword.span, "a probe needs a kind and a name")
-                    .with_hint("write `probe force column_force { body = column  every = 0.1 ms }`"),
+                    .with_hint(format!(
+                        "write `probe force {b}_force {{ body = {b}  every = 0.1 ms }}`",
+                        b = example_body(bodies)
+                    )),
             )
         }
     };
