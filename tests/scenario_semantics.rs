@@ -292,3 +292,22 @@ fn hints_name_a_body_the_scene_has() {
     let f = got.iter().find(|f| f.4.contains("needs a kind and a name")).unwrap_or_else(|| panic!("{got:#?}"));
     assert!(f.5[0].contains("body = pile"), "{f:?}");
 }
+
+#[test]
+fn thinness_is_judged_to_within_rounding_not_by_where_a_slab_sits() {
+    // Issue 15, item 5: five 20 mm slabs at 10 mm spacing, written at different places. In
+    // floating point some are 19.999999999999 mm and some 20.000000000001 mm; none is thinner
+    // than two spacings, and a 19 mm slab is.
+    let mut slabs = String::new();
+    for (i, (a, b)) in [("0.45", "0.47"), ("0.55", "0.57"), ("0.65", "0.67"), ("0.93", "0.95"), ("1.21", "1.23")]
+        .iter()
+        .enumerate()
+    {
+        slabs.push_str(&format!("obstacle slab{i} {{ min = ({a}, 0.05, 0) m  max = ({b}, 0.15, 0.1) m }}\n"));
+    }
+    slabs.push_str("obstacle thin { min = (1.3, 0.05, 0) m  max = (1.319, 0.15, 0.1) m }\n");
+    let text = BASE.replace("param dp = 12 mm", "param dp = 10 mm") + &slabs;
+    let thin: Vec<_> = findings_with_hints(&text).into_iter().filter(|f| f.0 == K::TooCoarse && f.4.contains("obstacle")).collect();
+    assert_eq!(thin.len(), 1, "{thin:#?}");
+    assert!(thin[0].4.contains("`thin` is 19.0 mm thin"), "{thin:?}");
+}

@@ -30,11 +30,17 @@ fn thinnest_side(scene: &Scene, shape: &crate::math::Aabb) -> Real {
     }
 }
 
+/// Whether `side` holds fewer than `n` spacings `dp`, to within rounding: a 20 mm slab written
+/// as `0.93` to `0.95` m is 19.999999999999 mm in floating point, and holds two 10 mm spacings.
+fn fewer_spacings_than(side: Real, n: Real, dp: Real) -> bool {
+    side < n * dp * (1.0 - 1e-9)
+}
+
 pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
     let tank = scene.tank.shape;
     let dp = scene.solver.spacing;
     let smallest_tank_side = thinnest_side(scene, &tank);
-    if dp * 4.0 > smallest_tank_side {
+    if fewer_spacings_than(smallest_tank_side, 4.0, dp) {
         cx.error(
             DiagnosticKind::InvalidValue,
             spans.bodies[0],
@@ -52,14 +58,14 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
                 spans.water[i],
                 format!("water `{}` reaches outside the tank", w.name),
             );
-        } else if thinnest_side(scene, &w.region) < 2.0 * dp {
+        } else if fewer_spacings_than(thinnest_side(scene, &w.region), 2.0, dp) {
             cx.warn(
                 DiagnosticKind::TooCoarse,
                 spans.water[i],
                 format!(
                     "water `{}` is {:.1} mm thin: fewer than 2 particles across at spacing {:.1} mm",
                     w.name,
-                    w.region.size().min() * 1e3,
+                    thinnest_side(scene, &w.region) * 1e3,
                     dp * 1e3
                 ),
             );
@@ -82,11 +88,16 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         if !whole.contains_box(&shape, TOL) {
             cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], format!("`{name}` reaches outside the tank"));
         }
-        if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && thinnest_side(scene, &shape) < 2.0 * dp {
+        let thickness = thinnest_side(scene, &shape);
+        if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && fewer_spacings_than(thickness, 2.0, dp) {
             cx.warn(
                 DiagnosticKind::TooCoarse,
                 spans.bodies[i],
-                format!("obstacle `{name}` is thinner than 2 particle spacings ({:.1} mm)", dp * 1e3),
+                format!(
+                    "obstacle `{name}` is {:.1} mm thin: thinner than 2 particle spacings ({:.1} mm)",
+                    thickness * 1e3,
+                    dp * 1e3
+                ),
             );
         }
         for &(j, other) in &solids[..n] {
