@@ -100,13 +100,15 @@ fn a_cfl_factor_far_too_large_stops_within_a_few_steps_on_the_density_error() {
 }
 
 /// Still water `depth` deep at 10 mm, with a probe and VTK output, sound speed `factor` times
-/// the free-fall speed of the column.
+/// the free-fall speed of the column. The EOS `nan_later` (of the bad plugins) gets its settings.
 fn still_water(depth: f64, factor: f64, eos: &str) -> String {
+    // Every plugin block is checked against an installed plugin: this one only where it is.
+    let nan_later = if eos == "nan_later" { "plugin nan_later { after = 600 }" } else { "" };
     format!(
         r#"
 fluid water {{ density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = {factor} x max_speed  eos = {eos} }}
+{nan_later}
 plugin dynamic {{ layers = 3 }}
-plugin nan_later {{ after = 600 }}
 tank {{ min = (0, 0, 0) m  max = (0.2, 0.1, 0.3) m  top = closed }}
 water pool {{ min = (0, 0, 0) m  max = (0.2, 0.1, {depth}) m }}
 solver {{ spacing = 10 mm  end_time = 1 s  boundary = dynamic }}
@@ -256,4 +258,62 @@ fn one_particle_past_the_density_limit_is_warned_of_a_share_of_the_fluid_stops_t
     let failure = monitor.check(&sim).expect_err("a share of the fluid stops it");
     assert_eq!(failure.monitor, Monitor::Density);
     assert!(failure.message.contains(&format!("{} particles", n / 10)), "{}", failure.message);
+}
+
+#[test]
+fn still_water_compressed_by_its_own_weight_draws_no_density_warning() {
+    // Issue 15, item 7. At c = 4 √(2 g H) the bottom of a still 0.2 m column is 2.9 % denser
+    // than ρ0 under its own weight (Tait): |ρ/ρ0 − 1| passes the 1 % warning at once, though
+    // nothing moves. Against the density at rest at each particle's depth it stays under.
+    let search = PluginSearch::from_env();
+    let text = common::scenes::still_tank(0.2).replace("sound_speed = 10 x max_speed", "sound_speed = 4 x max_speed");
+    let (scene, layout) = scene_of(&text, &[], &search);
+    let filled = sphwave::particles::fill(&scene, &layout);
+    let env = plugin_env(&scene);
+    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
+    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    let mut warned = Vec::new();
+    let mut compression: f64 = 0.0;
+    for _ in 0..200 {
+        sim.step().unwrap();
+        compression = compression.max(sim.fluid.rho.iter().map(|r| r / 1000.0 - 1.0).fold(0.0, f64::max));
+        warned.extend(monitor.check(&sim).expect("still water is stable"));
+    }
+    assert!(compression > 0.02, "the hydrostatic compression the old measure warned of: {compression}");
+    assert!(warned.iter().all(|w| w.monitor != Monitor::Density), "{warned:?}");
+}
+
+#[test]
+fn a_flow_that_compresses_the_water_is_still_warned_of() {
+    // The same measure on a dam break at a low sound speed (5 √(2 g H)): the collapsing column
+    // compresses its foot by several per cent beyond the hydrostatic state.
+    let dir = scratch("health-density-warning");
+    let short = test1_at_30mm("0.3").replace("end_time = 2 s", "end_time = 0.2 s");
+    let out = run(&dir, &short, &["sound_factor=5", "boundary=dynamic"], &[]);
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{text}");
+    let manifest = std::fs::read_to_string(dir.join("run/manifest.json")).unwrap_or_default();
+    assert!(manifest.contains("density error passed 1.00 %"), "{text}");
+}
+
+#[test]
+fn a_time_step_already_collapsed_at_the_start_is_caught_against_the_scenes_expected_step() {
+    // Issue 15, item 10: the first step is no yardstick when it is already tiny.
+    let search = PluginSearch::from_env();
+    let (scene, layout) = scene_of(&common::scenes::still_tank(0.1), &[], &search);
+    let filled = sphwave::particles::fill(&scene, &layout);
+    let env = plugin_env(&scene);
+    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
+    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let expected = sphwave::solver::expected_time_step(&scene).0;
+    sim.dt = 1e-6 * expected;
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    sim.step().unwrap();
+    sim.dt = 1e-6 * expected;
+    let failure = monitor.check(&sim).expect_err("a step a millionth of the expected one");
+    assert_eq!(failure.monitor, Monitor::TimeStepCollapse, "{}", failure.message);
+    assert!(failure.message.contains("the scene's expected step"), "{}", failure.message);
 }

@@ -77,7 +77,7 @@ fn lift() -> GateMotion {
 }
 
 fn layout(layers: usize) -> BoundaryLayout {
-    BoundaryLayout { layers, first_layer_depth: 0.5 }
+    BoundaryLayout { layers, first_layer_depth: 0.5, evolves_density: false }
 }
 
 /// For every point, the distance to its nearest other point (a hash grid of cell `cell`, so

@@ -221,7 +221,7 @@ fn repulsive_tangential_weight_and_range() {
 #[test]
 fn repulsive_layout_and_settings() {
     let plugin = boundary("repulsive", &[]).unwrap();
-    assert_eq!(plugin.layout(), BoundaryLayout { layers: 1, first_layer_depth: 0.5 });
+    assert_eq!(plugin.layout(), BoundaryLayout { layers: 1, first_layer_depth: 0.5, evolves_density: false });
     let t = plugin.traits();
     assert!(!t.joins_sums && t.pair_forces);
     assert_eq!(t.force_range, 1.0);
@@ -243,7 +243,7 @@ fn repulsive_layout_and_settings() {
 #[test]
 fn dynamic_plugin_layers_from_its_setting() {
     let two = boundary("dynamic", &[]).unwrap();
-    assert_eq!(two.layout(), BoundaryLayout { layers: 2, first_layer_depth: 0.5 });
+    assert_eq!(two.layout(), BoundaryLayout { layers: 2, first_layer_depth: 0.5, evolves_density: true });
     let t = two.traits();
     assert!(t.joins_sums && !t.pair_forces);
     assert_eq!(t.force_range, 0.0);

@@ -63,7 +63,7 @@ fn a_file_in_the_way_is_a_clear_error() {
 #[test]
 fn the_manifest_records_the_run_and_round_trips() {
     let bytes = std::fs::read(SCENARIO).unwrap();
-    let options = BuildOptions { name: "spheric_test1".into(), variant: Some("H".into()), overrides: vec![] };
+    let options = BuildOptions { name: "spheric_test1".into(), variant: Some("H".into()), ..Default::default() };
     let scene = check_scenario("spheric_test1.wave", &bytes, &options, &sphwave::plugin::HostCatalog::from_env())
         .scene
         .expect("the example scenario checks");

@@ -2,6 +2,8 @@
 //! line:column of the finding. The position is that of a marker text in the edited scenario,
 //! so the table stays readable; the assertion is still an exact line:column.
 
+use std::path::Path;
+
 use sphwave::frontend::check_scenario;
 use sphwave::plugin::HostCatalog;
 use sphwave::scenario::{DiagnosticKind as K, Severity};
@@ -12,6 +14,11 @@ const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
 /// The plugins built with the tests (the plugin crates are dev-dependencies).
 fn catalog() -> HostCatalog {
     HostCatalog::from_env()
+}
+
+/// A `--set` override.
+fn set(text: &str) -> Override {
+    Override::parse(text, 0).unwrap()
 }
 
 fn options() -> BuildOptions {
@@ -310,4 +317,67 @@ fn thinness_is_judged_to_within_rounding_not_by_where_a_slab_sits() {
     let thin: Vec<_> = findings_with_hints(&text).into_iter().filter(|f| f.0 == K::TooCoarse && f.4.contains("obstacle")).collect();
     assert_eq!(thin.len(), 1, "{thin:#?}");
     assert!(thin[0].4.contains("`thin` is 19.0 mm thin"), "{thin:?}");
+}
+
+#[test]
+fn a_missing_experiment_folder_is_an_error_at_its_line() {
+    // Issue 15, item 6: the folder is looked up beside the scenario file.
+    let beside = BuildOptions { scenario_dir: Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")), ..options() };
+    assert!(findings(BASE, &beside).iter().all(|f| f.0 != K::InvalidValue), "{:?}", findings(BASE, &beside));
+    let text = BASE.replace("\"../data/spheric-test1\"", "\"../data/spheric-tset1\"");
+    let (line, col) = position_of(&text, "\"../data/spheric-tset1\"");
+    let got = findings(&text, &beside);
+    assert!(got.iter().any(|&(k, l, c, s)| k == K::InvalidValue && (l, c) == (line, col) && s == Severity::Error), "{got:?}");
+    // A run folder's copy of the scenario (no folder to look beside) is not refused for it.
+    assert!(findings(&text, &options()).iter().all(|f| f.3 != Severity::Error));
+}
+
+#[test]
+fn a_gate_lifted_faster_than_sound_is_warned_of_with_the_reason() {
+    // Issue 15, item 6: 0.3 m in 1 ms is 300 m/s, twelve times the sound speed; the seed's
+    // 50 ms lift (6 m/s) is not warned of.
+    let warned = |gate_time: &str| {
+        let o = BuildOptions { overrides: vec![set(&format!("gate_time={gate_time}"))], ..options() };
+        let checked = check_scenario("s", BASE.as_bytes(), &o, &catalog());
+        checked.diagnostics.into_iter().filter(|d| d.message.contains("faster than the sound speed")).collect::<Vec<_>>()
+    };
+    let fast = warned("1ms");
+    assert_eq!(fast.len(), 1, "{fast:?}");
+    assert_eq!(fast[0].severity, Severity::Warning);
+    assert!(fast[0].message.contains("300.000 m/s") && fast[0].message.contains("outruns"), "{}", fast[0].message);
+    assert!(warned("50ms").is_empty() && warned("100ms").is_empty());
+    // A table with one steep row is the same.
+    let table = BASE.replace(
+        "motion = lift { opening_time = $gate_time }",
+        "motion = table { rows = [(0 s, 0 m), (10 ms, 0.01 m), (11 ms, 0.4 m)] }",
+    );
+    let checked = check_scenario("s", table.as_bytes(), &options(), &catalog());
+    assert!(checked.diagnostics.iter().any(|d| d.message.contains("up to 390.000 m/s")), "{:?}", checked.diagnostics);
+}
+
+#[test]
+fn a_scene_that_needs_more_than_1e8_steps_is_refused_naming_the_value_that_limits_its_step() {
+    // Issue 15, item 10: a unit slip in the viscosity makes the viscous limit 5.7e-32 s.
+    let o = BuildOptions { overrides: vec![set("dp=30mm"), set("viscosity=1e30Pa*s")], ..options() };
+    let checked = check_scenario("s", BASE.as_bytes(), &o, &catalog());
+    assert!(checked.scene.is_none(), "refused");
+    let d = checked.diagnostics.iter().find(|d| d.kind == K::TooManySteps).expect("the step-count error");
+    assert_eq!(d.severity, Severity::Error);
+    assert_eq!(checked.source.line_col(d.span.start), position_of(BASE, "$viscosity\n"), "{d:?}");
+    assert!(d.message.contains("viscous") && d.message.contains("1e30 Pa*s"), "{}", d.message);
+    assert!(d.hints[0].contains("--no-step-limit"), "{:?}", d.hints);
+    // A sound speed past any physical sense is the Courant term's.
+    let o = BuildOptions { overrides: vec![set("sound_factor=1e30")], ..options() };
+    let checked = check_scenario("s", BASE.as_bytes(), &o, &catalog());
+    let d = checked.diagnostics.iter().find(|d| d.kind == K::TooManySteps).expect("the step-count error");
+    assert!(d.message.contains("Courant"), "{}", d.message);
+    assert_eq!(checked.source.line_col(d.span.start), position_of(BASE, "$sound_factor x max_speed"));
+    // Lifted on request: a warning, and the scene.
+    let o = BuildOptions { overrides: vec![set("dp=30mm"), set("viscosity=1e30Pa*s")], no_step_limit: true, ..options() };
+    let checked = check_scenario("s", BASE.as_bytes(), &o, &catalog());
+    assert!(checked.scene.is_some());
+    assert!(checked.diagnostics.iter().any(|d| d.kind == K::TooManySteps && d.severity == Severity::Warning));
+    // The seed's cases are far from it (5 mm: about 1e5 steps).
+    let o = BuildOptions { overrides: vec![set("dp=5mm")], ..options() };
+    assert!(check_scenario("s", BASE.as_bytes(), &o, &catalog()).diagnostics.iter().all(|d| d.kind != K::TooManySteps));
 }

@@ -199,3 +199,36 @@ fn dynamic_wall_densities_change_by_eq_3_summed_over_every_fluid_neighbour() {
     assert!(touched > b.len() / 6, "{touched} of {} wall particles have fluid in reach", b.len());
     assert!(largest > 1.0, "the stirred water changes the wall densities: largest |dρ/dt| {largest}");
 }
+
+#[test]
+fn the_memory_estimate_check_prints_is_the_size_of_the_solvers_own_arrays() {
+    // Issue 15, item 8: the per-particle figures come from the state's field types, and match
+    // what a started simulation holds, for each wall model, with and without a moving gate and
+    // the stored pressure.
+    use sphwave::solver::{BoundaryState, FluidState};
+    let text = std::fs::read_to_string("scenarios/spheric_test1.wave").unwrap().replace("\"../data/spheric-test1\"", "\"data/spheric-test1\"");
+    for sets in [
+        vec!["dp=40mm"],
+        vec!["dp=40mm", "boundary=dynamic"],
+        vec!["dp=40mm", "boundary=dynamic", "gate_time=0.1s"],
+    ] {
+        let search = PluginSearch::from_env();
+        let (scene, layout) = common::scenes::scene_of(&text, &sets, &search);
+        let (_, sim) = simulation_with(&text, &sets, &search);
+        let gates_move = sets.iter().any(|s| s.starts_with("gate_time"));
+        assert_eq!(
+            sim.fluid.heap_bytes(),
+            sim.fluid.len() * FluidState::bytes_per_particle(scene.reads_fluid_pressure()),
+            "{sets:?}"
+        );
+        assert_eq!(
+            sim.boundary.heap_bytes(),
+            sim.boundary.len() * BoundaryState::bytes_per_particle(layout.evolves_density, gates_move),
+            "{sets:?}"
+        );
+    }
+    // The f32 storage (positions and densities at the start of a step in f64): 100 bytes a
+    // fluid particle with its pressure, not the 160 of an all-f64 plan the old figure assumed.
+    let per_fluid = FluidState::bytes_per_particle(true);
+    assert!(per_fluid == 100 || cfg!(feature = "f64-fields"), "{per_fluid} B");
+}

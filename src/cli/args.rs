@@ -64,6 +64,10 @@ pub struct ScenarioChanges {
     /// Apply one of the scenario's named variants (`variant A { ... }`) before any `--set`.
     #[arg(long, value_name = "NAME")]
     pub variant: Option<String>,
+    /// Accept a scene whose end time takes more than 10^8 steps of its expected time step
+    /// (refused otherwise: such a count is nearly always a unit slip).
+    #[arg(long)]
+    pub no_step_limit: bool,
 }
 
 #[derive(Args, Debug)]

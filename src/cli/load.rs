@@ -21,12 +21,22 @@ pub struct Loaded {
 
 /// Load, parse and check; diagnostics go to stderr. Errors give exit 1, an unreadable file 2.
 pub fn load(args: &ScenarioArgs) -> Result<Loaded, Exit> {
-    load_showing(args, true)
+    load_with(args, true, true)
 }
 
 /// As [`load`], printing warnings only if `show_warnings` (errors always): a study checks each of
 /// its points, and the scenario's warnings were shown once already.
 pub fn load_showing(args: &ScenarioArgs, show_warnings: bool) -> Result<Loaded, Exit> {
+    load_with(args, show_warnings, true)
+}
+
+/// As [`load`] for the copy of a scenario in a run folder, whose relative paths (the experiment
+/// folder) pointed from where the original was and are not looked up from the copy.
+pub fn load_run_copy(args: &ScenarioArgs) -> Result<Loaded, Exit> {
+    load_with(args, true, false)
+}
+
+fn load_with(args: &ScenarioArgs, show_warnings: bool, look_up_paths: bool) -> Result<Loaded, Exit> {
     let shown = args.file.display().to_string();
     let bytes = std::fs::read(&args.file).map_err(|e| {
         eprintln!("error: cannot read scenario `{shown}`: {e}");
@@ -41,7 +51,14 @@ pub fn load_showing(args: &ScenarioArgs, show_warnings: bool) -> Result<Loaded, 
         }
     }
     let name = args.file.file_stem().map_or_else(|| "scenario".into(), |s| s.to_string_lossy().into_owned());
-    let options = BuildOptions { name, variant: args.changes.variant.clone(), overrides };
+    let scenario_dir = look_up_paths.then(|| args.file.parent().unwrap_or(std::path::Path::new("")).to_path_buf());
+    let options = BuildOptions {
+        name,
+        variant: args.changes.variant.clone(),
+        overrides,
+        scenario_dir,
+        no_step_limit: args.changes.no_step_limit,
+    };
     let checked = check_scenario(&shown, &bytes, &options, &HostCatalog::from_env());
     let diagnostics: Vec<&Diagnostic> = bad.iter().chain(&checked.diagnostics).collect();
     for d in diagnostics.iter().filter(|d| show_warnings || d.is_error()) {

@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use super::args::{RunArgs, ScenarioArgs, ScenarioChanges};
-use super::load::{load, Loaded};
+use super::load::{load, load_run_copy, Loaded};
 use super::plot::experiment_for;
 use super::setup::{load_plugins, start_simulation};
 use super::summary::print_summary;
@@ -128,8 +128,9 @@ pub fn resumed(dir: &Path) -> Result<Session, Exit> {
         .map_err(|e| fail(format!("cannot read {}: {e}", dir.join("manifest.json").display()), Exit::Usage))?;
     let mut manifest = Manifest::from_json(&manifest_text)
         .map_err(|e| fail(format!("the run's manifest is unreadable: {e}"), Exit::Usage))?;
-    let changes = ScenarioChanges { set: header.sets.clone(), variant: header.variant.clone() };
-    let loaded = load(&ScenarioArgs { file: copy.clone(), changes: changes.clone() })?;
+    // The run was started, so its step count was accepted then (with --no-step-limit if need be).
+    let changes = ScenarioChanges { set: header.sets.clone(), variant: header.variant.clone(), no_step_limit: true };
+    let loaded = load_run_copy(&ScenarioArgs { file: copy.clone(), changes: changes.clone() })?;
     eprintln!(
         "resume    {} from t = {:.6} s (step {}), checkpoint written after {:.1} s of wall time",
         dir.display(),

@@ -13,7 +13,7 @@ use super::Exit;
 use crate::output::hash::fnv1a64_hex;
 
 pub fn stability(args: &StabilityArgs) -> Exit {
-    let changes = ScenarioChanges { set: args.set.clone(), variant: None };
+    let changes = ScenarioChanges { set: args.set.clone(), variant: None, no_step_limit: false };
     let loaded = match load(&ScenarioArgs { file: args.file.clone(), changes }) {
         Ok(l) => l,
         Err(exit) => return exit,

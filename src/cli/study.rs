@@ -18,7 +18,7 @@ use crate::output::plots::Experiment;
 use crate::validation::reference_scores::ReferenceScore;
 
 pub fn study(args: &StudyArgs) -> Exit {
-    let changes = ScenarioChanges { set: args.set.clone(), variant: None };
+    let changes = ScenarioChanges { set: args.set.clone(), variant: None, no_step_limit: false };
     let loaded = match load(&ScenarioArgs { file: args.file.clone(), changes }) {
         Ok(l) => l,
         Err(exit) => return exit,

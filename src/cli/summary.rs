@@ -2,9 +2,10 @@
 
 use crate::particles::{fill, FillReport};
 use crate::scene::{
-    expected_time_step, BodyKind, BoundaryLayout, Filter, GateMotion, ParamSource, ParamValue, PluginChoice,
-    PluginValue, ProbeKind, Scene, SoundSpeedRule, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE,
+    BodyKind, BoundaryLayout, Filter, GateMotion, ParamSource, ParamValue, PluginChoice, PluginValue, ProbeKind, Scene,
+    SoundSpeedRule,
 };
+use crate::solver::{expected_time_step, BoundaryState, FluidState};
 
 /// The seed paper's particle totals (Table 1), for comparison at the same spacing and model.
 const SEED_TOTALS: [(f64, &str, usize); 4] = [
@@ -75,16 +76,18 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
 
     let fluid_n = particles.fluid.positions.len();
     let boundary_n = particles.boundary.len();
-    let bytes = fluid_n * BYTES_PER_FLUID_PARTICLE + boundary_n * BYTES_PER_BOUNDARY_PARTICLE;
-    println!("memory    about {:.1} MB of particle state", bytes as f64 / 1e6);
+    let gates_move = scene.gates().any(|(_, g)| g.motion != GateMotion::Instant);
+    let bytes = fluid_n * FluidState::bytes_per_particle(scene.reads_fluid_pressure())
+        + boundary_n * BoundaryState::bytes_per_particle(layout.evolves_density, gates_move);
+    println!(
+        "memory    about {:.1} MB of particle state (an estimate from the solver's arrays; the cell grid and pair lists come on top)",
+        bytes as f64 / 1e6
+    );
     let (dt, limit) = expected_time_step(scene);
-    let limit = match limit {
-        StepLimit::Acoustic => "Courant: h / (c_s + v_max)",
-        StepLimit::Viscous => "viscous: rho h^2 / (8 mu)",
-        StepLimit::BodyForce => "body force: sqrt(h / g)",
-    };
+    let limit = limit.describe();
     let steps = (s.end_time / dt).ceil();
-    println!("time step about {:.3e} s (limited by {limit}), about {steps:.0} steps to {} s", dt, s.end_time);
+    let steps_text = if steps < 1e9 { format!("{steps:.0}") } else { format!("{steps:.2e}") };
+    println!("time step about {:.3e} s (limited by {limit}), about {steps_text} steps to {} s", dt, s.end_time);
     println!("          {:.2e} particle-steps in all", steps * (fluid_n + boundary_n) as f64);
     for p in &scene.probes {
         let what = match &p.kind {

@@ -1,10 +1,12 @@
 //! One pass over the fluid's end-of-step state that gathers everything the monitor judges:
-//! values that are not finite, the largest density error, particles outside the domain or
+//! values that are not finite, the largest density error (against ρ0, and against the density at
+//! rest at each particle's depth), particles outside the domain or
 //! through a wall, and the mechanical energy. Chunks of fixed size are reduced in order, so the
 //! census (and what the monitor decides from it) is the same on any number of threads.
 
 use rayon::prelude::*;
 
+use super::hydrostatic::WaterColumns;
 use super::walls::WallSurfaces;
 use crate::math::{widen, Aabb, Real, Vec3};
 use crate::solver::FluidState;
@@ -17,8 +19,11 @@ const CHUNK: usize = 4096;
 pub struct Census {
     /// The first particle with a position, velocity or density that is not finite.
     pub non_finite: Option<usize>,
-    /// The largest |ρ/ρ0 − 1| and the particle that has it.
+    /// The largest |ρ/ρ0 − 1| and the particle that has it: how far from incompressible.
     pub density_error: (Real, usize),
+    /// The largest |ρ/ρ_h − 1|, ρ_h the density at rest at the particle's depth, and the
+    /// particle that has it: the compression the flow adds to the water's own weight.
+    pub departure_from_rest: (Real, usize),
     /// How many particles are past the density limit.
     pub beyond_density_limit: usize,
     /// How many particles are outside the domain, and the first.
@@ -36,6 +41,9 @@ impl Census {
         if other.density_error.0 > self.density_error.0 {
             self.density_error = other.density_error;
         }
+        if other.departure_from_rest.0 > self.departure_from_rest.0 {
+            self.departure_from_rest = other.departure_from_rest;
+        }
         self.beyond_density_limit += other.beyond_density_limit;
         self.outside = (self.outside.0 + other.outside.0, self.outside.1.or(other.outside.1));
         self.crossed = (self.crossed.0 + other.crossed.0, self.crossed.1.or(other.crossed.1));
@@ -50,6 +58,9 @@ pub struct Bounds<'a> {
     pub rho0: Real,
     /// |ρ/ρ0 − 1| past which a particle is counted.
     pub density_limit: Real,
+    /// The hydrostatic density of each particle's depth, and the free surface it is read from.
+    pub columns: &'a WaterColumns,
+    pub surface: &'a [Real],
     pub gravity: Vec3,
     pub domain: &'a Aabb,
     pub walls: &'a WallSurfaces,
@@ -81,6 +92,10 @@ fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Rea
         let error = (r / b.rho0 - 1.0).abs();
         if error > c.density_error.0 {
             c.density_error = (error, i);
+        }
+        let departure = (r / (b.rho0 * b.columns.rest_density_factor(b.surface, p)) - 1.0).abs();
+        if departure > c.departure_from_rest.0 {
+            c.departure_from_rest = (departure, i);
         }
         c.beyond_density_limit += usize::from(error > b.density_limit);
         if !b.domain.contains_closed(p, 0.0) {

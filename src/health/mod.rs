@@ -5,6 +5,7 @@
 //! it; what to do about a warning or a failure is the caller's (`cli::run`).
 
 mod census;
+mod hydrostatic;
 mod monitor;
 mod report;
 mod snapshot;

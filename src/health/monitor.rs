@@ -7,11 +7,12 @@ use std::collections::VecDeque;
 use std::time::{Duration, Instant};
 
 use super::census::{self, Bounds, Census};
+use super::hydrostatic::WaterColumns;
 use super::verdict::{Failure, Monitor, NamedParticle, StepRecord, Warning};
 use super::walls::{nearest_body, WallSurfaces};
 use crate::math::{widen, Aabb, Real, Vec3};
 use crate::scene::{BoundaryLayout, HealthLimits, Scene};
-use crate::solver::{grid_domain, Simulation};
+use crate::solver::{expected_time_step, grid_domain, Simulation};
 
 /// Steps of history a failure report shows.
 const HISTORY: usize = 12;
@@ -28,6 +29,10 @@ pub struct HealthMonitor {
     gravity: Vec3,
     fluid_count: usize,
     pub(super) first_dt: Real,
+    /// The water columns whose depth gives each particle's density at rest.
+    columns: WaterColumns,
+    /// The step the scene is expected to take (`solver::expected_time_step`) [s].
+    expected_dt: Real,
     /// Mechanical energy at t = 0 and the potential energy above the floor it is measured by [J].
     pub(super) energy0: Real,
     pub(super) energy_scale: Real,
@@ -53,6 +58,8 @@ impl HealthMonitor {
             gravity: sim.physics.gravity,
             fluid_count: sim.fluid.len(),
             first_dt: sim.dt,
+            expected_dt: expected_time_step(scene).0,
+            columns: WaterColumns::new(scene),
             energy0: 0.0,
             energy_scale: 0.0,
             work_in: 0.0,
@@ -79,9 +86,12 @@ impl HealthMonitor {
     }
 
     fn census(&self, sim: &Simulation) -> Census {
+        let surface = self.columns.surface(&sim.fluid.pos);
         let bounds = Bounds {
             rho0: self.rho0,
             density_limit: self.limits.density_limit,
+            columns: &self.columns,
+            surface: &surface,
             gravity: self.gravity,
             domain: &self.domain,
             walls: &self.walls,
@@ -172,12 +182,18 @@ impl HealthMonitor {
             let out = self.matching(sim, |p| !self.domain.contains_closed(p, 0.0));
             return Err(self.failure(sim, Monitor::LeftDomain, message, &out));
         }
-        if sim.steps > 0 && sim.dt < l.dt_collapse * self.first_dt {
+        // Against the first step, and against the step the scene is expected to take (what
+        // `check` prints): a step that is already tiny at the start collapsed too.
+        let (reference, which) = if self.expected_dt > self.first_dt {
+            (self.expected_dt, "the scene's expected step")
+        } else {
+            (self.first_dt, "the first step")
+        };
+        if sim.steps > 0 && sim.dt < l.dt_collapse * reference {
             let message = format!(
-                "the time step collapsed to {:.3e} s, {} of the first one ({:.3e} s; limit {}, health.dt_collapse), limited by {:?}",
+                "the time step collapsed to {:.3e} s, {} of {which} ({reference:.3e} s; limit {}, health.dt_collapse), limited by {:?}",
                 sim.dt,
-                pct(sim.dt / self.first_dt),
-                self.first_dt,
+                pct(sim.dt / reference),
                 pct(l.dt_collapse),
                 sim.dt_limit
             );
@@ -208,12 +224,12 @@ impl HealthMonitor {
         };
         warn(
             Monitor::Density,
-            c.density_error.0 > l.density_warning,
+            c.departure_from_rest.0 > l.density_warning,
             format!(
-                "the density error passed {} (health.density_warning): {} at {}",
+                "the density error passed {} (health.density_warning; |rho/rho_h - 1|, rho_h the density at rest at the particle's depth): {} at {}",
                 pct(l.density_warning),
-                pct(c.density_error.0),
-                at(c.density_error.1)
+                pct(c.departure_from_rest.0),
+                at(c.departure_from_rest.1)
             ),
         );
         warn(
@@ -274,7 +290,7 @@ impl HealthMonitor {
                 NamedParticle {
                     id: sim.fluid.id[i],
                     position_m: [p.x, p.y, p.z],
-                    detail: format!("density error {error:+.2} %, speed {v:.3} m/s"),
+                    detail: format!("rho/rho0 - 1 {error:+.2} %, speed {v:.3} m/s"),
                 }
             })
             .collect::<Vec<_>>();

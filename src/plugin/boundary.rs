@@ -74,7 +74,11 @@ impl BoundaryPlugin {
         }
         Ok(BoundaryPlugin {
             instance,
-            layout: BoundaryLayout { layers: c.layers as usize, first_layer_depth: c.first_layer_depth },
+            layout: BoundaryLayout {
+                layers: c.layers as usize,
+                first_layer_depth: c.first_layer_depth,
+                evolves_density: c.joins_sums != 0,
+            },
             traits: BoundaryTraits {
                 joins_sums: c.joins_sums != 0,
                 pair_forces,

@@ -56,6 +56,7 @@ pub enum DiagnosticKind {
     GateHoldsNoWater,
     TooCoarse,
     TooManyParticles,
+    TooManySteps,
 }
 
 /// Where the offending text lives: the scenario file, the n-th `--set` on the command line, or

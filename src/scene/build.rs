@@ -18,6 +18,11 @@ pub struct BuildOptions {
     pub name: String,
     pub variant: Option<String>,
     pub overrides: Vec<Override>,
+    /// The folder the scenario's relative paths (`output { experiment }`) are read from, to
+    /// check that they exist; `None`: not looked up (a run folder's copy of a scenario).
+    pub scenario_dir: Option<std::path::PathBuf>,
+    /// Start a scene that needs more than `frontend::MAX_STEPS` steps (warned, not refused).
+    pub no_step_limit: bool,
 }
 
 /// The scene (when there are no errors), the particle layout its boundary model asks for, and
@@ -236,7 +241,7 @@ fn lower_entities(
         }
     }
     let output = match output_e {
-        Some(e) => output::lower_output(cx, e)?,
+        Some(e) => output::lower_output(cx, e, options.scenario_dir.as_deref())?,
         None => OutputSettings { vtk: None, probe_csv: true, experiment: None },
     };
     let name = doc

@@ -2,7 +2,7 @@
 //! apart, probes in the fluid domain, spacing fine enough, particle count affordable.
 
 use super::context::Cx;
-use super::model::{BodyKind, BoundaryLayout, ProbeKind, Scene};
+use super::model::{BodyKind, BoundaryLayout, GateMotion, ProbeKind, Scene};
 use crate::math::Real;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 
@@ -144,7 +144,51 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
             cx.error(DiagnosticKind::ProbeOutside, spans.probes[i], format!("probe `{}` {problem}", p.name));
         }
     }
+    check_gate_speeds(cx, scene, spans);
     check_count(cx, scene, layout, spans);
+}
+
+/// The fastest a gate's plate moves [m/s]: its lift speed, or the steepest row of its table.
+fn gate_speed(motion: &GateMotion) -> Real {
+    match motion {
+        GateMotion::Instant => 0.0,
+        GateMotion::Lift { speed, .. } => *speed,
+        GateMotion::Table(rows) => rows
+            .windows(2)
+            .filter(|w| w[1].0 > w[0].0)
+            .map(|w| ((w[1].1 - w[0].1) / (w[1].0 - w[0].0)).abs())
+            .fold(0.0, Real::max),
+    }
+}
+
+/// A gate that moves faster than the sound speed outruns the pressure waves that push the water
+/// aside, and moves more than the Courant fraction of h in a step (the step is sized for the
+/// fluid, not for the gate): the water is dragged or left behind. The seed's fastest lift (its
+/// 50 ms case) is 6 m/s against a sound speed of 24 m/s.
+fn check_gate_speeds(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
+    let c = scene.fluid.sound_speed;
+    for (i, body) in scene.bodies.iter().enumerate() {
+        let BodyKind::Gate(g) = &body.kind else { continue };
+        let speed = gate_speed(&g.motion);
+        if speed > c {
+            cx.diags.push(
+                Diagnostic::warning(
+                    DiagnosticKind::InvalidValue,
+                    spans.bodies[i],
+                    format!(
+                        "gate `{}` moves at up to {speed:.3} m/s, faster than the sound speed {c:.3} m/s: it outruns \
+                         the pressure waves that move the water aside and travels more than the CFL share of h \
+                         in a step (the time step is sized for the fluid), so water is dragged or left behind",
+                        body.name
+                    ),
+                )
+                .with_hint(
+                    "check the motion's unit; a measured gate takes 0.05-0.1 s to clear a 0.3 m column (3-6 m/s), \
+                     and `motion = instant` removes it at t = 0",
+                ),
+            );
+        }
+    }
 }
 
 /// A cheap upper estimate of the particle count, before any particle is made.

@@ -4,7 +4,6 @@ mod build;
 mod checks;
 mod context;
 mod entities;
-mod estimates;
 mod fields;
 mod layout;
 mod model;
@@ -15,7 +14,6 @@ mod values;
 
 pub use build::{build, BuildOptions, BuildOutcome};
 pub use checks::MAX_PARTICLES;
-pub use estimates::{expected_time_step, StepLimit, BYTES_PER_BOUNDARY_PARTICLE, BYTES_PER_FLUID_PARTICLE};
 pub use layout::{PluginCatalog, PluginRole, SettingsVerdict};
 pub use model::*;
 pub use params::Override;

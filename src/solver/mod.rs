@@ -25,5 +25,5 @@ pub use rates::RateSummary;
 pub use simulation::Simulation;
 pub use stage_times::StageTimes;
 pub use state::{BoundaryState, FluidState, WallSite};
-pub use timestep::{time_step, StepLimit};
+pub use timestep::{expected_time_step, time_step, StepLimit};
 pub use view::StepView;

@@ -27,7 +27,36 @@ pub struct FluidState {
     pub drho: Vec<Stored>,
 }
 
+/// Bytes a vector's elements take.
+fn bytes_of<T>(v: &[T]) -> usize {
+    std::mem::size_of_val(v)
+}
+
 impl FluidState {
+    /// Bytes of one particle's state in these arrays as the solver allocates them;
+    /// `keeps_pressure`: whether `pressure` is stored (`Scene::reads_fluid_pressure`).
+    pub fn bytes_per_particle(keeps_pressure: bool) -> usize {
+        use std::mem::size_of;
+        let vectors = size_of::<Vec3>() + 4 * size_of::<StoredVec3>(); // pos; vel, pos_pred, vel_pred, acc
+        let scalars = size_of::<Real>() + 3 * size_of::<Stored>(); // rho; rho_pred, pressure_term, drho
+        size_of::<u32>() + vectors + scalars + if keeps_pressure { size_of::<Stored>() } else { 0 }
+    }
+
+    /// Bytes the arrays hold now (their lengths, not their capacities).
+    pub fn heap_bytes(&self) -> usize {
+        bytes_of(&self.id)
+            + bytes_of(&self.pos)
+            + bytes_of(&self.vel)
+            + bytes_of(&self.rho)
+            + bytes_of(&self.pos_pred)
+            + bytes_of(&self.vel_pred)
+            + bytes_of(&self.rho_pred)
+            + bytes_of(&self.pressure)
+            + bytes_of(&self.pressure_term)
+            + bytes_of(&self.acc)
+            + bytes_of(&self.drho)
+    }
+
     pub fn len(&self) -> usize {
         self.pos.len()
     }
@@ -83,6 +112,29 @@ pub struct BoundaryState {
 }
 
 impl BoundaryState {
+    /// Bytes of one particle's state in these arrays as the solver allocates them:
+    /// `evolves_density` for a model that joins the sums (density, pressure and rate arrays),
+    /// `gates_move` when a gate moves (rest heights kept).
+    pub fn bytes_per_particle(evolves_density: bool, gates_move: bool) -> usize {
+        use std::mem::size_of;
+        let always = 2 * size_of::<StoredVec3>() + size_of::<u32>() + size_of::<WallSite>(); // pos, normal, body, site
+        let density = size_of::<Real>() + 3 * size_of::<Stored>(); // rho; rho_pred, pressure, drho
+        always + if evolves_density { density } else { 0 } + if gates_move { size_of::<Stored>() } else { 0 }
+    }
+
+    /// Bytes the per-particle arrays hold now (the per-body velocities left out).
+    pub fn heap_bytes(&self) -> usize {
+        bytes_of(&self.pos)
+            + bytes_of(&self.rest_z)
+            + bytes_of(&self.normal)
+            + bytes_of(&self.body)
+            + bytes_of(&self.site)
+            + bytes_of(&self.rho)
+            + bytes_of(&self.rho_pred)
+            + bytes_of(&self.pressure)
+            + bytes_of(&self.drho)
+    }
+
     /// The velocity of particle k: its body's.
     #[inline(always)]
     pub fn velocity(&self, k: usize) -> StoredVec3 {

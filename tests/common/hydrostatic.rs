@@ -25,8 +25,9 @@ pub fn hydrostatic_balance(text: &str, boundary: &str, at: HydrostaticPoints) {
     let depth = at.depth;
     let (scene, mut sim) = simulation(text, &[&format!("boundary={boundary}"), "viscosity=0.05Pa*s"]);
     let tank = scene.tank.shape;
-    let mass0 = sim.fluid_mass();
     let n0 = sim.fluid.len();
+    let volume = |sim: &sphwave::solver::Simulation| sim.fluid.rho.iter().map(|r| sim.physics.mass / r).sum::<f64>();
+    let volume0 = volume(&sim);
     let (x, y) = (at.column.x, at.column.y);
     let mid = Vector3::new(x, y, depth / 2.0);
     let (mut p_sum, mut level_sum, mut samples) = (0.0, 0.0, 0);
@@ -92,6 +93,13 @@ pub fn hydrostatic_balance(text: &str, boundary: &str, at: HydrostaticPoints) {
         "{d}D {boundary}: |v|rms {rms_early} -> {rms_late}"
     );
     assert!((level - depth).abs() < scene.solver.spacing, "{d}D {boundary}: surface at {level} m");
-    assert_eq!(sim.fluid.len(), n0);
-    assert_eq!(sim.fluid_mass(), mass0, "mass is exactly conserved");
+    // Every particle kept, once: the cell sorts permute the state, they must not lose or
+    // duplicate anyone (the mass, m times the count, would not show a swap of the two).
+    let mut ids = sim.fluid.id.clone();
+    ids.sort_unstable();
+    assert!(ids.iter().copied().eq(0..n0 as u32), "{d}D {boundary}: particles lost or duplicated");
+    // The water's volume Σ m/ρ, which the continuity equation keeps, within the weak
+    // compressibility the sound speed allows (a drifting density would change it).
+    let drift = volume(&sim) / volume0 - 1.0;
+    assert!(drift.abs() < 0.01, "{d}D {boundary}: the volume Σ m/ρ drifted by {:.3} %", 100.0 * drift);
 }

@@ -10,7 +10,7 @@ use sphwave::solver::{ImageModel, Simulation};
 /// The checked scene of `text` with `sets` applied (`NAME=VALUE`); panics with the diagnostics.
 pub fn scene_of(text: &str, sets: &[&str], search: &PluginSearch) -> (Scene, sphwave::scene::BoundaryLayout) {
     let overrides = sets.iter().enumerate().map(|(i, s)| Override::parse(s, i).expect("override")).collect();
-    let options = BuildOptions { name: "test".into(), overrides, variant: None };
+    let options = BuildOptions { name: "test".into(), overrides, ..Default::default() };
     let catalog = HostCatalog { search: search.clone() };
     let c = check_scenario("test.wave", text.as_bytes(), &options, &catalog);
     match (c.scene, c.layout) {

@@ -6,8 +6,10 @@ use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::model::{Field, OutputSettings, VtkOutput};
 use crate::units::Dim;
+use std::path::Path;
 
-pub fn lower_output(cx: &mut Cx, e: &Entity) -> Option<OutputSettings> {
+/// The output settings; `scenario_dir`, when given, is where `experiment` must be found.
+pub fn lower_output(cx: &mut Cx, e: &Entity, scenario_dir: Option<&Path>) -> Option<OutputSettings> {
     let f = Fields::new(cx, &e.body, "the output", e.keyword.span, &["vtk", "csv", "experiment"]);
     let probe_csv = match f.get("csv") {
         Some(v) => cx.boolean(v, "csv")?,
@@ -18,7 +20,24 @@ pub fn lower_output(cx: &mut Cx, e: &Entity) -> Option<OutputSettings> {
         None => None,
     };
     let experiment = match f.get("experiment") {
-        Some(Value { kind: ValueKind::Text(path), .. }) => Some(path.clone()),
+        Some(Value { kind: ValueKind::Text(path), span }) => {
+            if let Some(dir) = scenario_dir {
+                let folder = dir.join(path);
+                if !folder.is_dir() {
+                    cx.diags.push(
+                        Diagnostic::error(
+                            DiagnosticKind::InvalidValue,
+                            *span,
+                            format!("no folder `{path}` beside the scenario (looked for {})", folder.display()),
+                        )
+                        .with_hint(
+                            "`experiment` is a folder of measured data relative to this scenario file                              (the format of data/spheric-test1/); remove the line to run without one",
+                        ),
+                    );
+                }
+            }
+            Some(path.clone())
+        }
         Some(v) => {
             return cx.fail(
                 Diagnostic::error(DiagnosticKind::WrongValueType, v.span, "`experiment` needs a folder in quotes")

@@ -1,4 +1,9 @@
-//! The whole front end in one call: bytes → text → syntax tree → checked scene.
+//! The whole front end in one call: bytes → text → syntax tree → checked scene, and the checks
+//! that need the solver's own formulas (how many steps the scene takes).
+
+mod step_count;
+
+pub use step_count::MAX_STEPS;
 
 use crate::scenario::{self, Diagnostic, SourceFile};
 use crate::scene::{self, BoundaryLayout, BuildOptions, PluginCatalog, Scene};
@@ -24,7 +29,16 @@ pub fn check_scenario(file_name: &str, bytes: &[u8], options: &BuildOptions, cat
     if diagnostics.iter().any(Diagnostic::is_error) {
         return Checked { source, scene: None, layout: None, diagnostics };
     }
-    let outcome = scene::build(&doc, options, catalog);
+    let mut outcome = scene::build(&doc, options, catalog);
     diagnostics.extend(outcome.diagnostics);
+    if let Some(scene) = &outcome.scene {
+        if let Some(d) = step_count::check(&doc, scene, options) {
+            let refused = d.is_error();
+            diagnostics.push(d);
+            if refused {
+                (outcome.scene, outcome.layout) = (None, None);
+            }
+        }
+    }
     Checked { source, scene: outcome.scene, layout: outcome.layout, diagnostics }
 }
