@@ -11,6 +11,7 @@ use std::process::{Command, Output};
 use common::scenes::scene_of;
 use sphwave::health::{HealthMonitor, Monitor};
 use sphwave::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginSearch};
+use sphwave::scene::{BoundaryLayout, Scene};
 use sphwave::solver::Simulation;
 
 const G: f64 = 9.81;
@@ -35,6 +36,18 @@ fn run(dir: &Path, text: &str, sets: &[&str], env: &[(&str, &Path)]) -> Output {
         command.env(k, v);
     }
     command.env("SPHWAVE_PROGRESS", "plain").output().expect("sphwave runs")
+}
+
+/// A simulation of `text` at t = 0, with the plugins it names (no symmetry planes).
+fn started(text: &str) -> (Scene, BoundaryLayout, Simulation) {
+    let search = PluginSearch::from_env();
+    let (scene, layout) = scene_of(text, &[], &search);
+    let filled = sphwave::particles::fill(&scene, &layout);
+    let env = plugin_env(&scene);
+    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
+    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
+    let sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    (scene, layout, sim)
 }
 
 /// Times of the frames listed in a run's `vtk/particles.pvd`, each checked to exist.
@@ -237,13 +250,7 @@ fn a_plugin_that_starts_writing_nan_stops_the_run_naming_it_and_keeps_its_output
 
 #[test]
 fn one_particle_past_the_density_limit_is_warned_of_a_share_of_the_fluid_stops_the_run() {
-    let search = PluginSearch::from_env();
-    let (scene, layout) = scene_of(&common::scenes::still_tank(0.1), &[], &search);
-    let filled = sphwave::particles::fill(&scene, &layout);
-    let env = plugin_env(&scene);
-    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
-    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let (scene, layout, mut sim) = started(&common::scenes::still_tank(0.1));
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
     sim.step().unwrap();
     // A splash droplet: one particle 30 % light.
@@ -265,14 +272,8 @@ fn still_water_compressed_by_its_own_weight_draws_no_density_warning() {
     // Issue 15, item 7. At c = 4 √(2 g H) the bottom of a still 0.2 m column is 2.9 % denser
     // than ρ0 under its own weight (Tait): |ρ/ρ0 − 1| passes the 1 % warning at once, though
     // nothing moves. Against the density at rest at each particle's depth it stays under.
-    let search = PluginSearch::from_env();
     let text = common::scenes::still_tank(0.2).replace("sound_speed = 10 x max_speed", "sound_speed = 4 x max_speed");
-    let (scene, layout) = scene_of(&text, &[], &search);
-    let filled = sphwave::particles::fill(&scene, &layout);
-    let env = plugin_env(&scene);
-    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
-    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let (scene, layout, mut sim) = started(&text);
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
     let mut warned = Vec::new();
     let mut compression: f64 = 0.0;
@@ -301,13 +302,7 @@ fn a_flow_that_compresses_the_water_is_still_warned_of() {
 #[test]
 fn a_time_step_already_collapsed_at_the_start_is_caught_against_the_scenes_expected_step() {
     // Issue 15, item 10: the first step is no yardstick when it is already tiny.
-    let search = PluginSearch::from_env();
-    let (scene, layout) = scene_of(&common::scenes::still_tank(0.1), &[], &search);
-    let filled = sphwave::particles::fill(&scene, &layout);
-    let env = plugin_env(&scene);
-    let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
-    let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let (scene, layout, mut sim) = started(&common::scenes::still_tank(0.1));
     let expected = sphwave::solver::expected_time_step(&scene).0;
     sim.dt = 1e-6 * expected;
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);

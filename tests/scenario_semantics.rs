@@ -306,15 +306,15 @@ fn thinness_is_judged_to_within_rounding_not_by_where_a_slab_sits() {
     // floating point some are 19.999999999999 mm and some 20.000000000001 mm; none is thinner
     // than two spacings, and a 19 mm slab is.
     let mut slabs = String::new();
-    for (i, (a, b)) in [("0.45", "0.47"), ("0.55", "0.57"), ("0.65", "0.67"), ("0.93", "0.95"), ("1.21", "1.23")]
-        .iter()
-        .enumerate()
+    for (i, (a, b)) in
+        [("0.45", "0.47"), ("0.55", "0.57"), ("0.65", "0.67"), ("0.93", "0.95"), ("1.21", "1.23")].iter().enumerate()
     {
         slabs.push_str(&format!("obstacle slab{i} {{ min = ({a}, 0.05, 0) m  max = ({b}, 0.15, 0.1) m }}\n"));
     }
     slabs.push_str("obstacle thin { min = (1.3, 0.05, 0) m  max = (1.319, 0.15, 0.1) m }\n");
     let text = BASE.replace("param dp = 12 mm", "param dp = 10 mm") + &slabs;
-    let thin: Vec<_> = findings_with_hints(&text).into_iter().filter(|f| f.0 == K::TooCoarse && f.4.contains("obstacle")).collect();
+    let thin: Vec<_> =
+        findings_with_hints(&text).into_iter().filter(|f| f.0 == K::TooCoarse && f.4.contains("obstacle")).collect();
     assert_eq!(thin.len(), 1, "{thin:#?}");
     assert!(thin[0].4.contains("`thin` is 19.0 mm thin"), "{thin:?}");
 }
@@ -322,12 +322,16 @@ fn thinness_is_judged_to_within_rounding_not_by_where_a_slab_sits() {
 #[test]
 fn a_missing_experiment_folder_is_an_error_at_its_line() {
     // Issue 15, item 6: the folder is looked up beside the scenario file.
-    let beside = BuildOptions { scenario_dir: Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")), ..options() };
+    let beside =
+        BuildOptions { scenario_dir: Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")), ..options() };
     assert!(findings(BASE, &beside).iter().all(|f| f.0 != K::InvalidValue), "{:?}", findings(BASE, &beside));
     let text = BASE.replace("\"../data/spheric-test1\"", "\"../data/spheric-tset1\"");
     let (line, col) = position_of(&text, "\"../data/spheric-tset1\"");
     let got = findings(&text, &beside);
-    assert!(got.iter().any(|&(k, l, c, s)| k == K::InvalidValue && (l, c) == (line, col) && s == Severity::Error), "{got:?}");
+    assert!(
+        got.iter().any(|&(k, l, c, s)| k == K::InvalidValue && (l, c) == (line, col) && s == Severity::Error),
+        "{got:?}"
+    );
     // A run folder's copy of the scenario (no folder to look beside) is not refused for it.
     assert!(findings(&text, &options()).iter().all(|f| f.3 != Severity::Error));
 }
@@ -339,7 +343,11 @@ fn a_gate_lifted_faster_than_sound_is_warned_of_with_the_reason() {
     let warned = |gate_time: &str| {
         let o = BuildOptions { overrides: vec![set(&format!("gate_time={gate_time}"))], ..options() };
         let checked = check_scenario("s", BASE.as_bytes(), &o, &catalog());
-        checked.diagnostics.into_iter().filter(|d| d.message.contains("faster than the sound speed")).collect::<Vec<_>>()
+        checked
+            .diagnostics
+            .into_iter()
+            .filter(|d| d.message.contains("faster than the sound speed"))
+            .collect::<Vec<_>>()
     };
     let fast = warned("1ms");
     assert_eq!(fast.len(), 1, "{fast:?}");
@@ -373,7 +381,8 @@ fn a_scene_that_needs_more_than_1e8_steps_is_refused_naming_the_value_that_limit
     assert!(d.message.contains("Courant"), "{}", d.message);
     assert_eq!(checked.source.line_col(d.span.start), position_of(BASE, "$sound_factor x max_speed"));
     // Lifted on request: a warning, and the scene.
-    let o = BuildOptions { overrides: vec![set("dp=30mm"), set("viscosity=1e30Pa*s")], no_step_limit: true, ..options() };
+    let o =
+        BuildOptions { overrides: vec![set("dp=30mm"), set("viscosity=1e30Pa*s")], no_step_limit: true, ..options() };
     let checked = check_scenario("s", BASE.as_bytes(), &o, &catalog());
     assert!(checked.scene.is_some());
     assert!(checked.diagnostics.iter().any(|d| d.kind == K::TooManySteps && d.severity == Severity::Warning));

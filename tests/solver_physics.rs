@@ -206,12 +206,12 @@ fn the_memory_estimate_check_prints_is_the_size_of_the_solvers_own_arrays() {
     // what a started simulation holds, for each wall model, with and without a moving gate and
     // the stored pressure.
     use sphwave::solver::{BoundaryState, FluidState};
-    let text = std::fs::read_to_string("scenarios/spheric_test1.wave").unwrap().replace("\"../data/spheric-test1\"", "\"data/spheric-test1\"");
-    for sets in [
-        vec!["dp=40mm"],
-        vec!["dp=40mm", "boundary=dynamic"],
-        vec!["dp=40mm", "boundary=dynamic", "gate_time=0.1s"],
-    ] {
+    let text = std::fs::read_to_string("scenarios/spheric_test1.wave")
+        .unwrap()
+        .replace("\"../data/spheric-test1\"", "\"data/spheric-test1\"");
+    for sets in
+        [vec!["dp=40mm"], vec!["dp=40mm", "boundary=dynamic"], vec!["dp=40mm", "boundary=dynamic", "gate_time=0.1s"]]
+    {
         let search = PluginSearch::from_env();
         let (scene, layout) = common::scenes::scene_of(&text, &sets, &search);
         let (_, sim) = simulation_with(&text, &sets, &search);

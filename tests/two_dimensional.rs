@@ -226,7 +226,11 @@ fn check_writes_a_2d_gauge_and_point_as_the_scenario_does() {
     let dir = std::env::temp_dir().join(format!("sphwave-2d-check-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("d.wave"), text).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sphwave")).arg("check").arg(dir.join("d.wave")).output().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .arg("check")
+        .arg(dir.join("d.wave"))
+        .output()
+        .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
     assert!(stdout.contains("free-surface height at x = 0.5 m"), "{stdout}");

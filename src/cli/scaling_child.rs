@@ -57,6 +57,9 @@ impl ChildRun<'_> {
         for s in self.changes.set.iter().chain([&self.spacing_set]) {
             args.extend(["--set".into(), s.clone()]);
         }
+        if self.changes.no_step_limit {
+            args.push("--no-step-limit".into());
+        }
         args.extend(["--steps".into(), self.steps.to_string(), "--warmup".into(), self.warmup.to_string()]);
         args.extend(["--threads".into(), self.threads.to_string(), "--json".into()]);
         args
@@ -91,7 +94,8 @@ mod tests {
 
     #[test]
     fn the_spacing_comes_after_the_other_changes_so_it_wins() {
-        let changes = ScenarioChanges { set: vec!["boundary=dynamic".into()], variant: Some("A".into()) };
+        let changes =
+            ScenarioChanges { set: vec!["boundary=dynamic".into()], variant: Some("A".into()), no_step_limit: false };
         let run = ChildRun {
             file: Path::new("s.wave"),
             changes: &changes,

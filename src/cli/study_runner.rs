@@ -53,7 +53,8 @@ impl Runner<'_> {
         planned
             .iter()
             .map(|run| {
-                let changes = ScenarioChanges { set: run.sets.clone(), variant: run.variant.clone(), no_step_limit: false };
+                let changes =
+                    ScenarioChanges { set: run.sets.clone(), variant: run.variant.clone(), no_step_limit: false };
                 match load_showing(&ScenarioArgs { file: self.file.to_path_buf(), changes }, false) {
                     Ok(l) => Ok(l.scene.params.iter().map(param_record).collect()),
                     Err(exit) => {
