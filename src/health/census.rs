@@ -22,7 +22,8 @@ pub struct Census {
     /// The largest |ρ/ρ0 − 1| and the particle that has it: how far from incompressible.
     pub density_error: (Real, usize),
     /// The largest |ρ/ρ_h − 1|, ρ_h the density at rest at the particle's depth, and the
-    /// particle that has it: the compression the flow adds to the water's own weight.
+    /// particle that has it: the compression the flow adds to the water's own weight. Only
+    /// particles that may be past `Bounds::departure_floor` are looked at (0 if none is).
     pub departure_from_rest: (Real, usize),
     /// How many particles are past the density limit.
     pub beyond_density_limit: usize,
@@ -58,9 +59,13 @@ pub struct Bounds<'a> {
     pub rho0: Real,
     /// |ρ/ρ0 − 1| past which a particle is counted.
     pub density_limit: Real,
-    /// The hydrostatic density of each particle's depth, and the free surface it is read from.
+    /// The hydrostatic density of each particle's depth, and the free surface it is read from
+    /// (empty: the departure from rest is not watched).
     pub columns: &'a WaterColumns,
     pub surface: &'a [Real],
+    /// Only a departure from rest above this is of interest (the warning level): a particle
+    /// that cannot be past it, by a bound that needs no column, is not looked up.
+    pub departure_floor: Real,
     pub gravity: Vec3,
     pub domain: &'a Aabb,
     pub walls: &'a WallSurfaces,
@@ -93,9 +98,14 @@ fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Rea
         if error > c.density_error.0 {
             c.density_error = (error, i);
         }
-        let departure = (r / (b.rho0 * b.columns.rest_density_factor(b.surface, p)) - 1.0).abs();
-        if departure > c.departure_from_rest.0 {
-            c.departure_from_rest = (departure, i);
+        // ρ0 ≤ ρ_h ≤ ρ0 f_max, so |ρ/ρ_h − 1| ≤ max(ρ/ρ0 − 1, 1 − ρ/(ρ0 f_max)).
+        let ratio = r / b.rho0;
+        let bound = (ratio - 1.0).max(1.0 - ratio / b.columns.largest_factor());
+        if !b.surface.is_empty() && bound > b.departure_floor {
+            let departure = (ratio / b.columns.rest_density_factor(b.surface, p) - 1.0).abs();
+            if departure > c.departure_from_rest.0 {
+                c.departure_from_rest = (departure, i);
+            }
         }
         c.beyond_density_limit += usize::from(error > b.density_limit);
         if !b.domain.contains_closed(p, 0.0) {

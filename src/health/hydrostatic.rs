@@ -19,7 +19,8 @@ const CHUNK: usize = 4096;
 #[derive(Debug, Clone)]
 pub struct WaterColumns {
     min: (Real, Real),
-    width: Real,
+    /// 1 / the columns' width [1/m].
+    per_width: Real,
     counts: (usize, usize),
     /// g / c² [1/m]; 0 when gravity does not point down (no hydrostatic part then).
     g_over_c2: Real,
@@ -38,7 +39,7 @@ impl WaterColumns {
         let floor = tank.min.z;
         WaterColumns {
             min: (tank.min.x, tank.min.y),
-            width,
+            per_width: 1.0 / width,
             counts: (count(tank.min.x, tank.max.x), count(tank.min.y, tank.max.y)),
             g_over_c2: if down { -g.z / (scene.fluid.sound_speed * scene.fluid.sound_speed) } else { 0.0 },
             deepest: scene.water.iter().map(|w| w.region.max.z - floor).fold(0.0, Real::max),
@@ -46,7 +47,7 @@ impl WaterColumns {
     }
 
     fn column(&self, p: &Vec3) -> usize {
-        let index = |x: Real, lo: Real, n: usize| (((x - lo) / self.width).floor().max(0.0) as usize).min(n - 1);
+        let index = |x: Real, lo: Real, n: usize| (((x - lo) * self.per_width).max(0.0) as usize).min(n - 1);
         index(p.x, self.min.0, self.counts.0) * self.counts.1 + index(p.y, self.min.1, self.counts.1)
     }
 
@@ -75,6 +76,11 @@ impl WaterColumns {
                     a
                 },
             )
+    }
+
+    /// The largest ρ_h / ρ0 any particle can have: at the deepest water's depth.
+    pub fn largest_factor(&self) -> Real {
+        1.0 + self.g_over_c2 * self.deepest
     }
 
     /// ρ_h / ρ0 at `p`, given the columns' `surface`.

@@ -86,12 +86,16 @@ impl HealthMonitor {
     }
 
     fn census(&self, sim: &Simulation) -> Census {
-        let surface = self.columns.surface(&sim.fluid.pos);
+        // The density at rest at each depth serves the density warning only, which is given
+        // once: after it, or when no particle could be past it, the free surface is not read.
+        let watch_departure = !self.warned.contains(&Monitor::Density);
+        let surface = if watch_departure { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
         let bounds = Bounds {
             rho0: self.rho0,
             density_limit: self.limits.density_limit,
             columns: &self.columns,
             surface: &surface,
+            departure_floor: self.limits.density_warning,
             gravity: self.gravity,
             domain: &self.domain,
             walls: &self.walls,
