@@ -232,3 +232,26 @@ fn the_memory_estimate_check_prints_is_the_size_of_the_solvers_own_arrays() {
     let per_fluid = FluidState::bytes_per_particle(true);
     assert!(per_fluid == 100 || cfg!(feature = "f64-fields"), "{per_fluid} B");
 }
+
+#[test]
+fn every_fluid_particle_is_kept_once_through_the_cell_sorts_of_a_dam_break() {
+    // Issue 15, item 9: the check that replaced `fluid_mass() == mass0` (m times the count,
+    // true by construction). 300 steps of Test 1 at 30 mm re-sort the water every step while
+    // the column collapses; the SPH volume Σ m/ρ stays within the weak compressibility.
+    use common::hydrostatic::{assert_every_particle_kept_once, water_volume};
+    let text = std::fs::read_to_string("scenarios/spheric_test1.wave")
+        .unwrap()
+        .replace("\"../data/spheric-test1\"", "\"data/spheric-test1\"");
+    let (_, mut sim) = simulation(&text, &["dp=30mm"]);
+    let (n0, volume0) = (sim.fluid.len(), water_volume(&sim));
+    for _ in 0..300 {
+        sim.step().unwrap();
+    }
+    assert_every_particle_kept_once(&sim, n0);
+    let drift = water_volume(&sim) / volume0 - 1.0;
+    assert!(drift.abs() < 0.02, "the volume Σ m/ρ drifted by {:.3} %", 100.0 * drift);
+    // And the check can fail: one particle written over another is caught.
+    sim.fluid.id[1] = sim.fluid.id[0];
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| assert_every_particle_kept_once(&sim, n0)));
+    assert!(caught.is_err());
+}

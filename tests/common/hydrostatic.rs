@@ -26,8 +26,7 @@ pub fn hydrostatic_balance(text: &str, boundary: &str, at: HydrostaticPoints) {
     let (scene, mut sim) = simulation(text, &[&format!("boundary={boundary}"), "viscosity=0.05Pa*s"]);
     let tank = scene.tank.shape;
     let n0 = sim.fluid.len();
-    let volume = |sim: &sphwave::solver::Simulation| sim.fluid.rho.iter().map(|r| sim.physics.mass / r).sum::<f64>();
-    let volume0 = volume(&sim);
+    let volume0 = water_volume(&sim);
     let (x, y) = (at.column.x, at.column.y);
     let mid = Vector3::new(x, y, depth / 2.0);
     let (mut p_sum, mut level_sum, mut samples) = (0.0, 0.0, 0);
@@ -93,13 +92,23 @@ pub fn hydrostatic_balance(text: &str, boundary: &str, at: HydrostaticPoints) {
         "{d}D {boundary}: |v|rms {rms_early} -> {rms_late}"
     );
     assert!((level - depth).abs() < scene.solver.spacing, "{d}D {boundary}: surface at {level} m");
-    // Every particle kept, once: the cell sorts permute the state, they must not lose or
-    // duplicate anyone (the mass, m times the count, would not show a swap of the two).
-    let mut ids = sim.fluid.id.clone();
-    ids.sort_unstable();
-    assert!(ids.iter().copied().eq(0..n0 as u32), "{d}D {boundary}: particles lost or duplicated");
+    assert_every_particle_kept_once(&sim, n0);
     // The water's volume Σ m/ρ, which the continuity equation keeps, within the weak
     // compressibility the sound speed allows (a drifting density would change it).
-    let drift = volume(&sim) / volume0 - 1.0;
+    let drift = water_volume(&sim) / volume0 - 1.0;
     assert!(drift.abs() < 0.01, "{d}D {boundary}: the volume Σ m/ρ drifted by {:.3} %", 100.0 * drift);
+}
+
+/// The water's volume as SPH counts it, Σ m/ρ [m³].
+pub fn water_volume(sim: &sphwave::solver::Simulation) -> f64 {
+    sim.fluid.rho.iter().map(|r| sim.physics.mass / r).sum()
+}
+
+/// Every fluid particle of the `n0` at the start is there once: the cell sorts permute the
+/// state every step and must neither lose nor duplicate anyone (the mass, m times the count,
+/// would not show a particle duplicated in place of another).
+pub fn assert_every_particle_kept_once(sim: &sphwave::solver::Simulation, n0: usize) {
+    let mut ids = sim.fluid.id.clone();
+    ids.sort_unstable();
+    assert!(ids.iter().copied().eq(0..n0 as u32), "particles lost or duplicated: {} ids, {n0} at the start", ids.len());
 }
