@@ -306,7 +306,7 @@ fn degenerate_spacing_fills_nothing_and_does_not_panic() {
 }
 
 #[test]
-fn obstacle_too_thin_for_all_layers_stops_and_warns() {
+fn obstacle_too_thin_for_all_layers_stops_and_warns_naming_the_obstacle() {
     // 30 mm at dp = 10 mm: layer 0 is 20 mm wide, layer 1 would be 0 mm.
     let thin = BodyKind::Obstacle { shape: aabb([0.5, 0.2, 0.0], [0.53, 0.3, 0.75]) };
     let water = (aabb([0.0; 3], [1.0, 0.5, 0.2]), false);
