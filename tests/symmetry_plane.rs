@@ -106,3 +106,22 @@ fn a_plane_off_the_tank_face_or_a_wall_model_as_its_model_is_refused_in_words() 
     let as_wall = half.replace("boundary = $boundary", "boundary = mirror");
     assert!(first_error(&as_wall).contains("not a wall"), "{}", first_error(&as_wall));
 }
+
+#[test]
+fn two_perpendicular_symmetry_planes_are_refused_with_the_reason() {
+    // The doubly reflected images near their common edge are not made: refused, in words.
+    let half = std::fs::read_to_string(common::repo_root().join("scenarios/symmetric_column_half.wave")).unwrap();
+    let quarter = half.replace(
+        "symmetry centre_line {",
+        "symmetry upstream { normal = x  at = 0 m  model = mirror }\nsymmetry centre_line {",
+    );
+    let error = first_error(&quarter);
+    assert!(error.contains("meet at right angles") && error.contains("reflected across both"), "{error}");
+    // Two parallel planes (the two ends of a 2D tank) are not affected.
+    let whole = std::fs::read_to_string(common::repo_root().join(HALF)).unwrap();
+    let both_ends = whole
+        .replace("symmetry centre {", "symmetry far_end { normal = x  at = 0.6 m  model = mirror }\nsymmetry centre {");
+    let options = BuildOptions { name: "test".into(), ..Default::default() };
+    let checked = check_scenario("case.wave", both_ends.as_bytes(), &options, &HostCatalog::from_env());
+    assert!(checked.diagnostics.iter().all(|d| !d.message.contains("right angles")), "{:?}", checked.diagnostics);
+}

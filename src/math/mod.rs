@@ -10,7 +10,8 @@ pub type Vec3 = nalgebra::Vector3<Real>;
 /// their memory and the bandwidth of the pair loop; positions and densities at the start of the
 /// step stay f64, because they accumulate increments far below their own size over 10⁵ steps.
 /// Build with `--features f64-fields` to store every field in f64 (the accuracy check of
-/// docs/performance.md compares the two). Arithmetic is done in `Real` either way.
+/// docs/performance.md compares the two). The fluid pair loop computes in `Stored`; the wall
+/// pass, the integrator and every accumulated sum in `Real`.
 #[cfg(not(feature = "f64-fields"))]
 pub type Stored = f32;
 #[cfg(feature = "f64-fields")]

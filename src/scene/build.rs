@@ -205,6 +205,31 @@ fn lower_entities(
                 );
                 continue;
             }
+            // Near the edge where two perpendicular planes meet the fluid would need the images
+            // reflected across both; they are not made, so such a pair is refused.
+            if let Some((first, first_span)) =
+                planes.iter().find(|(p, _): &&(super::model::SymmetryPlane, Span)| p.axis != plane.axis)
+            {
+                cx.diags.push(
+                    Diagnostic::error(
+                        DiagnosticKind::InvalidValue,
+                        e.labels[0].span,
+                        format!(
+                            "symmetry planes `{}` (normal to {}) and `{}` (normal to {}) meet at right angles, which sphwave does not support",
+                            first.name,
+                            ["x", "y"][first.axis],
+                            plane.name,
+                            ["x", "y"][plane.axis]
+                        ),
+                    )
+                    .with_label(*first_span, "the other plane")
+                    .with_hint(
+                        "near their common edge the fluid would need its images reflected across both planes, which are \
+                         not made: keep one plane and model the scene's other half",
+                    ),
+                );
+                continue;
+            }
             planes.push((plane, span));
         }
     }

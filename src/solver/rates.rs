@@ -93,7 +93,12 @@ pub fn fluid_rates(
     let started = std::time::Instant::now();
     let pairs = fluid_pair_sums(&pair_inputs, &mut fluid.acc, &mut fluid.drho);
     let fluid_pairs_time = started.elapsed();
-    let fields: FluidFields = (&fluid.pos_pred, &fluid.vel_pred, &fluid.rho_pred, &fluid.pressure_term);
+    let fields = PredictedFluid {
+        pos: &fluid.pos_pred,
+        vel: &fluid.vel_pred,
+        rho: &fluid.rho_pred,
+        pressure_term: &fluid.pressure_term,
+    };
     wall_continuity.resize_with(fluid.acc.len().div_ceil(CHUNK), WallContinuity::default);
     let outs: Vec<Result<ChunkOut, String>> = fluid
         .acc
@@ -120,8 +125,16 @@ pub fn fluid_rates(
     Ok(summary)
 }
 
-/// The predicted fluid state the wall pass reads: positions, velocities, densities, P/ρ².
-type FluidFields<'a> = (&'a [StoredVec3], &'a [StoredVec3], &'a [Stored], &'a [Stored]);
+/// The predicted fluid state the wall pass reads, by name (four slices of two types could be
+/// swapped silently in a tuple).
+#[derive(Clone, Copy)]
+struct PredictedFluid<'a> {
+    pos: &'a [StoredVec3],
+    vel: &'a [StoredVec3],
+    rho: &'a [Stored],
+    /// P/ρ² of each particle.
+    pressure_term: &'a [Stored],
+}
 
 /// Add the wall terms and gravity to the fluid–fluid sums of one chunk of fluid particles, and
 /// list the chunk's wall continuity terms in `continuity`.
@@ -130,7 +143,7 @@ fn chunk_wall_rates(
     acc: &mut [StoredVec3],
     drho: &mut [Stored],
     continuity: &mut WallContinuity,
-    (pos, vel, rho, pressure_term): FluidFields,
+    PredictedFluid { pos, vel, rho, pressure_term }: PredictedFluid,
     inputs: &RateInputs,
 ) -> Result<ChunkOut, String> {
     let ph = inputs.physics;
