@@ -130,9 +130,10 @@ fn a_score_that_drifts_from_the_checker_is_caught() {
     assert!(caught.is_err(), "a 0.1 % drift in the impulse went unnoticed");
 }
 
-/// A run folder of Test 1 at 30 mm whose column force is the recorded history.
-fn run_folder_with_the_recorded_force() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("score-run-{}", std::process::id()));
+/// A run folder of Test 1 at 30 mm whose column force is the recorded history; `tag` keeps the
+/// folders of tests running at once apart.
+fn run_folder_with_the_recorded_force(tag: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("score-run-{tag}-{}", std::process::id()));
     let out = Command::new(env!("CARGO_BIN_EXE_sphwave"))
         .current_dir(root())
         .args(["run", "scenarios/spheric_test1.wave", "--set", "dp=30mm", "--until", "0.02s", "--force", "--out"])
@@ -147,7 +148,7 @@ fn run_folder_with_the_recorded_force() -> PathBuf {
 
 #[test]
 fn sphwave_score_json_gives_the_checkers_figures() {
-    let dir = run_folder_with_the_recorded_force();
+    let dir = run_folder_with_the_recorded_force("json");
     for (shift, file) in SHIFTS {
         // From another working directory: the run's manifest says where its experiment is.
         let out = Command::new(env!("CARGO_BIN_EXE_sphwave"))
@@ -196,4 +197,28 @@ fn the_live_checker_is_the_one_the_committed_outputs_came_from() {
         assert_json_agrees(&format!("live checker --shift {shift}"), &live, &committed(file), 1e-12);
         assert_agree(&ours(if shift == "auto" { Shift::AlignArrivals } else { Shift::Seconds(0.0) }), &live);
     }
+}
+
+#[test]
+fn sphwave_score_refuses_what_it_cannot_score_in_words() {
+    let score = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_sphwave")).arg("score").args(args).output().unwrap();
+        (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned())
+    };
+    let empty = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("score-empty-{}", std::process::id()));
+    std::fs::create_dir_all(&empty).unwrap();
+    let (code, message) = score(&[empty.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{message}");
+    assert!(message.contains("is not a run folder"), "{message}");
+    let dir = run_folder_with_the_recorded_force("refused");
+    let (code, message) = score(&[dir.to_str().unwrap(), "--probe", "column"]);
+    assert_eq!(code, Some(2), "{message}");
+    assert!(message.contains("no force probe `column`") && message.contains("column_force"), "{message}");
+    let (code, message) = score(&[dir.to_str().unwrap(), "--shift", "soon"]);
+    assert_eq!(code, Some(2), "{message}");
+    assert!(message.contains("--shift takes `auto` or a number"), "{message}");
+    let (code, message) = score(&[dir.to_str().unwrap(), "--experiment", empty.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{message}");
+    assert!(message.contains("holds no measured force"), "{message}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
