@@ -2,7 +2,8 @@
 //!
 //! Layers, bottom to top (an arrow only points down): `math`, `units` → `scenario` (text to
 //! syntax tree and diagnostics) → `scene` (checked, typed scene) → `particles` (filling) →
-//! `solver` (stepping, with `plugin` filling its two slots) → `probes`, `output` → `cli`. See `docs/ARCHITECTURE.md`.
+//! `solver` (stepping, with `plugin` filling its two slots) → `probes`, `output`, `health` →
+//! `session` (plugins, start, the one step loop) → `cli`. See `docs/ARCHITECTURE.md`.
 
 pub mod checkpoint;
 pub mod cli;
@@ -17,6 +18,7 @@ pub mod plugin;
 pub mod probes;
 pub mod scenario;
 pub mod scene;
+pub mod session;
 pub mod signal;
 pub mod solver;
 pub mod units;

@@ -8,6 +8,7 @@ use super::setup::{load_plugins, set_threads, start_simulation};
 use super::Exit;
 use crate::health::{failure_text, HealthMonitor};
 use crate::particles::fill;
+use crate::session::{drive, Bare, End, RunEnd};
 use crate::solver::Simulation;
 use std::time::Instant;
 
@@ -66,15 +67,15 @@ pub fn bench(args: &BenchArgs) -> Exit {
 
 /// `n` steps past the scenario's end time if need be: a bench times the solver, not the story.
 fn take_steps(sim: &mut Simulation, health: &mut HealthMonitor, n: u64) -> Result<(), Exit> {
-    for _ in 0..n {
-        sim.step().map_err(|e| {
+    match drive(End::Steps(n), &mut Bare { sim, health: Some(health) }) {
+        RunEnd::Completed | RunEnd::Interrupted => Ok(()),
+        RunEnd::Failed(e) => {
             eprintln!("error: the run failed: {e}");
-            Exit::RunFailed
-        })?;
-        if let Err(f) = health.check(sim) {
+            Err(Exit::RunFailed)
+        }
+        RunEnd::Unstable(f) => {
             eprint!("{}", failure_text(&f));
-            return Err(Exit::Unstable);
+            Err(Exit::Unstable)
         }
     }
-    Ok(())
 }

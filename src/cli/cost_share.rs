@@ -17,6 +17,7 @@ use crate::health::HealthMonitor;
 use crate::output::vtk::VtkWriter;
 use crate::particles::fill;
 use crate::probes::ProbeSet;
+use crate::session::{drive, Bare, End, RunEnd, RunHooks};
 use crate::solver::Simulation;
 
 /// Which of the scene's own parts a timed run includes.
@@ -90,29 +91,20 @@ fn timed_run(args: &BenchArgs, loaded: &Loaded, parts: Parts, folder: &Path) -> 
         false => None,
     };
     let mut health = parts.health.then(|| HealthMonitor::new(scene, &loaded.layout, &sim));
-    for _ in 0..args.warmup {
-        sim.step().map_err(|e| e.to_string())?;
-    }
-    let mut t = Timed::default();
+    outcome(drive(End::Steps(args.warmup), &mut Bare { sim: &mut sim, health: None }))?;
+    let health_before = health.as_ref().map_or(Duration::ZERO, HealthMonitor::time_spent);
+    let mut hooks = TimedParts {
+        sim: &mut sim,
+        health: health.as_mut(),
+        vtk: vtk.as_mut(),
+        probes: probes.as_mut(),
+        vtk_time: Duration::ZERO,
+        probes_time: Duration::ZERO,
+    };
     let started = Instant::now();
-    for _ in 0..args.steps {
-        if let Some(vtk) = vtk.as_mut() {
-            let at = Instant::now();
-            vtk.write_frame(&sim).map_err(|e| e.to_string())?;
-            t.vtk += at.elapsed();
-        }
-        step(&mut sim)?;
-        if let Some(health) = health.as_mut() {
-            let at = Instant::now();
-            health.check(&sim).map_err(|f| f.message)?;
-            t.health += at.elapsed();
-        }
-        if let Some(probes) = probes.as_mut() {
-            let at = Instant::now();
-            probes.sample(&sim.view()).map_err(|e| e.to_string())?;
-            t.probes += at.elapsed();
-        }
-    }
+    outcome(drive(End::Steps(args.steps), &mut hooks))?;
+    let mut t = Timed { vtk: hooks.vtk_time, probes: hooks.probes_time, ..Timed::default() };
+    t.health = health.as_ref().map_or(Duration::ZERO, |h| h.time_spent() - health_before);
     if let Some(probes) = probes.as_mut() {
         probes.flush().map_err(|e| e.to_string())?;
     }
@@ -122,8 +114,48 @@ fn timed_run(args: &BenchArgs, loaded: &Loaded, parts: Parts, folder: &Path) -> 
     Ok(t)
 }
 
-fn step(sim: &mut Simulation) -> Result<(), String> {
-    sim.step().map_err(|e| e.to_string())
+/// The parts a timed run includes, each timed where it runs: a VTK frame before each step, the
+/// probes after it (the health monitor keeps its own clock).
+struct TimedParts<'a> {
+    sim: &'a mut Simulation,
+    health: Option<&'a mut HealthMonitor>,
+    vtk: Option<&'a mut VtkWriter>,
+    probes: Option<&'a mut ProbeSet>,
+    vtk_time: Duration,
+    probes_time: Duration,
+}
+
+impl RunHooks for TimedParts<'_> {
+    fn simulation(&mut self) -> (&mut Simulation, Option<&mut HealthMonitor>) {
+        (self.sim, self.health.as_deref_mut())
+    }
+
+    fn before_step(&mut self) -> Result<(), String> {
+        if let Some(vtk) = self.vtk.as_mut() {
+            let at = Instant::now();
+            vtk.write_frame(self.sim).map_err(|e| e.to_string())?;
+            self.vtk_time += at.elapsed();
+        }
+        Ok(())
+    }
+
+    fn after_step(&mut self) -> Result<(), String> {
+        if let Some(probes) = self.probes.as_mut() {
+            let at = Instant::now();
+            probes.sample(&self.sim.view()).map_err(|e| e.to_string())?;
+            self.probes_time += at.elapsed();
+        }
+        Ok(())
+    }
+}
+
+/// A loop's end as this command reports it: a failure or an unstable run is an error.
+fn outcome(end: RunEnd) -> Result<(), String> {
+    match end {
+        RunEnd::Completed | RunEnd::Interrupted => Ok(()),
+        RunEnd::Failed(e) => Err(e),
+        RunEnd::Unstable(f) => Err(f.message),
+    }
 }
 
 /// Frames written into `folder/vtk`.

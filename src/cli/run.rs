@@ -12,8 +12,10 @@ use super::run_session::{fresh, resumed, Session};
 use super::run_summary::{summary_of_run, RunReport};
 use super::setup::set_threads;
 use super::Exit;
-use crate::health::{failure_text, Failure};
+use crate::health::{failure_text, Failure, HealthMonitor, Warning};
 use crate::output::{write_atomically, RunStatus};
+use crate::session::{self, End, RunEnd, RunHooks};
+use crate::solver::Simulation;
 use crate::units::{parse_unit, Dim};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -77,60 +79,30 @@ fn drive(s: &mut Session, args: &RunArgs, until: Option<f64>, every: Option<Dura
     let particle_count = s.sim.fluid.len() + s.sim.boundary.len();
     let mut progress = Progress::new(end, particle_count);
     let started = Instant::now();
-    let mut last_checkpoint = Instant::now();
-    let status = loop {
-        if let Err(e) = s.vtk.write_frame(&s.sim) {
-            break RunStatus::Failed(format!("writing VTK output: {e}"));
+    let mut recorder = Recorder {
+        s: &mut *s,
+        progress: &mut progress,
+        stop: &stop,
+        every,
+        last_checkpoint: Instant::now(),
+        started,
+        end,
+    };
+    let status = match session::drive(End::Time(end), &mut recorder) {
+        RunEnd::Completed => RunStatus::Completed,
+        RunEnd::Interrupted => RunStatus::Interrupted,
+        RunEnd::Failed(why) => RunStatus::Failed(why),
+        RunEnd::Unstable(f) => {
+            let status = RunStatus::Failed(format!(
+                "{}: {} (step {}, t = {:.6} s)",
+                f.monitor.name(),
+                f.message,
+                f.step,
+                f.time_s
+            ));
+            failure = Some(f);
+            status
         }
-        if s.sim.time >= end - 1e-12 {
-            break RunStatus::Completed;
-        }
-        if stop.load(Ordering::SeqCst) {
-            break RunStatus::Interrupted;
-        }
-        s.sim.land_on(end);
-        if let Err(e) = s.sim.step() {
-            break RunStatus::Failed(e.to_string());
-        }
-        // The failing state is sampled too: the probes then end where the run did.
-        let verdict = s.health.check(&s.sim);
-        if let Err(e) = s.probes.sample(&s.sim.view()) {
-            break RunStatus::Failed(format!("writing probes: {e}"));
-        }
-        if let (Some(log), Some(r)) = (s.health_log.as_mut(), s.health.last_record()) {
-            let row =
-                [r.time_s, r.step as f64, r.dt_s, r.density_error, r.energy_drift, r.crossed as f64, r.outside as f64];
-            if let Err(e) = log.row(&row) {
-                break RunStatus::Failed(format!("writing health.csv: {e}"));
-            }
-        }
-        match verdict {
-            Ok(warnings) => {
-                for w in warnings {
-                    let line = format!("t = {:.6} s: {}: {}", w.time_s, w.monitor.name(), w.message);
-                    progress.note(&format!("warning: {line}"));
-                    s.manifest.run.warnings.push(line);
-                }
-            }
-            Err(f) => {
-                let status = RunStatus::Failed(format!(
-                    "{}: {} (step {}, t = {:.6} s)",
-                    f.monitor.name(),
-                    f.message,
-                    f.step,
-                    f.time_s
-                ));
-                failure = Some(f);
-                break status;
-            }
-        }
-        if every.is_some_and(|e| last_checkpoint.elapsed() >= e) {
-            if let Err(e) = write_checkpoint(s, s.wall_before + started.elapsed().as_secs_f64(), end) {
-                break RunStatus::Failed(format!("writing the checkpoint: {e}"));
-            }
-            last_checkpoint = Instant::now();
-        }
-        progress.update(s.sim.time, s.sim.steps, s.sim.dt, s.sim.dt_limit);
     };
     progress.finish();
     let wall = s.wall_before + started.elapsed().as_secs_f64();
@@ -221,6 +193,62 @@ fn drive(s: &mut Session, args: &RunArgs, until: Option<f64>, every: Option<Dura
             Exit::RunFailed
         }
         RunStatus::Running => Exit::Internal,
+    }
+}
+
+/// What a run records around each step: a VTK frame before it (at the output times), the
+/// probes and the health log after it (the failing state too), the monitor's warnings, a
+/// checkpoint every `every` of wall time, the progress line.
+struct Recorder<'a> {
+    s: &'a mut Session,
+    progress: &'a mut Progress,
+    stop: &'a AtomicBool,
+    every: Option<Duration>,
+    last_checkpoint: Instant,
+    started: Instant,
+    end: f64,
+}
+
+impl RunHooks for Recorder<'_> {
+    fn simulation(&mut self) -> (&mut Simulation, Option<&mut HealthMonitor>) {
+        (&mut self.s.sim, Some(&mut self.s.health))
+    }
+
+    fn before_step(&mut self) -> Result<(), String> {
+        self.s.vtk.write_frame(&self.s.sim).map_err(|e| format!("writing VTK output: {e}"))
+    }
+
+    fn stop_requested(&self) -> bool {
+        self.stop.load(Ordering::SeqCst)
+    }
+
+    fn after_step(&mut self) -> Result<(), String> {
+        self.s.probes.sample(&self.s.sim.view()).map_err(|e| format!("writing probes: {e}"))?;
+        if let (Some(log), Some(r)) = (self.s.health_log.as_mut(), self.s.health.last_record()) {
+            let row =
+                [r.time_s, r.step as f64, r.dt_s, r.density_error, r.energy_drift, r.crossed as f64, r.outside as f64];
+            log.row(&row).map_err(|e| format!("writing health.csv: {e}"))?;
+        }
+        Ok(())
+    }
+
+    fn warned(&mut self, warnings: Vec<Warning>) {
+        for w in warnings {
+            let line = format!("t = {:.6} s: {}: {}", w.time_s, w.monitor.name(), w.message);
+            self.progress.note(&format!("warning: {line}"));
+            self.s.manifest.run.warnings.push(line);
+        }
+    }
+
+    fn continuing(&mut self) -> Result<(), String> {
+        if self.every.is_some_and(|e| self.last_checkpoint.elapsed() >= e) {
+            let wall = self.s.wall_before + self.started.elapsed().as_secs_f64();
+            write_checkpoint(self.s, wall, self.end).map_err(|e| format!("writing the checkpoint: {e}"))?;
+            self.last_checkpoint = Instant::now();
+        }
+        let sim = &self.s.sim;
+        self.progress.update(sim.time, sim.steps, sim.dt, sim.dt_limit);
+        Ok(())
     }
 }
 
