@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use super::args::{RunArgs, ScenarioArgs, ScenarioChanges};
 use super::load::{load, load_run_copy, Loaded};
 use super::plot::experiment_for;
+use super::run_checkpoint::{read_parts, RestoredParts};
 use super::setup::{load_plugins, start_simulation};
 use super::summary::print_summary;
 use super::Exit;
@@ -157,13 +158,8 @@ pub fn resumed(dir: &Path) -> Result<Session, Exit> {
     let folder = RunFolder::existing(dir);
     let mut d = Decoder::new(&payload);
     let refuse = |e: String| fail(format!("{} cannot be resumed: {e}", path.display()), Exit::Usage);
-    sim.restore(&mut d).map_err(refuse)?;
-    let probes = ProbeSet::resume(&scene, folder.root(), &mut d).map_err(refuse)?;
-    let vtk = VtkWriter::resume(&scene, folder.root(), &mut d).map_err(refuse)?;
-    let mut health = HealthMonitor::new(&scene, &layout, &sim);
-    health.restore(&mut d).map_err(refuse)?;
-    let log_len = d.u64().map_err(refuse)?;
-    let health_log = health_log(&scene, folder.root(), Some(log_len)).map_err(|e| refuse(e.to_string()))?;
+    let RestoredParts { probes, vtk, health, health_log } =
+        read_parts(&mut d, &scene, &layout, folder.root(), &mut sim).map_err(refuse)?;
     if !d.finished() {
         return Err(refuse("bytes are left over after the last part".into()));
     }
@@ -190,7 +186,7 @@ pub fn resumed(dir: &Path) -> Result<Session, Exit> {
 
 /// `health.csv` when the scene asks for it (`health { log = true }`): new, or cut back to the
 /// length a checkpoint saw.
-fn health_log(scene: &Scene, root: &Path, resume_at: Option<u64>) -> std::io::Result<Option<CsvWriter>> {
+pub(super) fn health_log(scene: &Scene, root: &Path, resume_at: Option<u64>) -> std::io::Result<Option<CsvWriter>> {
     if !(scene.solver.health.enabled && scene.solver.health.log) {
         return Ok(None);
     }
