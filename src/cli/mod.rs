@@ -2,10 +2,7 @@
 
 mod args;
 mod bench;
-mod bench_report;
 mod check;
-mod cost_accuracy;
-mod cost_share;
 mod load;
 mod markdown;
 mod performance_page;
@@ -13,21 +10,11 @@ mod plot;
 mod progress;
 mod render;
 mod run;
-mod run_checkpoint;
-mod run_session;
-mod run_summary;
 mod scaling;
-mod scaling_child;
-mod scaling_report;
 mod score;
 mod setup;
 mod stability;
-mod stability_report;
 mod study;
-mod study_plan;
-mod study_report;
-mod study_reuse;
-mod study_runner;
 mod summary;
 mod this_executable;
 

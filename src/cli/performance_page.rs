@@ -15,10 +15,10 @@ use std::path::{Path, PathBuf};
 use serde::de::DeserializeOwned;
 
 use super::args::PerformancePageArgs;
-use super::bench_report::BenchReport;
+use super::bench::BenchReport;
 use super::markdown::{count, rate, significant, table, Align};
-use super::scaling_report::ScalingReport;
 use super::Exit;
+use crate::cli::scaling::report::ScalingReport;
 use crate::output::write_atomically;
 
 const MARKER_START: &str = "<!-- sphwave:";

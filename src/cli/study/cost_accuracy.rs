@@ -8,8 +8,8 @@
 
 use std::path::Path;
 
-use super::markdown::{count, signed_percent, table, Align};
-use super::study_report::VariantRun;
+use crate::cli::markdown::{count, signed_percent, table, Align};
+use crate::cli::study::report::VariantRun;
 use crate::output::plots::{draw_log_log_panels, LabelledPoint, LogLogPanel, PointSeries};
 use crate::validation::force_score::ForceScore;
 use crate::validation::reference_scores::ReferenceScore;

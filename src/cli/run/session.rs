@@ -6,14 +6,14 @@
 
 use std::path::{Path, PathBuf};
 
-use super::args::{RunArgs, ScenarioArgs, ScenarioChanges};
-use super::load::{load, load_run_copy, Loaded};
-use super::plot::experiment_for;
-use super::run_checkpoint::{read_parts, RestoredParts};
-use super::setup::{load_plugins, start_simulation};
-use super::summary::print_summary;
-use super::Exit;
+use super::checkpoint::{read_parts, RestoredParts};
 use crate::checkpoint::{file, Decoder, FILE_NAME};
+use crate::cli::args::{RunArgs, ScenarioArgs, ScenarioChanges};
+use crate::cli::load::{load, load_run_copy, Loaded};
+use crate::cli::plot::experiment_for;
+use crate::cli::setup::{load_plugins, start_simulation};
+use crate::cli::summary::print_summary;
+use crate::cli::Exit;
 use crate::health::HealthMonitor;
 use crate::output::csv::CsvWriter;
 use crate::output::hash::fnv1a64_hex;

@@ -6,9 +6,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use super::cost_accuracy;
-use super::markdown::{count, signed_percent, table, Align};
-use super::study_plan::PlannedRun;
+use crate::cli::markdown::{count, signed_percent, table, Align};
+use crate::cli::study::cost_accuracy;
+use crate::cli::study::plan::PlannedRun;
 use crate::output::plots::{Experiment, Figure, Line, Table, EXPERIMENT, RUNS};
 use crate::output::{write_atomically, Manifest, RecordedValue};
 use crate::signal::{filter, impulse};

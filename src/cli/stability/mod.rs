@@ -1,15 +1,17 @@
 //! `sphwave stability FILE --sweep "A=1,2 B=x,y" [--sweep ...]`: short runs over the settings
-//! that break methods, each classed by how it ended (`stability_report`), with maps of the
+//! that break methods, each classed by how it ended (`report.rs`), with maps of the
 //! classes. Each sweep is a grid (every combination of its axes, the last fastest); runs go
 //! through the study runner, so a sweep stopped half-way resumes, and a run the health monitor
 //! stopped is a result, kept like a finished one.
 
-use super::args::{ScenarioArgs, ScenarioChanges, StabilityArgs};
-use super::load::load;
-use super::stability_report::{write_report, StabilityRun, Sweep};
-use super::study_plan::{grid_runs, GridAxis, PlannedRun};
-use super::study_runner::{default_out, Runner};
-use super::Exit;
+pub(super) mod report;
+
+use crate::cli::args::{ScenarioArgs, ScenarioChanges, StabilityArgs};
+use crate::cli::load::load;
+use crate::cli::stability::report::{write_report, StabilityRun, Sweep};
+use crate::cli::study::plan::{grid_runs, GridAxis, PlannedRun};
+use crate::cli::study::runner::{default_out, Runner};
+use crate::cli::Exit;
 use crate::output::hash::fnv1a64_hex;
 
 pub fn stability(args: &StabilityArgs) -> Exit {

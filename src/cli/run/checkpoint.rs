@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use super::run_session::{health_log, Session};
+use super::session::{health_log, Session};
 use crate::checkpoint::{file, Decoder, Encoder, Header, FILE_NAME};
 use crate::health::HealthMonitor;
 use crate::output::csv::CsvWriter;

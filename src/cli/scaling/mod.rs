@@ -2,13 +2,16 @@
 //! each run in a fresh child process; then the table (printed, and `scaling.md`), the numbers
 //! (`scaling.json`) and the chart of cost per particle-step against particles (`scaling.png`).
 
+pub(super) mod child;
+pub(super) mod report;
+
 use std::path::Path;
 
-use super::args::ScalingArgs;
-use super::markdown::count;
-use super::scaling_child::{ChildError, ChildRun};
-use super::scaling_report::{ScalingHead, ScalingReport, ScalingRow};
-use super::Exit;
+use crate::cli::args::ScalingArgs;
+use crate::cli::markdown::count;
+use crate::cli::scaling::child::{ChildError, ChildRun};
+use crate::cli::scaling::report::{ScalingHead, ScalingReport, ScalingRow};
+use crate::cli::Exit;
 use crate::output::plots::{draw_log_x_panels, LogXPanel, PointLine};
 use crate::output::{csv, write_atomically};
 use crate::units::{parse_unit, Dim};

@@ -1,26 +1,30 @@
 //! `sphwave run FILE`: check, fill, load the plugins, step to the end time, and write the run
 //! folder (scenario copy, manifest, probe CSVs, VTK frames, probe plots); `sphwave run --resume
-//! RUN_DIR` goes on from the run's checkpoint (`run_session`). Checkpoints are written every
-//! `--checkpoint-every` of wall time and on Ctrl-C (`run_checkpoint`). Ctrl-C and failures stop
+//! RUN_DIR` goes on from the run's checkpoint (`session.rs`). Checkpoints are written every
+//! `--checkpoint-every` of wall time and on Ctrl-C (`checkpoint.rs`). Ctrl-C and failures stop
 //! cleanly and keep everything written so far.
 
-use super::args::RunArgs;
-use super::plot::{experiment_for, plot_after_run};
-use super::progress::Progress;
-use super::run_checkpoint::{remove_checkpoint, write_checkpoint};
-use super::run_session::{fresh, resumed, Session};
-use super::run_summary::{summary_of_run, RunReport};
-use super::setup::set_threads;
-use super::Exit;
+mod checkpoint;
+mod session;
+mod summary;
+
+use crate::cli::args::RunArgs;
+use crate::cli::plot::{experiment_for, plot_after_run};
+use crate::cli::progress::Progress;
+use crate::cli::setup::set_threads;
+use crate::cli::Exit;
 use crate::health::{failure_text, Failure, HealthMonitor, Warning};
 use crate::output::{write_atomically, RunStatus};
-use crate::session::{self, End, RunEnd, RunHooks};
+use crate::session::{End, RunEnd, RunHooks};
 use crate::solver::Simulation;
 use crate::units::{parse_unit, Dim};
+use checkpoint::{remove_checkpoint, write_checkpoint};
+use session::{fresh, resumed, Session};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+use summary::{summary_of_run, RunReport};
 
 pub fn run(args: &RunArgs) -> Exit {
     set_threads(args.threads);
@@ -88,7 +92,7 @@ fn drive(s: &mut Session, args: &RunArgs, until: Option<f64>, every: Option<Dura
         started,
         end,
     };
-    let status = match session::drive(End::Time(end), &mut recorder) {
+    let status = match crate::session::drive(End::Time(end), &mut recorder) {
         RunEnd::Completed => RunStatus::Completed,
         RunEnd::Interrupted => RunStatus::Interrupted,
         RunEnd::Failed(why) => RunStatus::Failed(why),

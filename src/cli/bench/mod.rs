@@ -1,15 +1,20 @@
 //! `sphwave bench [FILE]`: load and fill as `run` does, take warm-up steps, then time a fixed
 //! number of steps with no probes or output and report where the time went, stage by stage.
 
-use super::args::BenchArgs;
-use super::bench_report::{peak_rss_from_status, BenchReport};
-use super::load::load;
-use super::setup::{load_plugins, set_threads, start_simulation};
-use super::Exit;
+mod cost_share;
+mod report;
+
+pub(super) use report::BenchReport;
+
+use crate::cli::args::BenchArgs;
+use crate::cli::load::load;
+use crate::cli::setup::{load_plugins, set_threads, start_simulation};
+use crate::cli::Exit;
 use crate::health::{failure_text, HealthMonitor};
 use crate::particles::fill;
 use crate::session::{drive, Bare, End, RunEnd};
 use crate::solver::Simulation;
+use report::peak_rss_from_status;
 use std::time::Instant;
 
 pub fn bench(args: &BenchArgs) -> Exit {
@@ -20,7 +25,7 @@ pub fn bench(args: &BenchArgs) -> Exit {
         Err(exit) => return exit,
     };
     if args.share {
-        return super::cost_share::cost_share(args, &loaded);
+        return cost_share::cost_share(args, &loaded);
     }
     let scene = &loaded.scene;
     let particles = fill(scene, &loaded.layout);

@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::bench_report::BenchReport;
-use super::markdown::{count, rate, significant, table, Align};
+use crate::cli::bench::BenchReport;
+use crate::cli::markdown::{count, rate, significant, table, Align};
 
 /// The goal for the cost per particle-step: within this many per cent of its mean over the sweep.
 pub const GOAL_PERCENT: f64 = 20.0;

@@ -8,11 +8,11 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use super::args::BenchArgs;
-use super::load::Loaded;
-use super::markdown::{table, Align};
-use super::setup::{load_plugins, start_simulation};
-use super::Exit;
+use crate::cli::args::BenchArgs;
+use crate::cli::load::Loaded;
+use crate::cli::markdown::{table, Align};
+use crate::cli::setup::{load_plugins, start_simulation};
+use crate::cli::Exit;
 use crate::health::HealthMonitor;
 use crate::output::vtk::VtkWriter;
 use crate::particles::fill;

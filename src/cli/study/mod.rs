@@ -1,18 +1,24 @@
 //! `sphwave study FILE`: the scenario's variants (the seed's cases), or the points of a
-//! `--grid` (`study_plan`), each run by a child `sphwave run` into `<out>/<name>/`, up to
+//! `--grid` (`plan.rs`), each run by a child `sphwave run` into `<out>/<name>/`, up to
 //! `--jobs` at a time; a run whose folder holds a completed run of the same scenario bytes and
 //! changes is kept, not run again (so a study interrupted or extended resumes). Then every
 //! completed run is scored against the experiment and its cost set against its accuracy
-//! (`study_report`).
+//! (`report.rs`).
+
+pub(super) mod cost_accuracy;
+pub(super) mod plan;
+pub(super) mod report;
+pub(super) mod reuse;
+pub(super) mod runner;
 
 use std::path::Path;
 
-use super::args::{ScenarioArgs, ScenarioChanges, StudyArgs};
-use super::load::{load, Loaded};
-use super::study_plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
-use super::study_report::{write_report, ReportRequest, VariantRun};
-use super::study_runner::{default_out, Runner};
-use super::Exit;
+use crate::cli::args::{ScenarioArgs, ScenarioChanges, StudyArgs};
+use crate::cli::load::{load, Loaded};
+use crate::cli::study::plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
+use crate::cli::study::report::{write_report, ReportRequest, VariantRun};
+use crate::cli::study::runner::{default_out, Runner};
+use crate::cli::Exit;
 use crate::output::hash::fnv1a64_hex;
 use crate::output::plots::Experiment;
 use crate::validation::reference_scores::ReferenceScore;

@@ -10,8 +10,8 @@ use std::path::Path;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use super::markdown::{table, Align};
-use super::study_plan::PlannedRun;
+use crate::cli::markdown::{table, Align};
+use crate::cli::study::plan::PlannedRun;
 use crate::output::plots::{draw_class_maps, Cell, ClassMap, Table};
 use crate::output::{write_atomically, Manifest, RunStatus};
 
@@ -185,7 +185,7 @@ pub fn write_report(out: &Path, scenario: &Path, sweeps: &[Sweep], report: Optio
         crate::output::csv::create_dir(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let stem = path.file_stem().map_or("stability".into(), |s| s.to_string_lossy().into_owned());
         let mut text = report_text(dir, &format!("{stem}."), scenario, sweeps)?;
-        let marker = super::study_report::HAND_WRITTEN;
+        let marker = crate::cli::study::report::HAND_WRITTEN;
         let kept = std::fs::read_to_string(path).ok().and_then(|old| old.find(marker).map(|at| old[at..].to_string()));
         text.push('\n');
         text.push_str(&kept.unwrap_or_else(|| format!("{marker}\n")));

@@ -6,8 +6,8 @@ use std::fmt;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use super::args::ScenarioChanges;
-use super::bench_report::BenchReport;
+use crate::cli::args::ScenarioChanges;
+use crate::cli::bench::BenchReport;
 
 /// What one child run is asked to do.
 pub struct ChildRun<'a> {
@@ -67,7 +67,7 @@ impl ChildRun<'_> {
 
     /// Run it with the running executable and read its report.
     pub fn run(&self) -> Result<BenchReport, ChildError> {
-        let exe = super::this_executable::this_executable().map_err(|e| ChildError::Spawn(e.to_string()))?;
+        let exe = crate::cli::this_executable::this_executable().map_err(|e| ChildError::Spawn(e.to_string()))?;
         let out = Command::new(&exe)
             .args(self.args())
             .stdin(Stdio::null())

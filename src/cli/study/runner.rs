@@ -1,16 +1,16 @@
 //! Running a study's planned runs, each a child `sphwave run` into `<out>/<name>/`, up to
 //! `jobs` at a time: what `study` and `stability` share. A run whose folder holds a finished
 //! run of the same request (`<name>.request`: scenario hash, variant, sets, extra arguments) is
-//! kept; with `reuse`, the same finished run of another study is taken over (`study_reuse`).
+//! kept; with `reuse`, the same finished run of another study is taken over (`reuse.rs`).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use super::args::{ScenarioArgs, ScenarioChanges};
-use super::load::load_showing;
-use super::study_plan::PlannedRun;
-use super::study_reuse::{copy_run, find_same_run};
-use super::Exit;
+use crate::cli::args::{ScenarioArgs, ScenarioChanges};
+use crate::cli::load::load_showing;
+use crate::cli::study::plan::PlannedRun;
+use crate::cli::study::reuse::{copy_run, find_same_run};
+use crate::cli::Exit;
 use crate::output::{log_file, param_record, write_atomically, Manifest, ParamRecord, RunStatus};
 
 /// Where the runs of `file` go unless told: `runs/<file stem>-<suffix>`.
@@ -184,7 +184,7 @@ impl Runner<'_> {
 
     fn start(&self, run: &PlannedRun, threads: usize) -> Result<std::process::Child, String> {
         let name = run.name.as_str();
-        let exe = super::this_executable::this_executable().map_err(|e| e.to_string())?;
+        let exe = crate::cli::this_executable::this_executable().map_err(|e| e.to_string())?;
         let folder = self.out.join(name);
         // A run of this very request that was cut short left a checkpoint: go on from it.
         let resume = !self.rerun
