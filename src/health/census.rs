@@ -86,6 +86,7 @@ pub fn take(fluid: &FluidState, bounds: &Bounds) -> Census {
 
 fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Real], b: &Bounds) -> Census {
     let mut c = Census::default();
+    let (watching, largest_factor) = (!b.surface.is_empty(), b.columns.largest_factor());
     for (k, ((p, v), &r)) in pos.iter().zip(vel).zip(rho).enumerate() {
         let i = first + k;
         let v = widen(v);
@@ -100,8 +101,7 @@ fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Rea
         }
         // ρ0 ≤ ρ_h ≤ ρ0 f_max, so |ρ/ρ_h − 1| ≤ max(ρ/ρ0 − 1, 1 − ρ/(ρ0 f_max)).
         let ratio = r / b.rho0;
-        let bound = (ratio - 1.0).max(1.0 - ratio / b.columns.largest_factor());
-        if !b.surface.is_empty() && bound > b.departure_floor {
+        if watching && (ratio - 1.0).max(1.0 - ratio / largest_factor) > b.departure_floor {
             let departure = (ratio / b.columns.rest_density_factor(b.surface, p) - 1.0).abs();
             if departure > c.departure_from_rest.0 {
                 c.departure_from_rest = (departure, i);

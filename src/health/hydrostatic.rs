@@ -51,13 +51,13 @@ impl WaterColumns {
         index(p.x, self.min.0, self.counts.0) * self.counts.1 + index(p.y, self.min.1, self.counts.1)
     }
 
-    /// The height of the highest fluid particle in each column (−∞ in an empty one). A maximum,
-    /// so the same on any number of threads.
+    /// The height of the highest fluid particle in each column (−∞ in an empty one); empty when
+    /// gravity does not point down. A maximum, so the same on any number of threads.
     pub fn surface(&self, pos: &[Vec3]) -> Vec<Real> {
-        let n = self.counts.0 * self.counts.1;
         if self.g_over_c2 == 0.0 {
             return Vec::new();
         }
+        let n = self.counts.0 * self.counts.1;
         pos.par_chunks(CHUNK)
             .fold(
                 || vec![Real::NEG_INFINITY; n],
@@ -83,12 +83,10 @@ impl WaterColumns {
         1.0 + self.g_over_c2 * self.deepest
     }
 
-    /// ρ_h / ρ0 at `p`, given the columns' `surface`.
+    /// ρ_h / ρ0 at `p`, given the columns' `surface` (as [`surface`](Self::surface) made it,
+    /// not empty).
     #[inline]
     pub fn rest_density_factor(&self, surface: &[Real], p: &Vec3) -> Real {
-        if surface.is_empty() {
-            return 1.0;
-        }
         let depth = (surface[self.column(p)] - p.z).clamp(0.0, self.deepest);
         1.0 + self.g_over_c2 * depth
     }

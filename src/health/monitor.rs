@@ -87,7 +87,7 @@ impl HealthMonitor {
 
     fn census(&self, sim: &Simulation) -> Census {
         // The density at rest at each depth serves the density warning only, which is given
-        // once: after it, or when no particle could be past it, the free surface is not read.
+        // once: after it the free surface is no longer read.
         let watch_departure = !self.warned.contains(&Monitor::Density);
         let surface = if watch_departure { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
         let bounds = Bounds {

@@ -2,7 +2,7 @@
 //! apart, probes in the fluid domain, spacing fine enough, particle count affordable.
 
 use super::context::Cx;
-use super::model::{BodyKind, BoundaryLayout, GateMotion, ProbeKind, Scene};
+use super::model::{BodyKind, BoundaryLayout, ProbeKind, Scene};
 use crate::math::Real;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 
@@ -148,19 +148,6 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
     check_count(cx, scene, layout, spans);
 }
 
-/// The fastest a gate's plate moves [m/s]: its lift speed, or the steepest row of its table.
-fn gate_speed(motion: &GateMotion) -> Real {
-    match motion {
-        GateMotion::Instant => 0.0,
-        GateMotion::Lift { speed, .. } => *speed,
-        GateMotion::Table(rows) => rows
-            .windows(2)
-            .filter(|w| w[1].0 > w[0].0)
-            .map(|w| ((w[1].1 - w[0].1) / (w[1].0 - w[0].0)).abs())
-            .fold(0.0, Real::max),
-    }
-}
-
 /// A gate that moves faster than the sound speed outruns the pressure waves that push the water
 /// aside, and moves more than the Courant fraction of h in a step (the step is sized for the
 /// fluid, not for the gate): the water is dragged or left behind. The seed's fastest lift (its
@@ -169,7 +156,7 @@ fn check_gate_speeds(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
     let c = scene.fluid.sound_speed;
     for (i, body) in scene.bodies.iter().enumerate() {
         let BodyKind::Gate(g) = &body.kind else { continue };
-        let speed = gate_speed(&g.motion);
+        let speed = g.motion.top_speed();
         if speed > c {
             cx.diags.push(
                 Diagnostic::warning(

@@ -166,6 +166,21 @@ pub enum GateMotion {
     Table(Vec<(Real, Real)>),
 }
 
+impl GateMotion {
+    /// The fastest the plate moves [m/s]: its lift speed, or the steepest row of its table.
+    pub fn top_speed(&self) -> Real {
+        match self {
+            GateMotion::Instant => 0.0,
+            GateMotion::Lift { speed, .. } => *speed,
+            GateMotion::Table(rows) => rows
+                .windows(2)
+                .filter(|w| w[1].0 > w[0].0)
+                .map(|w| ((w[1].1 - w[0].1) / (w[1].0 - w[0].0)).abs())
+                .fold(0.0, Real::max),
+        }
+    }
+}
+
 /// A volume filled with fluid particles at t = 0.
 #[derive(Debug, Clone)]
 pub struct WaterVolume {
@@ -344,7 +359,6 @@ impl Scene {
         &self.bodies[id.0]
     }
 
-    /// The obstacles, with their ids.
     /// Whether anything reads the fluid's pressure after a step (a pressure probe, or VTK's
     /// `pressure` field); if not, the solver keeps only P/ρ², the factor its sums need.
     pub fn reads_fluid_pressure(&self) -> bool {
@@ -352,6 +366,13 @@ impl Scene {
         probe || self.output.vtk.as_ref().is_some_and(|v| v.fields.contains(&Field::Pressure))
     }
 
+    /// Whether a gate moves (one that is not gone at t = 0): its particles then need their rest
+    /// heights and room above the tank to be lifted into.
+    pub fn gates_move(&self) -> bool {
+        self.gates().any(|(_, g)| g.motion != GateMotion::Instant)
+    }
+
+    /// The obstacles, with their ids.
     pub fn obstacles(&self) -> impl Iterator<Item = (BodyId, &Aabb)> {
         self.bodies.iter().enumerate().filter_map(|(i, b)| match &b.kind {
             BodyKind::Obstacle { shape } => Some((BodyId(i), shape)),

@@ -1,7 +1,7 @@
 //! Where the grids lie: the domain particles can reach, and the fluid grid's part of it.
 
 use crate::math::{Aabb, Real};
-use crate::scene::{BodyKind, GateMotion, Scene};
+use crate::scene::Scene;
 
 /// Where particles can be: the tank with its boundary layers, and above an open top room for
 /// splashes. Particles beyond are clamped into the border cells, never lost.
@@ -12,7 +12,7 @@ pub fn grid_domain(scene: &Scene, dp: Real) -> Aabb {
         domain.max.z += 0.5 * (tank.max.z - tank.min.z);
     }
     // A gate may be lifted clear of the tank.
-    if scene.bodies.iter().any(|b| matches!(&b.kind, BodyKind::Gate(g) if g.motion != GateMotion::Instant)) {
+    if scene.gates_move() {
         domain.max.z = domain.max.z.max(2.0 * tank.max.z - tank.min.z + 6.0 * dp);
     }
     // A 2D scene is one slab thick: one row of cells across y.

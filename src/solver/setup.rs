@@ -6,7 +6,7 @@ use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
 use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
-use crate::scene::{BodyId, BodyKind, GateMotion, Scene};
+use crate::scene::{BodyId, BodyKind, Scene};
 
 /// The hydrostatic pressure ρ0 |g| (H − z) at `p`, H the top of the tallest water volume whose
 /// footprint covers p (0 where no water stands above).
@@ -105,7 +105,7 @@ pub fn initial_boundary(
     };
     let pos: Vec<StoredVec3> = b.positions.iter().map(narrow).collect();
     let normal: Vec<StoredVec3> = b.normals.iter().map(narrow).collect();
-    let gates_move = scene.gates().any(|(_, g)| g.motion != GateMotion::Instant);
+    let gates_move = scene.gates_move();
     Ok(BoundaryState {
         rest_z: if gates_move { pos.iter().map(|p| p.z).collect() } else { Vec::new() },
         pos,

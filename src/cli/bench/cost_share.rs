@@ -92,7 +92,6 @@ fn timed_run(args: &BenchArgs, loaded: &Loaded, parts: Parts, folder: &Path) -> 
     };
     let mut health = parts.health.then(|| HealthMonitor::new(scene, &loaded.layout, &sim));
     outcome(drive(End::Steps(args.warmup), &mut Bare { sim: &mut sim, health: None }))?;
-    let health_before = health.as_ref().map_or(Duration::ZERO, HealthMonitor::time_spent);
     let mut hooks = TimedParts {
         sim: &mut sim,
         health: health.as_mut(),
@@ -104,7 +103,8 @@ fn timed_run(args: &BenchArgs, loaded: &Loaded, parts: Parts, folder: &Path) -> 
     let started = Instant::now();
     outcome(drive(End::Steps(args.steps), &mut hooks))?;
     let mut t = Timed { vtk: hooks.vtk_time, probes: hooks.probes_time, ..Timed::default() };
-    t.health = health.as_ref().map_or(Duration::ZERO, |h| h.time_spent() - health_before);
+    // The warm-up ran without the monitor, so all its time is these steps'.
+    t.health = health.as_ref().map_or(Duration::ZERO, HealthMonitor::time_spent);
     if let Some(probes) = probes.as_mut() {
         probes.flush().map_err(|e| e.to_string())?;
     }
