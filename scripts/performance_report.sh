@@ -6,7 +6,7 @@
 #    again with the dynamic wall into docs/performance/dynamic/;
 # 3. times SPHERIC Test 1 at 12 mm, 100 steps, on 1 and 2 threads, the fastest of 5 runs each
 #    (bench_12mm_1t.json, _2t.json);
-# 4. writes docs/performance.md from docs/performance.template.md (sphwave performance-page).
+# 4. writes docs/performance.md from docs/performance.template.md (the performance_page example).
 # Arguments go to `sphwave scaling`, e.g. `--spacings 40mm,30mm` (with SWEEP_STEPS=3) for a quick try.
 # Timings want an otherwise idle machine; run it under `nice -n 19` beside other work.
 # PERF_OUT, PERF_PAGE, SWEEP_STEPS, BENCH_STEPS, BENCH_WARMUP and REPEAT change the data folder,
@@ -70,4 +70,4 @@ for _ in $(seq "$repeat"); do
 done
 
 echo "== $page"
-"$exe" performance-page --template docs/performance.template.md --data "$out" --out "$page"
+cargo run --release --example performance_page -- --template docs/performance.template.md --data "$out" --out "$page"

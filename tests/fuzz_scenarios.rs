@@ -143,7 +143,7 @@ fn catalog() -> &'static sphwave::plugin::HostCatalog {
 }
 
 fn check_render(source: &SourceFile, diagnostic: &Diagnostic) {
-    let rendered = catch_unwind(AssertUnwindSafe(|| sphwave::cli::render(diagnostic, source, &[])));
+    let rendered = catch_unwind(AssertUnwindSafe(|| sphwave::scenario::render(diagnostic, source, &[])));
     assert!(rendered.is_ok(), "rendering panicked on {:?}: {diagnostic:?}", source.text);
 }
 

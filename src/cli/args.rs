@@ -38,12 +38,6 @@ pub enum Command {
     /// model, viscosity) over short runs, class each run by how it ended (stable, warned,
     /// stopped by which health monitor), and map the classes.
     Stability(StabilityArgs),
-    /// Write docs/performance.md from its template and the measured JSON files.
-    ///
-    /// Each template line `<!-- sphwave:scaling FILE -->`, `<!-- sphwave:bench FILE... -->` or
-    /// `<!-- sphwave:chart FILE -->` is replaced by the tables (or image) of those files in
-    /// --data; a file not measured yet leaves a marked placeholder.
-    PerformancePage(PerformancePageArgs),
 }
 
 /// A scenario file and what the command line changes in it.
@@ -245,20 +239,6 @@ pub struct StabilityArgs {
     /// Also write the report here (e.g. `docs/validation/stability.md`), its maps beside it.
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
-}
-
-#[derive(Args, Debug)]
-pub struct PerformancePageArgs {
-    /// The page's template: markdown with `<!-- sphwave:scaling FILE -->`,
-    /// `<!-- sphwave:bench FILE... -->` and `<!-- sphwave:chart FILE -->` lines.
-    #[arg(long, value_name = "FILE", default_value = "docs/performance.template.md")]
-    pub template: PathBuf,
-    /// The folder the markers' files are in (what `scaling --out` and `bench --json` wrote).
-    #[arg(long, value_name = "DIR", default_value = "docs/performance")]
-    pub data: PathBuf,
-    /// The page to write (replaced).
-    #[arg(long, value_name = "FILE", default_value = "docs/performance.md")]
-    pub out: PathBuf,
 }
 
 #[derive(Args, Debug)]

@@ -9,7 +9,7 @@ pub fn check(args: &ScenarioArgs) -> Exit {
     match load(args) {
         Ok(loaded) => {
             print_summary(&loaded.scene, &loaded.layout, &loaded.source.name);
-            let w = loaded.warnings;
+            let w = loaded.warnings.len();
             println!("ok: the scenario is valid ({w} warning{})", if w == 1 { "" } else { "s" });
             Exit::Success
         }

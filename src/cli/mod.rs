@@ -1,25 +1,18 @@
-//! The command line: `check`, `run`, `plot`, `score`, `bench`, `scaling`, `study` and `performance-page`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot`, `score`, and the lab's `bench`, `scaling`, `study` and `stability`. `main.rs` only calls [`main`].
 
 mod args;
-mod bench;
 mod check;
+mod lab;
 mod load;
-mod markdown;
-mod performance_page;
 mod plot;
 mod progress;
-mod render;
 mod run;
-mod scaling;
 mod score;
 mod setup;
-mod stability;
-mod study;
 mod summary;
-mod this_executable;
 
+pub use crate::scenario::{kind_name, render};
 pub use args::{Cli, Command};
-pub use render::{kind_name, render};
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -69,11 +62,10 @@ pub fn main() -> ExitCode {
         Command::Run(a) => run::run(a),
         Command::Plot(a) => plot::plot(a),
         Command::Score(a) => score::score(a),
-        Command::Bench(a) => bench::bench(a),
-        Command::Scaling(a) => scaling::scaling(a),
-        Command::Study(a) => study::study(a),
-        Command::Stability(a) => stability::stability(a),
-        Command::PerformancePage(a) => performance_page::performance_page(a),
+        Command::Bench(a) => lab::bench(a),
+        Command::Scaling(a) => lab::scaling(a),
+        Command::Study(a) => lab::study(a),
+        Command::Stability(a) => lab::stability(a),
     })
     .unwrap_or(Exit::Internal);
     ExitCode::from(exit.code())

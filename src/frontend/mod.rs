@@ -1,8 +1,11 @@
 //! The whole front end in one call: bytes → text → syntax tree → checked scene, and the checks
-//! that need the solver's own formulas (how many steps the scene takes).
+//! that need the solver's own formulas (how many steps the scene takes); `load` reads the file
+//! with the user's changes.
 
+mod load;
 mod step_count;
 
+pub use load::{load_scenario, Changes, LoadError, Loaded, Paths};
 pub use step_count::MAX_STEPS;
 
 use crate::scenario::{self, Diagnostic, SourceFile};

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::output::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::output::{Manifest, OutputError};
 
 #[derive(Debug, Clone)]

@@ -6,6 +6,7 @@ mod lower_pairs;
 mod nesting;
 mod parser;
 mod recovery;
+mod render;
 mod rule_names;
 mod source;
 pub mod syntax;
@@ -13,6 +14,8 @@ mod syntax_errors;
 mod text_walk;
 mod top_level_errors;
 
-pub use diagnostic::{did_you_mean, Diagnostic, DiagnosticKind, Label, Origin, Severity, Span};
+pub use diagnostic::{Diagnostic, DiagnosticKind, Label, Origin, Severity, Span};
 pub use parser::{parse, parse_value, TOP_LEVEL_KEYWORDS};
+pub use render::{kind_name, render};
 pub use source::SourceFile;
+pub use sphwave_core::text::did_you_mean;

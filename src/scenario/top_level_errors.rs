@@ -1,10 +1,11 @@
 //! Diagnostics for a top-level item that does not begin with a keyword: a misspelt keyword, an
 //! entity named without its kind (`column { }`), a bare `key = value`, or a stray character.
 
-use super::diagnostic::{did_you_mean, Diagnostic, DiagnosticKind, Span};
+use super::diagnostic::{Diagnostic, DiagnosticKind, Span};
 use super::parser::TOP_LEVEL_KEYWORDS;
 use super::syntax_errors::{describe_found, token_len};
 use super::text_walk::next_char_on_line;
+use sphwave_core::text::did_you_mean;
 
 /// Names people give an entity, with the keyword that declares it.
 const KINDS_OF_ENTITY: &[(&str, &str)] = &[

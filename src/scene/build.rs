@@ -4,12 +4,12 @@
 use super::checks::{check_scene, EntitySpans};
 use super::context::Cx;
 use super::entities::{bodies, dimension, fluid, gate, output, probe, solver, symmetry, tank};
-use super::layout::{PluginCatalog, PluginRole};
-use super::model::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, Scene};
 use super::params::{read_variants, Override, ParamTable};
 use super::plugin_blocks::{self, KnownPlugins};
 use crate::scenario::syntax::{Document, Entity, Item};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Origin, Span};
+use crate::scene::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, Scene};
+use crate::scene::{PluginCatalog, PluginRole};
 
 /// What the command line adds to a scenario: a variant to apply, then `--set` overrides.
 #[derive(Debug, Default, Clone)]
@@ -118,7 +118,7 @@ fn lower_entities(
     doc: &Document,
     options: &BuildOptions,
     catalog: &dyn PluginCatalog,
-    variants: Vec<super::model::Variant>,
+    variants: Vec<crate::scene::Variant>,
 ) -> Option<(Scene, BoundaryLayout)> {
     // First: the dimension decides how every point, and every example in a hint, is written.
     cx.dimension = dimension::read_dimension(cx, doc);
@@ -169,7 +169,7 @@ fn lower_entities(
     let mut water = Vec::new();
     for e in entities(doc, "water") {
         if let Some(w) = bodies::lower_water(cx, e, &tank.shape) {
-            if let Some(i) = water.iter().position(|x: &super::model::WaterVolume| x.name == w.name) {
+            if let Some(i) = water.iter().position(|x: &crate::scene::WaterVolume| x.name == w.name) {
                 let first = spans.water[i];
                 cx.diags.push(
                     Diagnostic::error(
@@ -196,7 +196,7 @@ fn lower_entities(
         if let Some((plane, span)) = symmetry::lower_symmetry(cx, e, &tank.shape) {
             if planes
                 .iter()
-                .any(|(p, _): &(super::model::SymmetryPlane, Span)| p.axis == plane.axis && p.at == plane.at)
+                .any(|(p, _): &(crate::scene::SymmetryPlane, Span)| p.axis == plane.axis && p.at == plane.at)
             {
                 cx.error(
                     DiagnosticKind::DuplicateName,
@@ -208,7 +208,7 @@ fn lower_entities(
             // Near the edge where two perpendicular planes meet the fluid would need the images
             // reflected across both; they are not made, so such a pair is refused.
             if let Some((first, first_span)) =
-                planes.iter().find(|(p, _): &&(super::model::SymmetryPlane, Span)| p.axis != plane.axis)
+                planes.iter().find(|(p, _): &&(crate::scene::SymmetryPlane, Span)| p.axis != plane.axis)
             {
                 cx.diags.push(
                     Diagnostic::error(
@@ -253,7 +253,7 @@ fn lower_entities(
     let mut probes = Vec::new();
     for e in entities(doc, "probe") {
         if let Some((p, place_span)) = probe::lower_probe(cx, e, &bodies_out) {
-            if probes.iter().any(|q: &super::model::Probe| q.name == p.name) {
+            if probes.iter().any(|q: &crate::scene::Probe| q.name == p.name) {
                 cx.error(
                     DiagnosticKind::DuplicateName,
                     e.labels[1].span,

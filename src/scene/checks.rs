@@ -2,9 +2,9 @@
 //! apart, probes in the fluid domain, spacing fine enough, particle count affordable.
 
 use super::context::Cx;
-use super::model::{BodyKind, BoundaryLayout, ProbeKind, Scene};
 use crate::math::Real;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
+use crate::scene::{BodyKind, BoundaryLayout, ProbeKind, Scene};
 
 /// Spans of the entities, in the scene's order, to point the findings at.
 #[derive(Default)]

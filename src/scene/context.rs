@@ -1,8 +1,8 @@
 //! What every lowering step shares: the parameters in force and the list of findings.
 
-use super::model::Dimension;
 use super::params::ParamTable;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
+use crate::scene::Dimension;
 
 /// Lowering context: parameters to resolve `$refs` against, diagnostics collected so far.
 pub struct Cx<'a> {

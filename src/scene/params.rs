@@ -1,10 +1,10 @@
 //! Declared parameters (`param dp = 12 mm`), variants (`variant A { dp = 12 mm }`) and
 //! command-line overrides (`--set dp=10mm`), checked against each other by kind and dimension.
 
-use super::model::{ParamSource, ParamValue, ResolvedParam, Variant};
 use super::values::{describe, quantity_of};
 use crate::scenario::syntax::{Document, Entity, Item, Value, ValueKind};
 use crate::scenario::{did_you_mean, parse_value, Diagnostic, DiagnosticKind, Origin, Span};
+use crate::scene::{ParamSource, ParamValue, ResolvedParam, Variant};
 
 /// A `--set NAME=VALUE` from the command line; spans are relative to `text`.
 #[derive(Debug, Clone)]

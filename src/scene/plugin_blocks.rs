@@ -5,10 +5,10 @@
 
 use super::context::Cx;
 use super::entities::plugin::{lower_plugin_block, PluginBlock};
-use super::layout::{PluginCatalog, PluginRole, SettingsVerdict};
-use super::model::{PluginChoice, Scene};
 use crate::scenario::syntax::{Document, Item};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
+use crate::scene::{PluginCatalog, PluginRole, SettingsVerdict};
+use crate::scene::{PluginChoice, Scene};
 
 /// The plugin names of each role that can be loaded.
 pub(super) struct KnownPlugins {

@@ -2,10 +2,10 @@
 //! lists. Each resolves `$refs`, converts units to SI and reports a clear error otherwise.
 
 use super::context::Cx;
-use super::model::ParamValue;
 use crate::math::Vec3;
 use crate::scenario::syntax::{UnitText, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
+use crate::scene::ParamValue;
 use crate::units::{parse_unit, Dim, Quantity};
 
 /// A number with its unit text, converted to SI.

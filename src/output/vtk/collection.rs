@@ -8,7 +8,7 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use crate::math::Real;
-use crate::output::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::output::OutputError;
 
 /// The frames written so far: a time and a file name each, a few bytes per frame.

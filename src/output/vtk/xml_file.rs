@@ -6,7 +6,7 @@ use std::path::Path;
 use vtkio::model::Vtk;
 use vtkio::xml::{Compressor, VTKFile};
 
-use crate::output::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::output::OutputError;
 
 /// zlib level: 6 is zlib's own default, most of the size gain for a fraction of level 9's time.

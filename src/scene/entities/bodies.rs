@@ -6,7 +6,7 @@ use crate::scenario::syntax::{Entity, Ident};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::WaterVolume;
+use crate::scene::WaterVolume;
 use crate::units::Dim;
 
 /// The single name label of an entity such as `obstacle column`.

@@ -3,7 +3,7 @@
 use crate::scenario::syntax::{Document, Item, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
-use crate::scene::model::Dimension;
+use crate::scene::Dimension;
 
 /// The scene's dimension from its `dimension` item (at most one, 2 or 3, a plain number).
 pub fn read_dimension(cx: &mut Cx, doc: &Document) -> Dimension {

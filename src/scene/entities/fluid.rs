@@ -5,7 +5,7 @@ use crate::scenario::syntax::{Entity, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{Fluid, PluginChoice, SoundSpeedRule};
+use crate::scene::{Fluid, PluginChoice, SoundSpeedRule};
 use crate::units::Dim;
 
 /// The fluid, and the span of its EOS plugin's name. `default_max_speed` is sqrt(2 g H) of the

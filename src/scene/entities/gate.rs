@@ -6,7 +6,7 @@ use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{Gate, GateMotion, WaterVolume};
+use crate::scene::{Gate, GateMotion, WaterVolume};
 use crate::units::Dim;
 
 /// Lower a gate; `water` gives the side it holds water on and the height it must clear.

@@ -4,7 +4,7 @@ use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{Field, OutputSettings, VtkOutput};
+use crate::scene::{Field, OutputSettings, VtkOutput};
 use crate::units::Dim;
 use std::path::Path;
 

@@ -4,8 +4,8 @@
 use crate::scenario::syntax::{Entity, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
-use crate::scene::model::{ParamValue, PluginSetting, PluginValue};
 use crate::scene::values::{describe, wrong_type};
+use crate::scene::{ParamValue, PluginSetting, PluginValue};
 
 /// One `plugin` block as written: the plugin's name and its settings, each with the span of its
 /// key and of its value so that a finding can point at the one it is about.

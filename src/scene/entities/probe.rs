@@ -5,7 +5,7 @@ use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{Body, BodyId, Filter, Probe, ProbeKind};
+use crate::scene::{Body, BodyId, Filter, Probe, ProbeKind};
 use crate::units::Dim;
 
 const KINDS: [&str; 5] = ["force", "velocity", "pressure", "surface", "front"];

@@ -3,7 +3,7 @@ use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{HealthLimits, PluginChoice, SolverSettings};
+use crate::scene::{HealthLimits, PluginChoice, SolverSettings};
 use crate::units::Dim;
 
 /// `solver { spacing smoothing cfl end_time gravity boundary health { ... } }`. The boundary plugin's settings

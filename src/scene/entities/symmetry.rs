@@ -7,7 +7,7 @@ use crate::scenario::syntax::Entity;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{PluginChoice, SymmetryPlane};
+use crate::scene::{PluginChoice, SymmetryPlane};
 use crate::units::Dim;
 
 /// The plane, and the span of its model's name (for the plugin's own findings).

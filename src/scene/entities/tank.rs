@@ -3,7 +3,7 @@ use crate::scenario::syntax::Entity;
 use crate::scenario::DiagnosticKind;
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::model::{BodyId, Tank};
+use crate::scene::{BodyId, Tank};
 use crate::units::Dim;
 
 /// `tank { min = (..) m  max = (..) m  top = open|closed }`.

@@ -1,0 +1,10 @@
+//! The checked, typed scene: what the solver, the probes and the health monitor read. It is built
+//! from a scenario by the front end (`sphwave::scene::build`) or by hand through the library; the
+//! core never sees syntax.
+
+mod layout;
+mod model;
+mod space;
+
+pub use layout::{PluginCatalog, PluginRole, SettingsVerdict};
+pub use model::*;
