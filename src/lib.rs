@@ -1,22 +1,19 @@
-//! sphwave: wave impacts on structures by Smoothed Particle Hydrodynamics.
+//! sphwave: wave impacts on structures by Smoothed Particle Hydrodynamics, and its command line.
 //!
-//! The solver is the `sphwave-core` crate (re-exported here module by module); this crate adds
-//! what reads and writes for people: `scenario` (text to syntax tree and diagnostics, pest) →
-//! `scene` (the typed scene built from it) → `frontend` (a checked scene ready to run), `output`
-//! (run folder, manifest, VTK, plots), `recording` (a run stepping into its folder,
-//! fresh or from a checkpoint), `validation` (scores against the experiment), `lab` (studies, sweeps, benches, the performance
-//! page) and `cli`.
-//! An arrow only points down. See `docs/ARCHITECTURE.md`.
+//! Four crates, an arrow only pointing down, each a compile error when broken:
+//! `sphwave-core` (the solver: scene model, particles, kernel, neighbours, step, plugins, probes,
+//! health, checkpoints, the run loop) ← `sphwave-frontend` (the scenario language, pest) ←
+//! `sphwave-lab` (output writers, recorded runs, validation, studies) ← `sphwave` (this crate:
+//! the command line, clap and indicatif). Their modules are re-exported here under one name, so
+//! a library user writes `sphwave::solver`, `sphwave::scene` or `sphwave::lab::study`. See
+//! `docs/ARCHITECTURE.md`.
 
 pub use sphwave_core::{
     checkpoint, files, health, kernel, math, neighbors, particles, plugin, probes, session, signal, solver, text, units,
 };
+pub use sphwave_frontend as frontend;
+pub use sphwave_frontend::{scenario, scene};
+pub use sphwave_lab as lab;
+pub use sphwave_lab::{output, recording, validation};
 
 pub mod cli;
-pub mod frontend;
-pub mod lab;
-pub mod output;
-pub mod recording;
-pub mod scenario;
-pub mod scene;
-pub mod validation;

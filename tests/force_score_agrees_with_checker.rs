@@ -13,7 +13,7 @@ use std::process::Command;
 
 use serde_json::Value;
 use sha2::{Digest, Sha256};
-use sphwave::output::plots::Experiment;
+use sphwave::validation::experiment::Experiment;
 use sphwave::validation::force_score::{score, ForceFigures, ForceScore, Samples, Shift};
 
 const RECORDED: &str = "tests/data/test1_30mm_column_force.csv";

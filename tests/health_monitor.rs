@@ -46,7 +46,7 @@ fn started(text: &str) -> (Scene, BoundaryLayout, Simulation) {
     let env = plugin_env(&scene);
     let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
     let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
     (scene, layout, sim)
 }
 
@@ -180,7 +180,7 @@ fn a_gap_in_the_floor_is_a_wall_crossing_before_the_water_could_fall_through_it(
     let env = plugin_env(&scene);
     let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).unwrap();
     let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).unwrap();
-    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), vec![]).unwrap();
+    let mut sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).unwrap();
     let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
     // The outputs as `sphwave run` writes them, through the same library calls.
     let dir = scratch("health-gap");

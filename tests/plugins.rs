@@ -301,7 +301,7 @@ fn plugin_names_that_are_paths_are_refused() {
 fn a_plugin_of_the_other_role_is_not_found() {
     let err = boundary("tait", &[]).unwrap_err();
     assert_eq!(err.kind, PluginErrorKind::NotFound);
-    assert!(err.message.contains("available: dynamic, mirror, repulsive"), "{err}");
+    assert!(err.message.contains("available: dynamic, repulsive"), "{err}");
 }
 
 // ---- broken plugins ----

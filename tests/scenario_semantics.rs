@@ -261,7 +261,7 @@ fn every_plugin_block_is_checked_against_its_plugin_used_or_not() {
         ("plugin dynamic { layers = 2 }", "plugin dynamic { layerz = 2 }", K::UnknownKey, "layerz", "`layers`"),
         ("plugin dynamic { layers = 2 }", "plugin dynamic { layers = 2.5 }", K::InvalidValue, "2.5", ""),
         ("plugin dynamic { layers = 2 }", "plugin dynamc { layers = 2 }", K::UnknownPlugin, "dynamc", "`dynamic`"),
-        ("plugin dynamic { layers = 2 }", "plugin mirror { layers = 2 }", K::UnknownKey, "layers", "takes no settings"),
+        ("plugin dynamic { layers = 2 }", "plugin mirror { layers = 2 }", K::UnknownPlugin, "mirror", ""),
         ("plugin tait { gamma = 7 }", "plugin linear { gamma = 7 }", K::UnknownKey, "gamma", ""),
         ("plugin repulsive { s = 8  b = 1 }", "plugin repulsive { s = 8  bb = 1 }", K::UnknownKey, "bb", "`b`"),
     ] {

@@ -1,5 +1,5 @@
 //! Symmetry planes: a symmetric scene run whole and as its half (cut by a `symmetry` plane with
-//! the `mirror` plugin) gives the same probe results, with half the particles; the errors of a
+//! sphwave's own reflection) gives the same probe results, with half the particles; the errors of a
 //! misplaced plane or a wall model named as its model.
 //!
 //! The scene (tests/data/symmetry/): a 2D column of water in the middle of a tank collapses both
@@ -99,12 +99,18 @@ fn a_plane_off_the_tank_face_or_a_wall_model_as_its_model_is_refused_in_words() 
     let half = std::fs::read_to_string(common::repo_root().join(HALF)).unwrap();
     let off = half.replace("normal = x  at = 0 m", "normal = x  at = 0.1 m");
     assert!(first_error(&off).contains("not on a face of the tank"), "{}", first_error(&off));
+    // The images are geometry, not a model: `mirror` (or nothing) is the only model there is.
     let wall = half.replace("model = mirror", "model = dynamic");
-    assert!(first_error(&wall).contains("makes no images"), "{}", first_error(&wall));
+    assert!(first_error(&wall).contains("`dynamic` is not a model of symmetry plane"), "{}", first_error(&wall));
+    let unwritten = half.replace("  model = mirror", "");
+    let options = BuildOptions { name: "test".into(), ..Default::default() };
+    let checked = check_scenario("case.wave", unwritten.as_bytes(), &options, &HostCatalog::from_env());
+    assert!(checked.scene.is_some_and(|s| s.symmetry.len() == 1), "{:?}", checked.diagnostics);
     let upright = half.replace("normal = x", "normal = z");
     assert!(first_error(&upright).contains("stand upright"), "{}", first_error(&upright));
+    // `mirror` was a plugin once; it is no wall model now, nor any plugin.
     let as_wall = half.replace("boundary = $boundary", "boundary = mirror");
-    assert!(first_error(&as_wall).contains("not a wall"), "{}", first_error(&as_wall));
+    assert!(first_error(&as_wall).contains("available: dynamic, repulsive"), "{}", first_error(&as_wall));
 }
 
 #[test]

@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 use super::args::PlotArgs;
 use super::Exit;
-use crate::output::plots::{plot_run, Experiment, PlotReport, SCENARIO_PREFIX};
+use crate::output::plots::{plot_run, PlotReport};
+use crate::validation::experiment::{Experiment, SCENARIO_PREFIX};
 
 pub fn plot(args: &PlotArgs) -> Exit {
     let dir = args.experiment.clone().or_else(|| default_experiment_for_run(&args.run_dir));

@@ -69,7 +69,7 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     for p in &scene.symmetry {
         let side = if p.inward > 0.0 { "low" } else { "high" };
         let axis = ["x", "y"][p.axis];
-        println!("symmetry  {}: the tank's {side} face {axis} = {} m, images by {}", p.name, p.at, plugin(&p.model));
+        println!("symmetry  {}: the tank's {side} face {axis} = {} m, a mirror", p.name, p.at);
     }
     let particles = fill(scene, layout);
     print_particles(scene, &particles.report, layout.layers);

@@ -3,9 +3,9 @@
 #![allow(dead_code)] // not every test binary uses every helper
 
 use sphwave::frontend::check_scenario;
-use sphwave::plugin::{plugin_env, BoundaryPlugin, EosPlugin, HostCatalog, ImagePlugin, PluginSearch};
+use sphwave::plugin::{plugin_env, BoundaryPlugin, EosPlugin, HostCatalog, PluginSearch};
 use sphwave::scene::{BuildOptions, Override, Scene};
-use sphwave::solver::{ImageModel, Simulation};
+use sphwave::solver::Simulation;
 
 /// The checked scene of `text` with `sets` applied (`NAME=VALUE`); panics with the diagnostics.
 pub fn scene_of(text: &str, sets: &[&str], search: &PluginSearch) -> (Scene, sphwave::scene::BoundaryLayout) {
@@ -26,12 +26,7 @@ pub fn simulation_with(text: &str, sets: &[&str], search: &PluginSearch) -> (Sce
     let env = plugin_env(&scene);
     let eos = EosPlugin::load(search, &scene.fluid.eos, &env).expect("eos plugin");
     let wall = BoundaryPlugin::load(search, &scene.solver.boundary, &env).expect("boundary plugin");
-    let images: Vec<Box<dyn ImageModel>> = scene
-        .symmetry
-        .iter()
-        .map(|p| Box::new(ImagePlugin::load(search, &p.model, &env).expect("image plugin")) as Box<dyn ImageModel>)
-        .collect();
-    let sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall), images).expect("simulation starts");
+    let sim = Simulation::new(&scene, filled, Box::new(eos), Box::new(wall)).expect("simulation starts");
     (scene, sim)
 }
 

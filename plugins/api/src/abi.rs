@@ -153,32 +153,6 @@ pub type WallAccelerationFn = unsafe extern "C" fn(
     err: *mut ErrorBuf,
 ) -> i32;
 
-/// A batch of points to map to their images across a plane, for `images`: `n` points and their
-/// velocities, as `3n` values each (x, y, z of point 0, then of point 1, ...).
-#[repr(C)]
-#[derive(Debug, Clone, Copy)]
-pub struct ImageBatch {
-    pub n: usize,
-    /// A point of the plane [m].
-    pub plane_point: [f64; 3],
-    /// The plane's unit normal, pointing into the fluid.
-    pub plane_normal: [f64; 3],
-    pub positions: *const f64,
-    pub velocities: *const f64,
-}
-
-/// Boundary model with images (a symmetry plane): `images(handle, batch, positions_out,
-/// velocities_out, err) -> status` writes the `3n` values of each image's position and velocity.
-/// The map must be an isometry that is its own inverse (a reflection): the host finds the
-/// neighbours of a point's image and takes their images as the point's neighbours.
-pub type ImagesFn = unsafe extern "C" fn(
-    handle: *const c_void,
-    batch: *const ImageBatch,
-    positions_out: *mut f64,
-    velocities_out: *mut f64,
-    err: *mut ErrorBuf,
-) -> i32;
-
 /// What a plugin is and which functions it provides. Static data in the plugin, returned by
 /// [`DESCRIPTOR_SYMBOL`](crate::DESCRIPTOR_SYMBOL).
 ///
@@ -206,12 +180,13 @@ pub struct PluginDescriptor {
     pub layout: Option<LayoutFn>,
     /// Boundary models that apply pair forces only.
     pub wall_acceleration: Option<WallAccelerationFn>,
-    /// Boundary models that make images across a plane (symmetry planes) only. Appended after
-    /// the first release of ABI version 1: absent from a plugin whose `size` does not cover it.
-    pub images: Option<ImagesFn>,
+    /// Retired: once a boundary model's images across a symmetry plane. Symmetry planes are now
+    /// the host's own geometry (a reflection), so nothing fills this slot and a plugin that does
+    /// is refused with the reason. Kept so that the fields after it stay where they are.
+    pub retired_images: Option<unsafe extern "C" fn()>,
     /// The keys `create` accepts (`setting_key_count` strings, static data), so that the host can
     /// check a scenario's `plugin NAME { ... }` block, and point at a misspelt key with a "did you
-    /// mean", before it creates anything. Appended after `images`: null and 0 (absent) in a
+    /// mean", before it creates anything. Appended after `retired_images`: null and 0 (absent) in a
     /// plugin whose `size` does not cover them; the host then learns of an unknown key only from
     /// `create`'s message.
     pub setting_keys: *const StrRef,
@@ -237,7 +212,7 @@ impl PluginDescriptor {
         pressure: None,
         layout: None,
         wall_acceleration: None,
-        images: None,
+        retired_images: None,
         setting_keys: std::ptr::null(),
         setting_key_count: 0,
     };

@@ -38,8 +38,8 @@ pub use abi::*;
 pub use export::{destroy_handle, handle_ref, into_handle, read_prefix};
 pub use guard::{guard, input, output, ErrorBuf, Failure, ERROR_CAPACITY};
 pub use plugin::{
-    boundary_create, boundary_images, boundary_layout, boundary_wall_acceleration, eos_create, eos_pressure,
-    plugin_destroy, BoundaryModel, EquationOfState, Plane,
+    boundary_create, boundary_layout, boundary_wall_acceleration, eos_create, eos_pressure, plugin_destroy,
+    BoundaryModel, EquationOfState,
 };
 pub use settings::{create, SettingValue, Settings};
 

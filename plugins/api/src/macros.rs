@@ -66,7 +66,7 @@ macro_rules! eos_plugin {
 
 /// Declares a boundary-model plugin whose state is `$state` (a [`BoundaryModel`](crate::BoundaryModel)): writes its
 /// `extern "C"` functions, `pub static DESCRIPTOR` and the two entry symbols. `wall_acceleration`
-/// is exported only when `$state::PAIR_FORCES` is `true`, `images` only when `$state::IMAGES` is.
+/// is exported only when `$state::PAIR_FORCES` is `true`.
 ///
 /// ```ignore
 /// sphwave_plugin_api::boundary_plugin!(Dynamic, name = "dynamic", keys = ["layers"], description = "…");
@@ -120,17 +120,6 @@ macro_rules! boundary_plugin {
                 unsafe { $crate::boundary_wall_acceleration::<$state>(handle, batch, accel_out, err) }
             }
 
-            unsafe extern "C" fn images(
-                handle: *const ::std::ffi::c_void,
-                batch: *const $crate::ImageBatch,
-                positions_out: *mut f64,
-                velocities_out: *mut f64,
-                err: *mut $crate::ErrorBuf,
-            ) -> i32 {
-                // SAFETY: the host's pointers, passed on as the ABI describes.
-                unsafe { $crate::boundary_images::<$state>(handle, batch, positions_out, velocities_out, err) }
-            }
-
             $crate::PluginDescriptor {
                 role: $crate::ROLE_BOUNDARY,
                 name: $crate::StrRef::new(NAME),
@@ -143,7 +132,6 @@ macro_rules! boundary_plugin {
                 } else {
                     None
                 },
-                images: if <$state as $crate::BoundaryModel>::IMAGES { Some(images) } else { None },
                 setting_keys: KEY_REFS.as_ptr(),
                 setting_key_count: KEY_REFS.len(),
                 ..$crate::PluginDescriptor::EMPTY

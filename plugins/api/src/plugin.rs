@@ -8,7 +8,7 @@
 
 use std::ffi::c_void;
 
-use crate::abi::{BoundaryLayoutC, Environment, ImageBatch, PairBatch, Setting};
+use crate::abi::{BoundaryLayoutC, Environment, PairBatch, Setting};
 use crate::export::{destroy_handle, handle_ref};
 use crate::guard::{guard, input, output, ErrorBuf, Failure};
 use crate::settings::{create, Settings};
@@ -49,32 +49,6 @@ pub trait BoundaryModel: Sized + Send + Sync + 'static {
         let _ = (perpendicular, tangential, out);
         Err(Failure::failed("this boundary model applies no pair forces"))
     }
-
-    /// Whether the model exports `images` (and so overrides [`images`](Self::images)): a model
-    /// of a symmetry plane, which places no boundary particles. `false` by default.
-    const IMAGES: bool = false;
-
-    /// The images across the plane through `point` with inward unit normal `normal` of a batch
-    /// of points and velocities (`3n` values each, x y z per point), into the `_out` slices.
-    /// Called only when [`IMAGES`](Self::IMAGES) is `true`.
-    fn images(
-        &self,
-        plane: Plane,
-        points: &[f64],
-        velocities: &[f64],
-        points_out: &mut [f64],
-        velocities_out: &mut [f64],
-    ) -> Result<(), Failure> {
-        let _ = (plane, points, velocities, points_out, velocities_out);
-        Err(Failure::failed("this boundary model makes no images"))
-    }
-}
-
-/// A plane: a point of it and its unit normal (into the fluid).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Plane {
-    pub point: [f64; 3],
-    pub normal: [f64; 3],
 }
 
 /// `create` of an equation of state `T`.
@@ -184,39 +158,6 @@ pub unsafe fn boundary_wall_acceleration<T: BoundaryModel>(
             (input(batch.perpendicular, batch.n)?, input(batch.tangential, batch.n)?, output(accel_out, batch.n)?)
         };
         model.wall_acceleration(perpendicular, tangential, out)
-    };
-    // SAFETY: `err` is the host's buffer for this call.
-    unsafe { guard(err, body) }
-}
-
-/// `images` of a boundary model `T`.
-///
-/// # Safety
-/// The pointers are those the host passed to `images`, valid as the ABI describes.
-pub unsafe fn boundary_images<T: BoundaryModel>(
-    handle: *const c_void,
-    batch: *const ImageBatch,
-    positions_out: *mut f64,
-    velocities_out: *mut f64,
-    err: *mut ErrorBuf,
-) -> i32 {
-    let body = || {
-        // SAFETY: the host's handle from `create`.
-        let model = unsafe { handle_ref::<T>(handle) }?;
-        // SAFETY: the host's batch, null or valid for this call.
-        let batch = unsafe { batch.as_ref() }.ok_or_else(|| Failure::failed("null image batch"))?;
-        let n3 = batch.n.checked_mul(3).ok_or_else(|| Failure::failed("image batch too large"))?;
-        // SAFETY: the batch's `3n` positions and velocities, and the host's `3n` of each to write.
-        let (points, velocities, points_out, velocities_out) = unsafe {
-            (
-                input(batch.positions, n3)?,
-                input(batch.velocities, n3)?,
-                output(positions_out, n3)?,
-                output(velocities_out, n3)?,
-            )
-        };
-        let plane = Plane { point: batch.plane_point, normal: batch.plane_normal };
-        model.images(plane, points, velocities, points_out, velocities_out)
     };
     // SAFETY: `err` is the host's buffer for this call.
     unsafe { guard(err, body) }

@@ -15,6 +15,9 @@ use crate::solver::FluidState;
 const CHUNK: usize = 4096;
 
 /// What one pass found. Particle indices are positions in the state's current (cell) order.
+/// Halo copies (`solver/halo.rs`) are not counted: each subdomain counts its own particles, and
+/// the censuses of all subdomains combine into the whole's (`combine`; the indices stay each
+/// subdomain's own).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Census {
     /// The first particle with a position, velocity or density that is not finite.
@@ -37,7 +40,9 @@ pub struct Census {
 }
 
 impl Census {
-    fn merge(mut self, other: Census) -> Census {
+    /// Two censuses as one: the first non-finite value, the largest errors, counts and energies
+    /// added. Chunks of one pass, or the subdomains of one scene.
+    pub fn combine(mut self, other: Census) -> Census {
         self.non_finite = self.non_finite.or(other.non_finite);
         if other.density_error.0 > self.density_error.0 {
             self.density_error = other.density_error;
@@ -69,6 +74,8 @@ pub struct Bounds<'a> {
     pub gravity: Vec3,
     pub domain: &'a Aabb,
     pub walls: &'a WallSurfaces,
+    /// Which particles are halo copies, not counted (empty: none is).
+    pub halo: &'a [bool],
 }
 
 /// Count `fluid`'s end-of-step state (`pos`, `vel`, `rho`).
@@ -81,13 +88,17 @@ pub fn take(fluid: &FluidState, bounds: &Bounds) -> Census {
         .enumerate()
         .map(|(c, ((pos, vel), rho))| chunk(c * CHUNK, pos, vel, rho, bounds))
         .collect();
-    parts.into_iter().fold(Census::default(), Census::merge)
+    parts.into_iter().fold(Census::default(), Census::combine)
 }
 
 fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Real], b: &Bounds) -> Census {
     let mut c = Census::default();
     let (watching, largest_factor) = (!b.surface.is_empty(), b.columns.largest_factor());
+    let halo = b.halo.get(first..first + pos.len()).unwrap_or(&[]);
     for (k, ((p, v), &r)) in pos.iter().zip(vel).zip(rho).enumerate() {
+        if !halo.is_empty() && halo[k] {
+            continue;
+        }
         let i = first + k;
         let v = widen(v);
         let finite = p.iter().all(|x| x.is_finite()) && v.iter().all(|x| x.is_finite()) && r.is_finite();

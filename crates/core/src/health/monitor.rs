@@ -85,7 +85,9 @@ impl HealthMonitor {
         self.spent
     }
 
-    fn census(&self, sim: &Simulation) -> Census {
+    /// The census of `sim`'s end-of-step state as this monitor takes it (its own particles: a
+    /// subdomain's census, combined with the others' by `Census::combine`).
+    pub fn census(&self, sim: &Simulation) -> Census {
         // The density at rest at each depth serves the density warning only, which is given
         // once: after it the free surface is no longer read.
         let watch_departure = !self.warned.contains(&Monitor::Density);
@@ -99,6 +101,7 @@ impl HealthMonitor {
             gravity: self.gravity,
             domain: &self.domain,
             walls: &self.walls,
+            halo: &sim.fluid.halo,
         };
         census::take(&sim.fluid, &bounds)
     }

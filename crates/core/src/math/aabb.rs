@@ -1,3 +1,5 @@
+//! Axis-aligned boxes: the shape of every solid and water volume, and the queries on them.
+
 use super::{Real, Vec3};
 
 /// An axis-aligned box `[min, max]`, the shape of tanks, obstacles, water blocks and gates.

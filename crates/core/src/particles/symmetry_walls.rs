@@ -40,16 +40,10 @@ pub(crate) fn within_reach(shell: LayerShell, planes: &[SymmetryPlane], reach: R
 mod tests {
     use super::*;
     use crate::math::Vec3;
-    use crate::scene::{BodyId, PluginChoice};
+    use crate::scene::BodyId;
 
     fn plane_at_high_y(at: Real) -> SymmetryPlane {
-        SymmetryPlane {
-            name: "c".into(),
-            axis: 1,
-            at,
-            inward: -1.0,
-            model: PluginChoice { name: "mirror".into(), settings: vec![] },
-        }
+        SymmetryPlane { name: "c".into(), axis: 1, at, inward: -1.0 }
     }
 
     #[test]

@@ -37,13 +37,13 @@ impl BoundaryPlugin {
         let missing = |what: &str| PluginError::new(&choice.name, PluginErrorKind::MissingSymbol, what.to_string());
         let layout_fn = library.descriptor.layout.ok_or_else(|| missing("the descriptor has no `layout` function"))?;
         let wall_acceleration = library.descriptor.wall_acceleration;
-        if library.descriptor.images.is_some() {
+        if library.descriptor.retired_images.is_some() {
             return Err(PluginError::new(
                 &choice.name,
                 PluginErrorKind::Failed,
-                "makes images across a symmetry plane and places no wall particles: it is not a wall \
-                 model; declare it in a `symmetry` block (`model = mirror`) and pick a wall model such \
-                 as `repulsive` or `dynamic` for `solver { boundary }`"
+                "makes images across a symmetry plane, which sphwave now makes itself (a `symmetry` \
+                 block needs no plugin): it is not a wall model; pick one such as `repulsive` or \
+                 `dynamic` for `solver { boundary }`"
                     .to_string(),
             ));
         }

@@ -1,9 +1,9 @@
 //! The scene layer's view of the installed plugins (`scene::PluginCatalog`), and the adapters
 //! that let the solver call loaded plugins through its own traits.
 
-use super::{available, check_settings, BoundaryPlugin, EosPlugin, ImagePlugin, PluginEnv, PluginSearch, Role};
-use crate::scene::{BoundaryLayout, PluginCatalog, PluginChoice, PluginRole, PluginSetting, Scene, SettingsVerdict};
-use crate::solver::{EquationOfState, ImageModel, WallModel, WallTraits};
+use super::{available, check_settings, BoundaryPlugin, EosPlugin, PluginEnv, PluginSearch, Role};
+use crate::scene::{BoundaryLayout, PluginCatalog, PluginRole, PluginSetting, Scene, SettingsVerdict};
+use crate::solver::{EquationOfState, WallModel, WallTraits};
 
 /// Plugins found through a [`PluginSearch`].
 pub struct HostCatalog {
@@ -41,10 +41,6 @@ impl PluginCatalog for HostCatalog {
 
     fn check_eos(&self, scene: &Scene) -> Result<(), String> {
         EosPlugin::load(&self.search, &scene.fluid.eos, &plugin_env(scene)).map(|_| ()).map_err(|e| e.to_string())
-    }
-
-    fn check_images(&self, scene: &Scene, model: &PluginChoice) -> Result<(), String> {
-        ImagePlugin::load(&self.search, model, &plugin_env(scene)).map(|_| ()).map_err(|e| e.to_string())
     }
 
     fn check_settings(
@@ -92,22 +88,5 @@ impl WallModel for BoundaryPlugin {
 
     fn wall_acceleration(&self, perpendicular: &[f64], tangential: &[f64], accel: &mut [f64]) -> Result<(), String> {
         BoundaryPlugin::wall_acceleration(self, perpendicular, tangential, accel).map_err(|e| e.to_string())
-    }
-}
-
-impl ImageModel for ImagePlugin {
-    fn name(&self) -> &str {
-        ImagePlugin::name(self)
-    }
-
-    fn images(
-        &self,
-        plane: ([f64; 3], [f64; 3]),
-        points: &[f64],
-        velocities: &[f64],
-        points_out: &mut [f64],
-        velocities_out: &mut [f64],
-    ) -> Result<(), String> {
-        ImagePlugin::images(self, plane, points, velocities, points_out, velocities_out).map_err(|e| e.to_string())
     }
 }

@@ -2,7 +2,7 @@
 //! never loads a library itself: which names exist for each role, and the particle layout and
 //! settings check of the chosen ones. `plugin::HostCatalog` answers from the plugin files.
 
-use super::model::{BoundaryLayout, PluginChoice, PluginSetting, Scene};
+use super::model::{BoundaryLayout, PluginSetting, Scene};
 
 /// The two plugin slots of a scene.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,8 +42,6 @@ pub trait PluginCatalog {
     fn boundary_layout(&self, scene: &Scene) -> Result<BoundaryLayout, String>;
     /// Check the settings of the scene's equation of state.
     fn check_eos(&self, scene: &Scene) -> Result<(), String>;
-    /// Check that `model` makes images across a symmetry plane, and its settings.
-    fn check_images(&self, scene: &Scene, model: &PluginChoice) -> Result<(), String>;
     /// Check the settings of a `plugin` block against the plugin of `role` called `name`, as
     /// `scene` would create it, whether the scene uses it or not.
     fn check_settings(

@@ -1,7 +1,6 @@
 //! The scene's space: how many dimensions it has, and the faces of its tank that are planes of
 //! symmetry rather than walls.
 
-use super::model::PluginChoice;
 use crate::math::{Aabb, Real, Vec3};
 
 /// How many space dimensions a scene has.
@@ -57,7 +56,6 @@ pub struct SymmetryPlane {
     /// +1 when the fluid lies on the side of greater coordinates (the plane is the tank's low
     /// face), -1 when it is the high face.
     pub inward: Real,
-    pub model: PluginChoice,
 }
 
 impl SymmetryPlane {
@@ -67,6 +65,21 @@ impl SymmetryPlane {
         point[self.axis] = self.at;
         normal[self.axis] = self.inward;
         (point, normal)
+    }
+
+    /// The mirror image of the point `r`: r − 2 ((r − p)·n) n. A reflection, its own inverse,
+    /// as the neighbour search of the images needs (|a − b'| = |a' − b|).
+    pub fn reflect_point(&self, r: &Vec3) -> Vec3 {
+        let (p, n) = self.point_and_normal();
+        let along = (0..3).map(|i| (r[i] - p[i]) * n[i]).sum::<Real>();
+        Vec3::new(r[0] - 2.0 * along * n[0], r[1] - 2.0 * along * n[1], r[2] - 2.0 * along * n[2])
+    }
+
+    /// The mirror image of the vector `v` (a velocity): v − 2 (v·n) n.
+    pub fn reflect_vector(&self, v: &Vec3) -> Vec3 {
+        let (_, n) = self.point_and_normal();
+        let along = (0..3).map(|i| v[i] * n[i]).sum::<Real>();
+        Vec3::new(v[0] - 2.0 * along * n[0], v[1] - 2.0 * along * n[1], v[2] - 2.0 * along * n[2])
     }
 
     /// `shape` and its mirror image across the plane, together.

@@ -1,17 +1,20 @@
-//! From a checked, filled scene to a simulation at t = 0: its plugins (equation of state, wall
-//! model, one image model per symmetry plane) found and created, then the first evaluation.
+//! From a checked, filled scene to a simulation at t = 0: its two plugins (equation of state,
+//! wall model) found and created, then the first evaluation. Symmetry planes need no plugin:
+//! their images are the solver's own geometry.
 //! Failures are values; the command line turns them into messages and exit codes.
 
 use std::fmt;
 
 use crate::particles::FilledParticles;
-use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, ImagePlugin, PluginError, PluginSearch};
+use crate::plugin::{plugin_env, BoundaryPlugin, EosPlugin, PluginError, PluginSearch};
 use crate::scene::Scene;
-use crate::solver::{ImageModel, Simulation};
+use crate::solver::Simulation;
 
-/// The plugins a scene uses: its equation of state, its wall model, one image model per
-/// symmetry plane.
-pub type ScenePlugins = (EosPlugin, BoundaryPlugin, Vec<ImagePlugin>);
+/// The plugins a scene uses, loaded and created.
+pub struct ScenePlugins {
+    pub eos: EosPlugin,
+    pub wall: BoundaryPlugin,
+}
 
 /// Why a simulation could not start.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,22 +43,14 @@ pub fn load_plugins(scene: &Scene) -> Result<ScenePlugins, StartError> {
     let env = plugin_env(scene);
     let eos = EosPlugin::load(&search, &scene.fluid.eos, &env).map_err(StartError::Plugin)?;
     let wall = BoundaryPlugin::load(&search, &scene.solver.boundary, &env).map_err(StartError::Plugin)?;
-    let images = scene
-        .symmetry
-        .iter()
-        .map(|p| ImagePlugin::load(&search, &p.model, &env))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(StartError::Plugin)?;
-    Ok((eos, wall, images))
+    Ok(ScenePlugins { eos, wall })
 }
 
 /// The simulation at t = 0 (first evaluation and time step done).
 pub fn start_simulation(
     scene: &Scene,
     particles: FilledParticles,
-    (eos, wall, images): ScenePlugins,
+    ScenePlugins { eos, wall }: ScenePlugins,
 ) -> Result<Simulation, StartError> {
-    let images = images.into_iter().map(|i| Box::new(i) as Box<dyn ImageModel>).collect();
-    Simulation::new(scene, particles, Box::new(eos), Box::new(wall), images)
-        .map_err(|e| StartError::Simulation(e.to_string()))
+    Simulation::new(scene, particles, Box::new(eos), Box::new(wall)).map_err(|e| StartError::Simulation(e.to_string()))
 }

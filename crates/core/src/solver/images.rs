@@ -1,6 +1,6 @@
-//! Symmetry planes: the fluid near a plane sees the images of the fluid across it (made by the
-//! plane's boundary plugin, e.g. `mirror`), as if the other half of the symmetric scene were
-//! there. Nothing is stored for the images: a particle a near the plane finds the real particles
+//! Symmetry planes: the fluid near a plane sees the images of the fluid across it (the plane's
+//! reflection, `SymmetryPlane::reflect`: geometry, not a model), as if the other half of the
+//! symmetric scene were there. Nothing is stored for the images: a particle a near the plane finds the real particles
 //! b near its own image a' (the map is a reflection, so |a − b'| = |a' − b|) and takes the terms
 //! of continuity (eq. 3) and momentum (eq. 5, with Π of eq. 6) from each b', the same formulas
 //! as between fluid particles, one-sided. Walls that join the sums get the images' continuity
@@ -9,7 +9,6 @@
 //! Work items are fixed chunks of the particles near a plane, reduced in chunk order: the sums do
 //! not depend on the number of threads.
 
-use super::models::ImageModel;
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
@@ -19,33 +18,29 @@ use rayon::prelude::*;
 
 const CHUNK: usize = 256;
 
-/// One symmetry plane and the plugin that makes its images.
+/// One symmetry plane, with its point and inward normal at hand.
 pub struct ImagePlane {
-    pub point: Vec3,
+    plane: SymmetryPlane,
+    point: Vec3,
     /// Unit normal into the fluid.
-    pub normal: Vec3,
-    pub model: Box<dyn ImageModel>,
+    normal: Vec3,
 }
 
 impl ImagePlane {
-    pub fn new(plane: &SymmetryPlane, model: Box<dyn ImageModel>) -> Self {
+    pub fn new(plane: &SymmetryPlane) -> Self {
         let (point, normal) = plane.point_and_normal();
-        ImagePlane { point, normal, model }
+        ImagePlane { plane: plane.clone(), point, normal }
     }
 
     fn distance(&self, p: &Vec3) -> Real {
         (p - self.point).dot(&self.normal)
     }
 
-    /// The images of `points` and `velocities`, through the plugin.
-    fn images(&self, points: &[Vec3], velocities: &[Vec3]) -> Result<(Vec<Vec3>, Vec<Vec3>), String> {
-        let flat = |v: &[Vec3]| v.iter().flat_map(|p| [p.x, p.y, p.z]).collect::<Vec<Real>>();
-        let (p, v) = (flat(points), flat(velocities));
-        let (mut po, mut vo) = (vec![0.0; p.len()], vec![0.0; v.len()]);
-        let plane = ([self.point.x, self.point.y, self.point.z], [self.normal.x, self.normal.y, self.normal.z]);
-        self.model.images(plane, &p, &v, &mut po, &mut vo)?;
-        let unflat = |f: &[Real]| f.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect::<Vec<Vec3>>();
-        Ok((unflat(&po), unflat(&vo)))
+    /// The images of `points` and `velocities` across the plane.
+    fn images(&self, points: &[Vec3], velocities: &[Vec3]) -> (Vec<Vec3>, Vec<Vec3>) {
+        let p = points.iter().map(|r| self.plane.reflect_point(r)).collect();
+        let v = velocities.iter().map(|u| self.plane.reflect_vector(u)).collect();
+        (p, v)
     }
 }
 
@@ -57,22 +52,16 @@ struct ChunkTerms {
 
 /// Add every plane's image terms to the fluid rates (`acc`, `drho`) at the predicted state;
 /// returns the number of particle–image interactions.
-pub fn add_fluid_image_terms(
-    fluid: &mut FluidState,
-    grid: &CellGrid,
-    ph: &Physics,
-    planes: &[ImagePlane],
-) -> Result<u64, String> {
+pub fn add_fluid_image_terms(fluid: &mut FluidState, grid: &CellGrid, ph: &Physics, planes: &[ImagePlane]) -> u64 {
     let radius = ph.kernel.radius();
     let mut interactions = 0;
     for plane in planes {
         let near: Vec<usize> =
             (0..fluid.len()).filter(|&a| plane.distance(&widen(&fluid.pos_pred[a])) < radius).collect();
         let f = &*fluid;
-        let chunks: Vec<Result<ChunkTerms, String>> =
+        let chunks: Vec<ChunkTerms> =
             near.par_chunks(CHUNK).map(|chunk| fluid_chunk_terms(chunk, f, grid, ph, plane)).collect();
         for terms in chunks {
-            let terms = terms?;
             interactions += terms.pairs;
             for (a, dv, drho) in terms.adds {
                 fluid.acc[a] = narrow(&(widen(&fluid.acc[a]) + dv));
@@ -80,7 +69,7 @@ pub fn add_fluid_image_terms(
             }
         }
     }
-    Ok(interactions)
+    interactions
 }
 
 /// The (a, b) pairs of a chunk: real particles b near the image of each a.
@@ -90,31 +79,24 @@ fn image_neighbours(
     grid: &CellGrid,
     radius: Real,
     plane: &ImagePlane,
-) -> Result<Vec<(usize, usize)>, String> {
-    let zero = vec![Vec3::zeros(); centres.len()];
-    let (mirrored, _) = plane.images(centres, &zero)?;
+) -> Vec<(usize, usize)> {
     let mut pairs = Vec::new();
-    for (local, at) in mirrored.iter().enumerate() {
-        grid.for_each_within(positions, at, radius, |b, _| pairs.push((local, b)));
+    for (local, centre) in centres.iter().enumerate() {
+        let at = plane.plane.reflect_point(centre);
+        grid.for_each_within(positions, &at, radius, |b, _| pairs.push((local, b)));
     }
-    Ok(pairs)
+    pairs
 }
 
-fn fluid_chunk_terms(
-    chunk: &[usize],
-    f: &FluidState,
-    grid: &CellGrid,
-    ph: &Physics,
-    plane: &ImagePlane,
-) -> Result<ChunkTerms, String> {
+fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Physics, plane: &ImagePlane) -> ChunkTerms {
     let kernel = &ph.kernel;
     let radius = kernel.radius();
     let m = ph.mass;
     let centres: Vec<Vec3> = chunk.iter().map(|&a| widen(&f.pos_pred[a])).collect();
-    let pairs = image_neighbours(&centres, &f.pos_pred, grid, radius, plane)?;
+    let pairs = image_neighbours(&centres, &f.pos_pred, grid, radius, plane);
     let bs: Vec<Vec3> = pairs.iter().map(|&(_, b)| widen(&f.pos_pred[b])).collect();
     let vs: Vec<Vec3> = pairs.iter().map(|&(_, b)| widen(&f.vel_pred[b])).collect();
-    let (image_pos, image_vel) = plane.images(&bs, &vs)?;
+    let (image_pos, image_vel) = plane.images(&bs, &vs);
     let mut adds: Vec<(usize, Vec3, Real)> = chunk.iter().map(|&a| (a, Vec3::zeros(), 0.0)).collect();
     for (n, &(local, b)) in pairs.iter().enumerate() {
         let a = chunk[local];
@@ -129,7 +111,7 @@ fn fluid_chunk_terms(
         adds[local].1 -= rab * (m * coef * g);
         adds[local].2 += m * v_dot_r * g;
     }
-    Ok(ChunkTerms { adds, pairs: pairs.len() as u64 })
+    ChunkTerms { adds, pairs: pairs.len() as u64 }
 }
 
 /// Continuity terms of the images for the walls that join the sums (dynamic walls): a wall
@@ -140,20 +122,20 @@ pub fn add_boundary_image_terms(
     grid: &CellGrid,
     ph: &Physics,
     planes: &[ImagePlane],
-) -> Result<(), String> {
+) {
     let radius = ph.kernel.radius();
     for plane in planes {
         let near: Vec<usize> =
             (0..boundary.len()).filter(|&k| plane.distance(&widen(&boundary.pos[k])).abs() < radius).collect();
         let b = &*boundary;
-        let chunks: Vec<Result<Vec<(usize, Real)>, String>> = near
+        let chunks: Vec<Vec<(usize, Real)>> = near
             .par_chunks(CHUNK)
             .map(|chunk| {
                 let centres: Vec<Vec3> = chunk.iter().map(|&k| widen(&b.pos[k])).collect();
-                let pairs = image_neighbours(&centres, &fluid.pos_pred, grid, radius, plane)?;
+                let pairs = image_neighbours(&centres, &fluid.pos_pred, grid, radius, plane);
                 let js: Vec<Vec3> = pairs.iter().map(|&(_, j)| widen(&fluid.pos_pred[j])).collect();
                 let vs: Vec<Vec3> = pairs.iter().map(|&(_, j)| widen(&fluid.vel_pred[j])).collect();
-                let (image_pos, image_vel) = plane.images(&js, &vs)?;
+                let (image_pos, image_vel) = plane.images(&js, &vs);
                 let mut adds: Vec<(usize, Real)> = chunk.iter().map(|&k| (k, 0.0)).collect();
                 for (n, &(local, _)) in pairs.iter().enumerate() {
                     let k = chunk[local];
@@ -161,21 +143,20 @@ pub fn add_boundary_image_terms(
                     let g = ph.kernel.grad_over_r(rkb.norm());
                     adds[local].1 += ph.mass * (widen(&b.velocity(k)) - image_vel[n]).dot(&rkb) * g;
                 }
-                Ok(adds)
+                adds
             })
             .collect();
         for adds in chunks {
-            for (k, d) in adds? {
+            for (k, d) in adds {
                 boundary.drho[k] = (boundary.drho[k] as Real + d) as Stored;
             }
         }
     }
-    Ok(())
 }
 
 /// Put every fluid particle that ended a step beyond a plane back as its image (position and
 /// velocity): the mirror of a particle that crossed is where its twin in the whole scene is.
-pub fn return_crossed(fluid: &mut FluidState, planes: &[ImagePlane]) -> Result<usize, String> {
+pub fn return_crossed(fluid: &mut FluidState, planes: &[ImagePlane]) -> usize {
     let mut returned = 0;
     for plane in planes {
         let crossed: Vec<usize> = (0..fluid.len()).filter(|&a| plane.distance(&fluid.pos[a]) < 0.0).collect();
@@ -184,12 +165,12 @@ pub fn return_crossed(fluid: &mut FluidState, planes: &[ImagePlane]) -> Result<u
         }
         let points: Vec<Vec3> = crossed.iter().map(|&a| fluid.pos[a]).collect();
         let velocities: Vec<Vec3> = crossed.iter().map(|&a| widen(&fluid.vel[a])).collect();
-        let (p, v) = plane.images(&points, &velocities)?;
+        let (p, v) = plane.images(&points, &velocities);
         for (n, &a) in crossed.iter().enumerate() {
             fluid.pos[a] = p[n];
             fluid.vel[a] = narrow(&v[n]);
         }
         returned += crossed.len();
     }
-    Ok(returned)
+    returned
 }

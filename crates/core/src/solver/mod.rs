@@ -4,6 +4,7 @@ mod domain;
 mod error;
 mod fluid_pairs;
 mod gate_motion;
+mod halo;
 mod images;
 mod integrate;
 mod models;
@@ -19,7 +20,8 @@ mod view;
 
 pub use domain::grid_domain;
 pub use error::SolverError;
-pub use models::{EquationOfState, ImageModel, WallModel, WallTraits};
+pub use halo::{Halo, StepReductions};
+pub use models::{EquationOfState, WallModel, WallTraits};
 pub use physics::{xi, Physics};
 pub use rates::RateSummary;
 pub use simulation::Simulation;

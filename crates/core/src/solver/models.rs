@@ -35,18 +35,3 @@ pub trait WallModel: Send + Sync {
     /// `tangential[i]`, the acceleration of the fluid particle along the wall normal.
     fn wall_acceleration(&self, perpendicular: &[Real], tangential: &[Real], accel: &mut [Real]) -> Result<(), String>;
 }
-
-/// The model of a symmetry plane: the images of points and velocities across it (a reflection,
-/// its own inverse). Batches of `3n` values, x y z per point.
-pub trait ImageModel: Send + Sync {
-    fn name(&self) -> &str;
-    /// `plane` is (a point of the plane, its unit normal into the fluid).
-    fn images(
-        &self,
-        plane: ([Real; 3], [Real; 3]),
-        points: &[Real],
-        velocities: &[Real],
-        points_out: &mut [Real],
-        velocities_out: &mut [Real],
-    ) -> Result<(), String>;
-}

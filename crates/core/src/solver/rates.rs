@@ -98,6 +98,7 @@ pub fn fluid_rates(
         vel: &fluid.vel_pred,
         rho: &fluid.rho_pred,
         pressure_term: &fluid.pressure_term,
+        halo: &fluid.halo,
     };
     wall_continuity.resize_with(fluid.acc.len().div_ceil(CHUNK), WallContinuity::default);
     let outs: Vec<Result<ChunkOut, String>> = fluid
@@ -134,6 +135,9 @@ struct PredictedFluid<'a> {
     rho: &'a [Stored],
     /// P/ρ² of each particle.
     pressure_term: &'a [Stored],
+    /// Which particles are halo copies (empty: none): their wall terms are not reactions on
+    /// this simulation's bodies, nor their accelerations its largest (their owner counts them).
+    halo: &'a [bool],
 }
 
 /// Add the wall terms and gravity to the fluid–fluid sums of one chunk of fluid particles, and
@@ -143,7 +147,7 @@ fn chunk_wall_rates(
     acc: &mut [StoredVec3],
     drho: &mut [Stored],
     continuity: &mut WallContinuity,
-    PredictedFluid { pos, vel, rho, pressure_term }: PredictedFluid,
+    PredictedFluid { pos, vel, rho, pressure_term, halo }: PredictedFluid,
     inputs: &RateInputs,
 ) -> Result<ChunkOut, String> {
     let ph = inputs.physics;
@@ -169,6 +173,7 @@ fn chunk_wall_rates(
     for (local, (acc_a, drho_a)) in acc.iter_mut().zip(drho.iter_mut()).enumerate() {
         let a = start + local;
         let (ra, va, rho_a, pterm_a) = (widen(&pos[a]), widen(&vel[a]), rho[a] as Real, pressure_term[a] as Real);
+        let owned = halo.get(a).is_none_or(|h| !h);
         let mut f = Vec3::zeros();
         let mut d = 0.0;
         let mut count = 0u64;
@@ -197,7 +202,9 @@ fn chunk_wall_rates(
                 }
                 let fa = rak * (-m * coef * g);
                 f += fa;
-                out.body_forces[b.body[k] as usize] -= fa * m;
+                if owned {
+                    out.body_forces[b.body[k] as usize] -= fa * m;
+                }
                 if traits.pair_forces {
                     if let Some((perpendicular, tangential, push)) = b.site[k].wall_distances(&rak, &b.normal[k]) {
                         if perpendicular < wall_reach && tangential < ph.spacing {
@@ -223,10 +230,16 @@ fn chunk_wall_rates(
             let fa = push * mag;
             let a = &mut acc[local as usize];
             *a = narrow(&(widen(a) + fa));
-            out.body_forces[b.body[k as usize] as usize] -= fa * m;
+            if halo.get(start + local as usize).is_none_or(|h| !h) {
+                out.body_forces[b.body[k as usize] as usize] -= fa * m;
+            }
         }
     }
-    out.max_acceleration = acc.iter().map(|a| widen(a).norm()).fold(0.0, Real::max);
+    out.max_acceleration = if halo.is_empty() {
+        acc.iter().map(|a| widen(a).norm()).fold(0.0, Real::max)
+    } else {
+        acc.iter().zip(&halo[start..]).filter(|(_, h)| !**h).map(|(a, _)| widen(a).norm()).fold(0.0, Real::max)
+    };
     Ok(out)
 }
 

@@ -82,6 +82,7 @@ pub fn initial_fluid(scene: &Scene, filled: FluidSet, eos: &dyn EquationOfState)
         pressure_term: vec![0.0; n],
         acc: vec![StoredVec3::zeros(); n],
         drho: vec![0.0; n],
+        halo: Vec::new(),
         pos,
     })
 }

@@ -10,7 +10,7 @@ use super::domain::{fluid_grid_domain, grid_domain};
 use super::gate_motion::lift_at;
 use super::images::{add_boundary_image_terms, add_fluid_image_terms, return_crossed, ImagePlane};
 use super::integrate::{correct, correct_boundary, predict, predict_boundary};
-use super::models::{EquationOfState, ImageModel, WallModel, WallTraits};
+use super::models::{EquationOfState, WallModel, WallTraits};
 use super::physics::Physics;
 use super::rates::{boundary_continuity, fluid_rates, RateInputs, RateSummary, WallContinuity};
 use super::setup::{initial_boundary, initial_fluid};
@@ -76,14 +76,9 @@ impl Simulation {
         filled: FilledParticles,
         eos: Box<dyn EquationOfState>,
         wall: Box<dyn WallModel>,
-        images: Vec<Box<dyn ImageModel>>,
     ) -> Result<Self, SolverError> {
         let at_start = |message: String| SolverError { message, step: 0, time: 0.0, particle: None };
-        if images.len() != scene.symmetry.len() {
-            let (n, declared) = (images.len(), scene.symmetry.len());
-            return Err(at_start(format!("{n} image models for the scene's {declared} symmetry planes")));
-        }
-        let planes = scene.symmetry.iter().zip(images).map(|(p, m)| ImagePlane::new(p, m)).collect();
+        let planes = scene.symmetry.iter().map(ImagePlane::new).collect();
         let physics = Physics::from_scene(scene, scene.dimension.count());
         let wall_traits = wall.traits();
         // The fill is used up here: its arrays become the state or are freed before the first
@@ -137,8 +132,15 @@ impl Simulation {
         Ok(sim)
     }
 
-    /// Advance by `self.dt`.
+    /// Advance by `self.dt`: the predictor half, then the rest. Between the two, a simulation
+    /// that is one subdomain of several takes its halo (`solver/halo.rs`).
     pub fn step(&mut self) -> Result<(), SolverError> {
+        self.predict_half();
+        self.finish_step()
+    }
+
+    /// The predictor (eq. 11) over `self.dt`, and the gates moved to the end of the step.
+    pub fn predict_half(&mut self) {
         let dt = self.dt;
         let t = Instant::now();
         predict(&mut self.fluid, dt);
@@ -149,13 +151,18 @@ impl Simulation {
         let t = Instant::now();
         self.move_gates(self.time + dt);
         self.times.gates += t.elapsed();
+    }
+
+    /// The rates at the predicted state, the corrector (eq. 12) and the next time step.
+    pub fn finish_step(&mut self) -> Result<(), SolverError> {
+        let dt = self.dt;
         self.evaluate()?;
         let t = Instant::now();
         correct(&mut self.fluid, dt);
         if self.wall_traits.joins_sums {
             correct_boundary(&mut self.boundary, dt);
         }
-        return_crossed(&mut self.fluid, &self.planes).map_err(|m| self.error(m, None))?;
+        return_crossed(&mut self.fluid, &self.planes);
         self.times.integration += t.elapsed();
         self.time += dt;
         self.last_dt = dt;
@@ -181,7 +188,7 @@ impl Simulation {
     }
 
     /// Sort by the predicted positions, then pressures and rates at the predicted state.
-    fn evaluate(&mut self) -> Result<(), SolverError> {
+    pub(super) fn evaluate(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
         let order = self.fluid_grid.sort(&self.fluid.pos_pred);
         self.fluid.permute(order);
@@ -200,7 +207,7 @@ impl Simulation {
             body_count: self.body_count,
         };
         let summary = fluid_rates(&mut self.fluid, &inputs, &mut self.wall_continuity);
-        let summary = summary.and_then(|s| self.add_image_terms(s));
+        let summary = summary.map(|s| self.add_image_terms(s));
         let elapsed = t.elapsed();
         let summary = summary.map_err(|m| self.error(m, None))?;
         self.times.fluid_pairs += summary.fluid_pairs_time;
@@ -208,8 +215,7 @@ impl Simulation {
         if self.wall_traits.joins_sums {
             let t = Instant::now();
             boundary_continuity(&mut self.boundary, &self.wall_continuity);
-            add_boundary_image_terms(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics, &self.planes)
-                .map_err(|m| self.error(m, None))?;
+            add_boundary_image_terms(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics, &self.planes);
             self.times.boundary_density += t.elapsed();
         }
         self.body_forces = summary.body_forces;
@@ -227,13 +233,24 @@ impl Simulation {
 
     /// The symmetry planes' image terms on top of the fluid rates; the largest acceleration
     /// again, since the images changed some.
-    fn add_image_terms(&mut self, mut summary: RateSummary) -> Result<RateSummary, String> {
+    fn add_image_terms(&mut self, mut summary: RateSummary) -> RateSummary {
         if self.planes.is_empty() {
-            return Ok(summary);
+            return summary;
         }
-        summary.interactions += add_fluid_image_terms(&mut self.fluid, &self.fluid_grid, &self.physics, &self.planes)?;
-        summary.max_acceleration = self.fluid.acc.par_iter().map(|a| widen(a).norm()).reduce(|| 0.0, Real::max);
-        Ok(summary)
+        summary.interactions += add_fluid_image_terms(&mut self.fluid, &self.fluid_grid, &self.physics, &self.planes);
+        summary.max_acceleration = self.largest_own(&self.fluid.acc);
+        summary
+    }
+
+    /// The largest |x| of this simulation's own particles (halo copies left out).
+    fn largest_own(&self, x: &[StoredVec3]) -> Real {
+        let halo = &self.fluid.halo;
+        match halo.is_empty() {
+            true => x.par_iter().map(|v| widen(v).norm()).reduce(|| 0.0, Real::max),
+            false => {
+                x.par_iter().zip(halo).filter(|(_, h)| !**h).map(|(v, _)| widen(v).norm()).reduce(|| 0.0, Real::max)
+            }
+        }
     }
 
     /// The EOS plugin on the predicted densities, in parallel chunks; for the fluid also P/ρ².
@@ -278,9 +295,9 @@ impl Simulation {
         Ok(())
     }
 
-    fn choose_dt(&mut self) {
+    pub(super) fn choose_dt(&mut self) {
         let t = Instant::now();
-        let max_speed = self.fluid.vel.par_iter().map(|v| widen(v).norm()).reduce(|| 0.0, Real::max);
+        let max_speed = self.largest_own(&self.fluid.vel);
         // The rates already found the largest acceleration; only the speed is new.
         let (dt, limit) = time_step(&self.physics, self.cfl, max_speed, self.max_acceleration);
         self.dt = dt;

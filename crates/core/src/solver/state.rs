@@ -25,6 +25,10 @@ pub struct FluidState {
     pub acc: Vec<StoredVec3>,
     /// Dρ/Dt (eq. 3) at the predicted state.
     pub drho: Vec<Stored>,
+    /// `true` for a halo particle: a read-only copy of a particle another subdomain owns, a
+    /// neighbour in the sums and nothing else (see `solver/halo.rs`). Empty when there is no
+    /// halo, which is always the case in one process.
+    pub halo: Vec<bool>,
 }
 
 /// Bytes a vector's elements take.
@@ -55,6 +59,12 @@ impl FluidState {
             + bytes_of(&self.pressure_term)
             + bytes_of(&self.acc)
             + bytes_of(&self.drho)
+            + bytes_of(&self.halo)
+    }
+
+    /// Whether particle `a` is this simulation's own (not a halo copy).
+    pub fn owns(&self, a: usize) -> bool {
+        self.halo.get(a).is_none_or(|h| !h)
     }
 
     pub fn len(&self) -> usize {
@@ -78,6 +88,9 @@ impl FluidState {
             s.spawn(|_| permute(&mut self.pos_pred, order));
             s.spawn(|_| permute(&mut self.vel_pred, order));
             s.spawn(|_| permute(&mut self.rho_pred, order));
+            if !self.halo.is_empty() {
+                s.spawn(|_| permute(&mut self.halo, order));
+            }
         });
         // The rates (acc, drho) were used up by the predictor and are overwritten by the next
         // evaluation; pressure and its term are recomputed from the predicted density after

@@ -1,3 +1,5 @@
+//! Physical dimensions as exponents of mass, length and time, and their names for people.
+
 /// Exponents of mass, length and time: the only base dimensions a wave-impact scene needs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Dim {

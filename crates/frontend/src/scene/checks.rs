@@ -1,0 +1,196 @@
+//! Whole-scene checks that run before any particle exists: everything inside the tank, solids
+//! apart, probes in the fluid domain, spacing fine enough, particle count affordable.
+
+use super::context::Cx;
+use crate::scenario::{Diagnostic, DiagnosticKind, Span};
+use crate::scene::{BodyKind, BoundaryLayout, ProbeKind, Scene};
+use sphwave_core::math::Real;
+
+/// Spans of the entities, in the scene's order, to point the findings at.
+#[derive(Default)]
+pub struct EntitySpans {
+    pub bodies: Vec<Span>,
+    pub water: Vec<Span>,
+    pub probes: Vec<Span>,
+}
+
+/// Refuse scenes whose particles would not fit any machine this code targets.
+pub const MAX_PARTICLES: f64 = 100.0e6;
+
+const TOL: Real = 1e-9;
+
+/// A box's thinnest side; a 2D scene's slab is one spacing thick by construction, so only x and
+/// z count there.
+fn thinnest_side(scene: &Scene, shape: &sphwave_core::math::Aabb) -> Real {
+    let size = shape.size();
+    if scene.dimension.is_plane() {
+        size.x.min(size.z)
+    } else {
+        size.min()
+    }
+}
+
+/// Whether `side` holds fewer than `n` spacings `dp`, to within rounding: a 20 mm slab written
+/// as `0.93` to `0.95` m is 19.999999999999 mm in floating point, and holds two 10 mm spacings.
+fn fewer_spacings_than(side: Real, n: Real, dp: Real) -> bool {
+    side < n * dp * (1.0 - 1e-9)
+}
+
+pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
+    let tank = scene.tank.shape;
+    let dp = scene.solver.spacing;
+    let smallest_tank_side = thinnest_side(scene, &tank);
+    if fewer_spacings_than(smallest_tank_side, 4.0, dp) {
+        cx.error(
+            DiagnosticKind::InvalidValue,
+            spans.bodies[0],
+            format!(
+                "the spacing {:.4} m leaves fewer than 4 particles across the tank ({smallest_tank_side:.4} m)",
+                dp
+            ),
+        );
+        return;
+    }
+    for (i, w) in scene.water.iter().enumerate() {
+        if !tank.contains_box(&w.region, TOL) {
+            cx.error(
+                DiagnosticKind::OutsideTank,
+                spans.water[i],
+                format!("water `{}` reaches outside the tank", w.name),
+            );
+        } else if fewer_spacings_than(thinnest_side(scene, &w.region), 2.0, dp) {
+            cx.warn(
+                DiagnosticKind::TooCoarse,
+                spans.water[i],
+                format!(
+                    "water `{}` is {:.1} mm thin: fewer than 2 particles across at spacing {:.1} mm",
+                    w.name,
+                    thinnest_side(scene, &w.region) * 1e3,
+                    dp * 1e3
+                ),
+            );
+        }
+    }
+    let solids: Vec<(usize, sphwave_core::math::Aabb)> = scene
+        .bodies
+        .iter()
+        .enumerate()
+        .filter_map(|(i, b)| match &b.kind {
+            BodyKind::Obstacle { shape } => Some((i, *shape)),
+            BodyKind::Gate(g) => g.solid(&tank, dp, layout).map(|s| (i, s)),
+            BodyKind::Tank => None,
+        })
+        .collect();
+    // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
+    let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
+    for (n, &(i, shape)) in solids.iter().enumerate() {
+        let name = &scene.bodies[i].name;
+        if !whole.contains_box(&shape, TOL) {
+            cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], format!("`{name}` reaches outside the tank"));
+        }
+        let thickness = thinnest_side(scene, &shape);
+        if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && fewer_spacings_than(thickness, 2.0, dp) {
+            cx.warn(
+                DiagnosticKind::TooCoarse,
+                spans.bodies[i],
+                format!(
+                    "obstacle `{name}` is {:.1} mm thin: thinner than 2 particle spacings ({:.1} mm)",
+                    thickness * 1e3,
+                    dp * 1e3
+                ),
+            );
+        }
+        for &(j, other) in &solids[..n] {
+            if shape.intersection(&other).is_some() {
+                cx.diags.push(
+                    Diagnostic::error(
+                        DiagnosticKind::Overlap,
+                        spans.bodies[i],
+                        format!("`{name}` overlaps `{}`", scene.bodies[j].name),
+                    )
+                    .with_label(spans.bodies[j], "the other solid"),
+                );
+            }
+        }
+    }
+    for (i, p) in scene.probes.iter().enumerate() {
+        let inside_solid = |x: Real, y: Real, z: Option<Real>| {
+            scene.obstacles().any(|(_, o)| {
+                x > o.min.x && x < o.max.x && y > o.min.y && y < o.max.y && z.is_none_or(|z| z > o.min.z && z < o.max.z)
+            })
+        };
+        let problem = match &p.kind {
+            ProbeKind::Velocity { at } | ProbeKind::Pressure { at } => {
+                if !tank.contains_closed(at, TOL) {
+                    Some("lies outside the tank")
+                } else if inside_solid(at.x, at.y, Some(at.z)) {
+                    Some("lies inside an obstacle")
+                } else {
+                    None
+                }
+            }
+            ProbeKind::SurfaceHeight { x, y } => {
+                if *x < tank.min.x || *x > tank.max.x || *y < tank.min.y || *y > tank.max.y {
+                    Some("lies outside the tank's floor")
+                } else if inside_solid(*x, *y, None) {
+                    Some("lies inside an obstacle")
+                } else {
+                    None
+                }
+            }
+            ProbeKind::Force { .. } | ProbeKind::Front => None,
+        };
+        if let Some(problem) = problem {
+            cx.error(DiagnosticKind::ProbeOutside, spans.probes[i], format!("probe `{}` {problem}", p.name));
+        }
+    }
+    check_gate_speeds(cx, scene, spans);
+    check_count(cx, scene, layout, spans);
+}
+
+/// A gate that moves faster than the sound speed outruns the pressure waves that push the water
+/// aside, and moves more than the Courant fraction of h in a step (the step is sized for the
+/// fluid, not for the gate): the water is dragged or left behind. The seed's fastest lift (its
+/// 50 ms case) is 6 m/s against a sound speed of 24 m/s.
+fn check_gate_speeds(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
+    let c = scene.fluid.sound_speed;
+    for (i, body) in scene.bodies.iter().enumerate() {
+        let BodyKind::Gate(g) = &body.kind else { continue };
+        let speed = g.motion.top_speed();
+        if speed > c {
+            cx.diags.push(
+                Diagnostic::warning(
+                    DiagnosticKind::InvalidValue,
+                    spans.bodies[i],
+                    format!(
+                        "gate `{}` moves at up to {speed:.3} m/s, faster than the sound speed {c:.3} m/s: it outruns \
+                         the pressure waves that move the water aside and travels more than the CFL share of h \
+                         in a step (the time step is sized for the fluid), so water is dragged or left behind",
+                        body.name
+                    ),
+                )
+                .with_hint(
+                    "check the motion's unit; a measured gate takes 0.05-0.1 s to clear a 0.3 m column (3-6 m/s), \
+                     and `motion = instant` removes it at t = 0",
+                ),
+            );
+        }
+    }
+}
+
+/// A cheap upper estimate of the particle count, before any particle is made.
+fn check_count(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
+    let dp = scene.solver.spacing;
+    let fluid: f64 = scene.water.iter().map(|w| w.region.volume()).sum::<f64>() / dp.powi(3);
+    let s = scene.tank.shape.size();
+    let area = 2.0 * (s.x * s.y + s.y * s.z + s.x * s.z);
+    let boundary = area / (dp * dp) * layout.layers as f64;
+    let total = fluid + boundary;
+    if total > MAX_PARTICLES {
+        cx.error(
+            DiagnosticKind::TooManyParticles,
+            spans.bodies[0],
+            format!("this scene needs about {:.0} million particles at spacing {:.2} mm, more than the {:.0} million sphwave accepts", total / 1e6, dp * 1e3, MAX_PARTICLES / 1e6),
+        );
+    }
+}

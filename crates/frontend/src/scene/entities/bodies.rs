@@ -1,0 +1,61 @@
+//! Obstacles and water volumes: boxes with names.
+
+use super::tank::lower_box;
+use crate::scenario::syntax::{Entity, Ident};
+use crate::scenario::{Diagnostic, DiagnosticKind};
+use crate::scene::context::Cx;
+use crate::scene::fields::Fields;
+use crate::scene::WaterVolume;
+use sphwave_core::math::{Aabb, Vec3};
+use sphwave_core::units::Dim;
+
+/// The single name label of an entity such as `obstacle column`.
+pub fn name_label<'a>(cx: &mut Cx, e: &'a Entity, example: &str) -> Option<&'a Ident> {
+    match e.labels.as_slice() {
+        [name] => Some(name),
+        [] => cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::MissingKey,
+                e.keyword.span,
+                format!("this {} needs a name", e.keyword.text),
+            )
+            .with_hint(format!("write `{example}`")),
+        ),
+        [_, extra, ..] => cx.fail(Diagnostic::error(
+            DiagnosticKind::UnexpectedToken,
+            extra.span,
+            format!("a {} takes one name, found another word here", e.keyword.text),
+        )),
+    }
+}
+
+/// `obstacle NAME { min max }`: a rigid box, such as the column.
+pub fn lower_obstacle(cx: &mut Cx, e: &Entity) -> Option<(String, Aabb)> {
+    let name = name_label(cx, e, "obstacle column { min = (..) m  max = (..) m }")?;
+    let f = Fields::new(cx, &e.body, format!("obstacle `{}`", name.text), name.span, &["min", "max"]);
+    Some((name.text.clone(), lower_box(cx, &f)?))
+}
+
+/// `water NAME { min max }` (a block) or `water NAME { depth }` (a bed over the whole floor).
+pub fn lower_water(cx: &mut Cx, e: &Entity, tank: &Aabb) -> Option<WaterVolume> {
+    let name = name_label(cx, e, "water reservoir { min = (..) m  max = (..) m }")?;
+    let what = format!("water `{}`", name.text);
+    let f = Fields::new(cx, &e.body, what.clone(), name.span, &["min", "max", "depth"]);
+    if let Some(depth_v) = f.get("depth") {
+        if f.get("min").is_some() || f.get("max").is_some() {
+            return cx.fail(
+                Diagnostic::error(
+                    DiagnosticKind::InvalidValue,
+                    depth_v.span,
+                    format!("{what} has both `depth` and a box"),
+                )
+                .with_hint("a bed is `depth = 10 mm` alone; a block is `min`/`max`"),
+            );
+        }
+        let depth = cx.positive(depth_v, "depth", Dim::LENGTH)?;
+        let top = Vec3::new(tank.max.x, tank.max.y, tank.min.z + depth);
+        return Some(WaterVolume { name: name.text.clone(), region: Aabb::new(tank.min, top), is_bed: true });
+    }
+    let region = lower_box(cx, &f)?;
+    Some(WaterVolume { name: name.text.clone(), region, is_bed: false })
+}

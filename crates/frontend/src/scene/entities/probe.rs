@@ -1,0 +1,116 @@
+//! `probe KIND NAME { ... }`: force on a body, velocity or pressure at a point, surface height,
+//! surge front.
+
+use crate::scenario::syntax::{Entity, Value, ValueKind};
+use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
+use crate::scene::context::Cx;
+use crate::scene::fields::Fields;
+use crate::scene::{Body, BodyId, Filter, Probe, ProbeKind};
+use sphwave_core::units::Dim;
+
+const KINDS: [&str; 5] = ["force", "velocity", "pressure", "surface", "front"];
+
+/// Lower a probe; `bodies` are the solids a force probe may name. Returns the probe and the
+/// span of its location (for the domain checks that follow).
+pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, Span)> {
+    let (kind_id, name) = match e.labels.as_slice() {
+        [kind, name] => (kind, name),
+        _ => {
+            return cx.fail(
+                Diagnostic::error(DiagnosticKind::MissingKey, e.keyword.span, "a probe needs a kind and a name")
+                    .with_hint(format!(
+                        "write `probe force {b}_force {{ body = {b}  every = 0.1 ms }}`",
+                        b = example_body(bodies)
+                    )),
+            )
+        }
+    };
+    if !KINDS.contains(&kind_id.text.as_str()) {
+        let hint = did_you_mean(&kind_id.text, KINDS).unwrap_or_else(|| format!("probe kinds: {}", KINDS.join(", ")));
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::UnknownKeyword,
+                kind_id.span,
+                format!("`{}` is not a kind of probe", kind_id.text),
+            )
+            .with_hint(hint),
+        );
+    }
+    let what = format!("probe `{}`", name.text);
+    let place_key = if kind_id.text == "force" { "body" } else { "at" };
+    let keys: &[&str] = if kind_id.text == "front" { &["every"] } else { &[place_key, "every", "filter"] };
+    let f = Fields::new(cx, &e.body, what, name.span, keys);
+    let every = f.require(cx, "every", "1 ms").and_then(|v| cx.positive(v, "every", Dim::TIME));
+    let filter = match f.get("filter") {
+        Some(v) => Some(lower_filter(cx, v)?),
+        None => None,
+    };
+    if kind_id.text == "front" {
+        return Some((Probe { name: name.text.clone(), kind: ProbeKind::Front, every: every?, filter }, name.span));
+    }
+    let example = match kind_id.text.as_str() {
+        "force" => example_body(bodies),
+        "surface" => cx.dimension.write_gauge(0.8, 0.3).trim_start_matches("x = ").to_string(),
+        _ => cx.example_point([0.8, 0.3, 0.03]),
+    };
+    let place = f.require(cx, place_key, &example)?;
+    let kind = match kind_id.text.as_str() {
+        "force" => ProbeKind::Force { body: body_named(cx, place, bodies)? },
+        "velocity" => ProbeKind::Velocity { at: cx.vec3(place, "at", Dim::LENGTH)? },
+        "pressure" => ProbeKind::Pressure { at: cx.vec3(place, "at", Dim::LENGTH)? },
+        _ if cx.dimension.is_plane() => ProbeKind::SurfaceHeight { x: surface_x(cx, place)?, y: 0.0 },
+        _ => {
+            let xy = cx.vector(place, "at", &[Dim::LENGTH, Dim::LENGTH])?;
+            ProbeKind::SurfaceHeight { x: xy[0], y: xy[1] }
+        }
+    };
+    Some((Probe { name: name.text.clone(), kind, every: every?, filter }, place.span))
+}
+
+/// A body to name in a hint: the first obstacle or gate of the scene, else the tank.
+fn example_body(bodies: &[Body]) -> String {
+    bodies.iter().find(|b| b.name != "tank").or(bodies.first()).map_or_else(|| "tank".into(), |b| b.name.clone())
+}
+
+/// Where a 2D surface probe stands: `at = 0.3 m`, an x alone.
+fn surface_x(cx: &mut Cx, place: &Value) -> Option<f64> {
+    if let ValueKind::Vector { .. } = place.kind {
+        return cx.fail(
+            Diagnostic::error(DiagnosticKind::WrongValueType, place.span, "a 2D surface probe stands at one x")
+                .with_hint("write `at = 0.3 m`: in the x-z plane the height is measured along z at that x"),
+        );
+    }
+    cx.quantity(place, "at", Dim::LENGTH)
+}
+
+fn body_named(cx: &mut Cx, v: &Value, bodies: &[Body]) -> Option<BodyId> {
+    let (name, span) = cx.word(v, "body")?;
+    if let Some(i) = bodies.iter().position(|b| b.name == name) {
+        return Some(BodyId(i));
+    }
+    let names = bodies.iter().map(|b| b.name.as_str());
+    let hint = did_you_mean(&name, names.clone())
+        .unwrap_or_else(|| format!("bodies in this scene: {}", names.collect::<Vec<_>>().join(", ")));
+    cx.fail(Diagnostic::error(DiagnosticKind::UnknownName, span, format!("no body is called `{name}`")).with_hint(hint))
+}
+
+/// `triangular { width = 13 ms }`: the seed's triangular-weighted double-sided average.
+fn lower_filter(cx: &mut Cx, v: &Value) -> Option<Filter> {
+    match &v.kind {
+        ValueKind::Word { word, settings } if word.text == "triangular" => {
+            let empty = Default::default();
+            let block = settings.as_ref().unwrap_or(&empty);
+            let f = Fields::new(cx, block, "a triangular filter", word.span, &["width"]);
+            let width = f.require(cx, "width", "13 ms").and_then(|w| cx.positive(w, "width", Dim::TIME))?;
+            Some(Filter::Triangular { width })
+        }
+        ValueKind::Word { word, .. } => cx.fail(
+            Diagnostic::error(DiagnosticKind::InvalidValue, word.span, format!("`{}` is not a filter", word.text))
+                .with_hint(did_you_mean(&word.text, ["triangular"]).unwrap_or_else(|| "filters: triangular".into())),
+        ),
+        _ => cx.fail(
+            Diagnostic::error(DiagnosticKind::WrongValueType, v.span, "`filter` needs a filter")
+                .with_hint("write `filter = triangular { width = 13 ms }`"),
+        ),
+    }
+}

@@ -1,0 +1,123 @@
+//! A study: the scenario's variants (the seed's cases), or the points of a
+//! `--grid` (`plan.rs`), each run by a child `sphwave run` into `<out>/<name>/`, up to
+//! `--jobs` at a time; a run whose folder holds a completed run of the same scenario bytes and
+//! changes is kept, not run again (so a study interrupted or extended resumes). Then every
+//! completed run is scored against the experiment and its cost set against its accuracy
+//! (`report.rs`).
+
+pub mod cost_accuracy;
+pub mod report;
+
+use std::path::{Path, PathBuf};
+
+use crate::output::hash::fnv1a64_hex;
+use crate::runs::plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
+use crate::runs::runner::{load_base, Runner};
+use crate::study::report::{write_report, ReportRequest, VariantRun};
+use crate::validation::experiment::Experiment;
+use crate::validation::reference_scores::ReferenceScore;
+use crate::{LabError, Log};
+use sphwave_frontend::Loaded;
+
+/// A study as asked.
+pub struct StudyRequest {
+    /// The `sphwave` executable that makes each run.
+    pub exe: PathBuf,
+    pub file: PathBuf,
+    /// Declared variants to run (empty: all of them).
+    pub only: Vec<String>,
+    /// `NAME=V1,V2,...` axes of a grid, instead of the variants.
+    pub grid: Vec<String>,
+    /// Scores of other codes to set beside ours (a CSV).
+    pub reference: Option<PathBuf>,
+    pub jobs: u64,
+    /// Changes made to every run.
+    pub set: Vec<String>,
+    pub out: PathBuf,
+    /// Earlier studies whose same runs are taken over instead of made again.
+    pub reuse: Vec<PathBuf>,
+    pub rerun: bool,
+    /// Only report on the runs already made.
+    pub no_run: bool,
+    /// The measured data (default: the scenario's `output.experiment`).
+    pub experiment: Option<PathBuf>,
+    /// Also write the report here.
+    pub report: Option<PathBuf>,
+}
+
+/// What a study made: its report (also written into its folder) and the runs that failed.
+pub struct StudyOutcome {
+    pub report: String,
+    pub failed: Vec<String>,
+}
+
+pub fn study(args: &StudyRequest, log: Log) -> Result<StudyOutcome, LabError> {
+    let loaded = load_base(&args.file, &args.set, log)?;
+    let planned = plan(args, &loaded).map_err(LabError::Request)?;
+    let out = &args.out;
+    let runner = Runner {
+        exe: &args.exe,
+        file: &args.file,
+        out,
+        hash: fnv1a64_hex(&loaded.bytes),
+        jobs: args.jobs,
+        rerun: args.rerun,
+        reuse: &args.reuse,
+        extra: Vec::new(),
+        failures_are_results: false,
+        label: "study",
+        log,
+    };
+    let parameters = runner.prepare(&planned)?;
+    let failed = if args.no_run { Vec::new() } else { runner.run(&planned, &parameters) };
+
+    let dir = args.experiment.clone().or_else(|| {
+        let scenario_dir = args.file.parent().unwrap_or(Path::new(""));
+        loaded.scene.output.experiment.as_ref().map(|p| scenario_dir.join(p))
+    });
+    let experiment = match dir.as_deref().map(Experiment::load) {
+        Some(Ok(e)) => Some(e),
+        Some(Err(e)) => {
+            log(&format!("warning: the experiment cannot be read ({e}): runs are reported unscored"));
+            None
+        }
+        None => None,
+    };
+    let force_probe =
+        loaded.scene.probes.iter().find(|p| matches!(p.kind, sphwave_frontend::scene::ProbeKind::Force { .. }));
+    let runs: Vec<VariantRun> =
+        planned.iter().map(|r| VariantRun::read(r, &out.join(&r.name), force_probe.map(|p| p.name.as_str()))).collect();
+    let references = args
+        .reference
+        .as_deref()
+        .map(ReferenceScore::read_all)
+        .transpose()
+        .map_err(|e| LabError::Request(e.to_string()))?
+        .unwrap_or_default();
+    let report = ReportRequest { scenario: &args.file, experiment: experiment.as_ref(), references: &references };
+    let text = write_report(out, &runs, &report, args.report.as_deref()).map_err(|e| LabError::Files(e.to_string()))?;
+    Ok(StudyOutcome { report: text, failed })
+}
+
+/// The declared variants (all, or `--only`), or the `--grid` points.
+fn plan(args: &StudyRequest, loaded: &Loaded) -> Result<Vec<PlannedRun>, String> {
+    let file = args.file.display();
+    if !args.grid.is_empty() {
+        if !args.only.is_empty() {
+            return Err("`--only` picks declared variants; a `--grid` study runs its grid points instead".into());
+        }
+        let axes = args.grid.iter().map(|g| GridAxis::parse(g)).collect::<Result<Vec<_>, _>>()?;
+        return grid_runs(&axes, &args.set);
+    }
+    let declared: Vec<String> = loaded.scene.variants.iter().map(|v| v.name.clone()).collect();
+    if declared.is_empty() {
+        return Err(format!(
+            "{file} declares no variants (`variant NAME {{ ... }}`): a study runs them, or the points of `--grid`"
+        ));
+    }
+    let chosen: Vec<String> = if args.only.is_empty() { declared.clone() } else { args.only.clone() };
+    if let Some(unknown) = chosen.iter().find(|v| !declared.contains(v)) {
+        return Err(format!("no variant `{unknown}` in {file}; it declares {}", declared.join(", ")));
+    }
+    Ok(variant_runs(&chosen, &args.set))
+}
