@@ -22,6 +22,10 @@ pub enum Command {
     /// peak, plateau, trough, impulses, nrmse), as the independent checker `test1_force.py`
     /// scores it, with the same table and, with --json, the same keys.
     Score(ScoreArgs),
+    /// Compare probe histories with tolerances: a run folder's probe CSVs (or one CSV file)
+    /// against a reference's, row by row, each column within abs + rel · |reference|. Exit 0
+    /// when every value is within, 6 when one is not.
+    Compare(CompareArgs),
     /// Time the solver on a scenario: a fixed number of steps, no output, time per stage.
     Bench(BenchArgs),
     /// Time the solver at several spacings, on 1 thread and on all threads: cost against size.
@@ -268,4 +272,21 @@ pub struct PlotArgs {
     /// Default: `data/spheric-test1/` when the run folder holds a `spheric_test1*.wave` scenario.
     #[arg(long, value_name = "DIR")]
     pub experiment: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    /// The reference: a run folder (its `probes/*.csv`) or a CSV file.
+    pub reference: PathBuf,
+    /// The run folder (or CSV file) compared with it.
+    pub candidate: PathBuf,
+    /// Relative tolerance of every column.
+    #[arg(long, value_name = "REL", default_value_t = 0.0)]
+    pub rtol: f64,
+    /// Absolute tolerance of every column, in its own unit.
+    #[arg(long, value_name = "ABS", default_value_t = 0.0)]
+    pub atol: f64,
+    /// One column's tolerances, relative then absolute: `--tolerance fx=1e-6,1e-3`. Repeatable.
+    #[arg(long = "tolerance", value_name = "NAME=REL,ABS")]
+    pub tolerance: Vec<String>,
 }

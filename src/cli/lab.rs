@@ -7,12 +7,13 @@ use super::setup::set_threads;
 use super::Exit;
 use crate::lab::bench::cost_share::{cost_share, ShareRequest};
 use crate::lab::bench::{measure, BenchSteps};
-use crate::lab::runs::runner::default_out;
+use crate::lab::runs::runner::{default_out, RunsRequest};
 use crate::lab::runs::this_executable::this_executable;
 use crate::lab::scaling::{scaling as sweep_scaling, ChildError, ScalingRequest};
 use crate::lab::stability::{stability as sweep_stability, StabilityRequest};
 use crate::lab::study::{study as run_study, StudyRequest};
 use crate::lab::LabError;
+use std::path::Path;
 
 /// Progress lines go to stderr, so stdout holds only the report.
 fn log(line: &str) {
@@ -119,25 +120,40 @@ pub fn scaling(args: &ScalingArgs) -> Exit {
     }
 }
 
+/// What a study and a sweep are both asked, from the flags both commands have; the folder
+/// defaults to `runs/<stem>-<suffix>`.
+fn runs_request(
+    file: &Path,
+    set: &[String],
+    (out, suffix): (Option<&Path>, &str),
+    (jobs, rerun): (u64, bool),
+    report: Option<&Path>,
+) -> Result<RunsRequest, Exit> {
+    Ok(RunsRequest {
+        exe: executable()?,
+        file: file.to_path_buf(),
+        set: set.to_vec(),
+        out: out.map_or_else(|| default_out(file, suffix), Path::to_path_buf),
+        jobs,
+        rerun,
+        report: report.map(Path::to_path_buf),
+    })
+}
+
 pub fn study(args: &StudyArgs) -> Exit {
-    let exe = match executable() {
-        Ok(e) => e,
+    let out = (args.out.as_deref(), "study");
+    let runs = match runs_request(&args.file, &args.set, out, (args.jobs, args.rerun), args.report.as_deref()) {
+        Ok(r) => r,
         Err(exit) => return exit,
     };
     let request = StudyRequest {
-        exe,
-        file: args.file.clone(),
+        runs,
         only: args.only.clone(),
         grid: args.grid.clone(),
         reference: args.reference.clone(),
-        jobs: args.jobs,
-        set: args.set.clone(),
-        out: args.out.clone().unwrap_or_else(|| default_out(&args.file, "study")),
         reuse: args.reuse.clone(),
-        rerun: args.rerun,
         no_run: args.no_run,
         experiment: args.experiment.clone(),
-        report: args.report.clone(),
     };
     match run_study(&request, &log) {
         Ok(outcome) => {
@@ -154,21 +170,12 @@ pub fn study(args: &StudyArgs) -> Exit {
 }
 
 pub fn stability(args: &StabilityArgs) -> Exit {
-    let exe = match executable() {
-        Ok(e) => e,
+    let out = (args.out.as_deref(), "stability");
+    let runs = match runs_request(&args.file, &args.set, out, (args.jobs, args.rerun), args.report.as_deref()) {
+        Ok(r) => r,
         Err(exit) => return exit,
     };
-    let request = StabilityRequest {
-        exe,
-        file: args.file.clone(),
-        sweep: args.sweep.clone(),
-        until: args.until.clone(),
-        set: args.set.clone(),
-        out: args.out.clone().unwrap_or_else(|| default_out(&args.file, "stability")),
-        jobs: args.jobs,
-        rerun: args.rerun,
-        report: args.report.clone(),
-    };
+    let request = StabilityRequest { runs, sweep: args.sweep.clone(), until: args.until.clone() };
     match sweep_stability(&request, &log) {
         Ok(report) => {
             print!("{report}");

@@ -1,7 +1,8 @@
-//! The command line: `check`, `run`, `plot`, `score`, and the lab's `bench`, `scaling`, `study` and `stability`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot`, `score`, `compare`, and the lab's `bench`, `scaling`, `study` and `stability`. `main.rs` only calls [`main`].
 
 mod args;
 mod check;
+mod compare;
 mod lab;
 mod load;
 mod plot;
@@ -32,6 +33,8 @@ pub enum Exit {
     /// A run the health monitor stopped: it went unstable (exit 5). Its outputs and a report
     /// (`failure.txt`) are kept.
     Unstable,
+    /// `compare` found a value past its tolerance (exit 6).
+    Differs,
     /// A bug inside sphwave (exit 70).
     Internal,
 }
@@ -45,6 +48,7 @@ impl Exit {
             Exit::Interrupted => 3,
             Exit::RunFailed => 4,
             Exit::Unstable => 5,
+            Exit::Differs => 6,
             Exit::Internal => 70,
         }
     }
@@ -62,6 +66,7 @@ pub fn main() -> ExitCode {
         Command::Run(a) => run::run(a),
         Command::Plot(a) => plot::plot(a),
         Command::Score(a) => score::score(a),
+        Command::Compare(a) => compare::compare(a),
         Command::Bench(a) => lab::bench(a),
         Command::Scaling(a) => lab::scaling(a),
         Command::Study(a) => lab::study(a),

@@ -27,15 +27,27 @@ pub fn default_out(file: &Path, suffix: &str) -> PathBuf {
     PathBuf::from("runs").join(format!("{stem}-{suffix}"))
 }
 
-pub struct Runner<'a> {
+/// What every study or sweep of runs is asked: which executable makes the runs of which
+/// scenario with which changes, into which folder, how many at a time, whether finished runs are
+/// made again, and where the report is also written.
+#[derive(Debug, Clone)]
+pub struct RunsRequest {
     /// The `sphwave` executable that makes each run.
-    pub exe: &'a Path,
-    pub file: &'a Path,
-    pub out: &'a Path,
-    /// FNV-1a of the scenario's bytes.
-    pub hash: String,
+    pub exe: PathBuf,
+    pub file: PathBuf,
+    /// Changes made to every run.
+    pub set: Vec<String>,
+    pub out: PathBuf,
     pub jobs: u64,
     pub rerun: bool,
+    /// Also write the report here.
+    pub report: Option<PathBuf>,
+}
+
+pub struct Runner<'a> {
+    pub runs: &'a RunsRequest,
+    /// FNV-1a of the scenario's bytes.
+    pub hash: String,
     pub reuse: &'a [PathBuf],
     /// More arguments for every `sphwave run` (`--until 0.6s`), part of the request.
     pub extra: Vec<String>,
@@ -53,8 +65,8 @@ impl Runner<'_> {
     /// each run.
     pub fn prepare(&self, planned: &[PlannedRun]) -> Result<Vec<Vec<ParamRecord>>, LabError> {
         let parameters = self.check_all(planned)?;
-        crate::output::csv::create_dir(self.out)
-            .map_err(|e| LabError::Files(format!("cannot create {}: {e}", self.out.display())))?;
+        crate::output::csv::create_dir(&self.runs.out)
+            .map_err(|e| LabError::Files(format!("cannot create {}: {e}", self.runs.out.display())))?;
         Ok(parameters)
     }
 
@@ -63,7 +75,7 @@ impl Runner<'_> {
             .iter()
             .map(|run| {
                 let changes = Changes { set: run.sets.clone(), variant: run.variant.clone(), no_step_limit: false };
-                match load_scenario(self.file, &changes, Paths::BesideFile) {
+                match load_scenario(&self.runs.file, &changes, Paths::BesideFile) {
                     Ok(l) => Ok(l.scene.params.iter().map(param_record).collect()),
                     Err(error) => Err(LabError::PlannedRun { name: run.name.clone(), error }),
                 }
@@ -75,12 +87,12 @@ impl Runner<'_> {
     pub fn run(&self, planned: &[PlannedRun], parameters: &[Vec<ParamRecord>]) -> Vec<String> {
         let (label, log) = (self.label, self.log);
         let mut pending: Vec<usize> =
-            (0..planned.len()).filter(|&i| self.rerun || !self.finished(&planned[i])).collect();
+            (0..planned.len()).filter(|&i| self.runs.rerun || !self.finished(&planned[i])).collect();
         for kept in (0..planned.len()).filter(|i| !pending.contains(i)) {
             let name = &planned[kept].name;
-            log(&format!("{label:<9} {name}: finished before, kept ({})", self.out.join(name).display()));
+            log(&format!("{label:<9} {name}: finished before, kept ({})", self.runs.out.join(name).display()));
         }
-        if !self.rerun && !self.reuse.is_empty() {
+        if !self.runs.rerun && !self.reuse.is_empty() {
             pending.retain(|&i| match self.take_over(&planned[i], &parameters[i]) {
                 Ok(Some(from)) => {
                     log(&format!(
@@ -98,7 +110,7 @@ impl Runner<'_> {
             });
         }
         let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let jobs = (self.jobs as usize).clamp(1, pending.len().max(1));
+        let jobs = (self.runs.jobs as usize).clamp(1, pending.len().max(1));
         let threads = (cores / jobs).max(1);
         let mut failed = Vec::new();
         for batch in pending.chunks(jobs) {
@@ -113,7 +125,7 @@ impl Runner<'_> {
             for (name, child) in children {
                 match child.and_then(|mut c| c.wait().map_err(|e| e.to_string())) {
                     Ok(status) if status.success() => {
-                        log(&format!("{label:<9} {name}: completed ({})", self.out.join(name).display()))
+                        log(&format!("{label:<9} {name}: completed ({})", self.runs.out.join(name).display()))
                     }
                     Ok(status) => {
                         log(&format!("{label:<9} {name}: failed ({status}); see {name}.log"));
@@ -130,7 +142,7 @@ impl Runner<'_> {
     }
 
     fn request_file(&self, run: &PlannedRun) -> PathBuf {
-        self.out.join(format!("{}.request", run.name))
+        self.runs.out.join(format!("{}.request", run.name))
     }
 
     /// What a run was asked for: the scenario bytes (by hash), the variant (`-` for a grid
@@ -151,7 +163,9 @@ impl Runner<'_> {
     /// Whether `out/<name>/` holds a finished run of exactly this request.
     fn finished(&self, run: &PlannedRun) -> bool {
         let asked = std::fs::read_to_string(self.request_file(run));
-        let Ok(text) = std::fs::read_to_string(self.out.join(&run.name).join("manifest.json")) else { return false };
+        let Ok(text) = std::fs::read_to_string(self.runs.out.join(&run.name).join("manifest.json")) else {
+            return false;
+        };
         let Ok(m) = Manifest::from_json(&text) else { return false };
         let done = match m.run.status {
             RunStatus::Completed => true,
@@ -169,7 +183,7 @@ impl Runner<'_> {
             return Ok(None);
         }
         let Some(source) = find_same_run(self.reuse, &self.hash, parameters) else { return Ok(None) };
-        let target = self.out.join(&run.name);
+        let target = self.runs.out.join(&run.name);
         let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y);
         if same(&source, &target) {
             return Ok(None);
@@ -180,7 +194,7 @@ impl Runner<'_> {
             std::fs::remove_dir_all(&target).map_err(|e| format!("cannot clear {}: {e}", target.display()))?;
         }
         copy_run(&source, &target).map_err(|e| format!("cannot copy {}: {e}", source.display()))?;
-        let reused = self.out.join(format!("{}.reused", run.name));
+        let reused = self.runs.out.join(format!("{}.reused", run.name));
         write_atomically(&reused, format!("{}\n", source.display()).as_bytes())
             .and_then(|()| write_atomically(&self.request_file(run), self.request(run).as_bytes()))
             .map_err(|e| e.to_string())?;
@@ -189,14 +203,14 @@ impl Runner<'_> {
 
     fn start(&self, run: &PlannedRun, threads: usize) -> Result<std::process::Child, String> {
         let name = run.name.as_str();
-        let folder = self.out.join(name);
+        let folder = self.runs.out.join(name);
         // A run of this very request that was cut short left a checkpoint: go on from it.
-        let resume = !self.rerun
+        let resume = !self.runs.rerun
             && folder.join(sphwave_core::checkpoint::FILE_NAME).is_file()
             && std::fs::read_to_string(self.request_file(run)).is_ok_and(|r| r == self.request(run));
         // The child's output goes to a file, not a pipe: a pipe nobody reads while another
         // child is waited for would fill and stall it. A resumed run's log goes on after the old.
-        let log_path = self.out.join(format!("{name}.log"));
+        let log_path = self.runs.out.join(format!("{name}.log"));
         let log = if resume {
             std::fs::OpenOptions::new().append(true).create(true).open(&log_path)
         } else {
@@ -206,11 +220,11 @@ impl Runner<'_> {
         let log_err = log.try_clone().map_err(|e| e.to_string())?;
         let how = if resume { "resuming from its checkpoint" } else { "running" };
         (self.log)(&format!("{:<9} {name}: {how} on {threads} thread(s), log in {name}.log ...", self.label));
-        let mut command = Command::new(self.exe);
+        let mut command = Command::new(&self.runs.exe);
         if resume {
             command.arg("run").arg("--resume").arg(&folder);
         } else {
-            command.arg("run").arg(self.file);
+            command.arg("run").arg(&self.runs.file);
             if let Some(v) = &run.variant {
                 command.args(["--variant", v]);
             }

@@ -6,34 +6,25 @@
 
 pub mod report;
 
-use std::path::PathBuf;
-
 use crate::output::hash::fnv1a64_hex;
 use crate::runs::plan::{grid_runs, GridAxis, PlannedRun};
-use crate::runs::runner::{load_base, Runner};
+use crate::runs::runner::{load_base, Runner, RunsRequest};
 use crate::stability::report::{write_report, StabilityRun, Sweep};
 use crate::{LabError, Log};
 
 /// A stability sweep as asked.
 pub struct StabilityRequest {
-    /// The `sphwave` executable that makes each run.
-    pub exe: PathBuf,
-    pub file: PathBuf,
+    pub runs: RunsRequest,
     /// Each a grid: `"cfl=0.2,0.4 sound_factor=5,10"`.
     pub sweep: Vec<String>,
     /// Stop each run at this time (`0.6s`) instead of the scenario's end.
     pub until: Option<String>,
-    pub set: Vec<String>,
-    pub out: PathBuf,
-    pub jobs: u64,
-    pub rerun: bool,
-    /// Also write the report here.
-    pub report: Option<PathBuf>,
 }
 
 /// The sweep's report (also written into its folder).
 pub fn stability(args: &StabilityRequest, log: Log) -> Result<String, LabError> {
-    let loaded = load_base(&args.file, &args.set, log)?;
+    let r = &args.runs;
+    let loaded = load_base(&r.file, &r.set, log)?;
     let mut sweeps: Vec<Vec<GridAxis>> = Vec::new();
     for text in &args.sweep {
         match text.split_whitespace().map(GridAxis::parse).collect::<Result<Vec<_>, _>>() {
@@ -50,7 +41,7 @@ pub fn stability(args: &StabilityRequest, log: Log) -> Result<String, LabError> 
     let mut planned: Vec<PlannedRun> = Vec::new();
     let mut per_sweep: Vec<Vec<usize>> = Vec::new();
     for axes in &sweeps {
-        let runs = grid_runs(axes, &args.set).map_err(LabError::Request)?;
+        let runs = grid_runs(axes, &r.set).map_err(LabError::Request)?;
         let mut indices = Vec::new();
         for run in runs {
             let at = planned.iter().position(|p| p.name == run.name).unwrap_or_else(|| {
@@ -61,15 +52,11 @@ pub fn stability(args: &StabilityRequest, log: Log) -> Result<String, LabError> 
         }
         per_sweep.push(indices);
     }
-    let out = &args.out;
+    let out = &r.out;
     let extra = args.until.as_ref().map_or(Vec::new(), |t| vec!["--until".to_string(), t.clone()]);
     let runner = Runner {
-        exe: &args.exe,
-        file: &args.file,
-        out,
+        runs: r,
         hash: fnv1a64_hex(&loaded.bytes),
-        jobs: args.jobs,
-        rerun: args.rerun,
         reuse: &[],
         extra,
         failures_are_results: true,
@@ -88,5 +75,5 @@ pub fn stability(args: &StabilityRequest, log: Log) -> Result<String, LabError> 
             runs: indices.iter().map(|&i| read[i].clone()).collect(),
         })
         .collect();
-    write_report(out, &args.file, &sweeps, args.report.as_deref()).map_err(|e| LabError::Files(e.to_string()))
+    write_report(out, &r.file, &sweeps, r.report.as_deref()).map_err(|e| LabError::Files(e.to_string()))
 }

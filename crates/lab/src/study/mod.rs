@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 use crate::output::hash::fnv1a64_hex;
 use crate::runs::plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
-use crate::runs::runner::{load_base, Runner};
+use crate::runs::runner::{load_base, Runner, RunsRequest};
 use crate::study::report::{write_report, ReportRequest, VariantRun};
 use crate::validation::experiment::Experiment;
 use crate::validation::reference_scores::ReferenceScore;
@@ -21,28 +21,19 @@ use sphwave_frontend::Loaded;
 
 /// A study as asked.
 pub struct StudyRequest {
-    /// The `sphwave` executable that makes each run.
-    pub exe: PathBuf,
-    pub file: PathBuf,
+    pub runs: RunsRequest,
     /// Declared variants to run (empty: all of them).
     pub only: Vec<String>,
     /// `NAME=V1,V2,...` axes of a grid, instead of the variants.
     pub grid: Vec<String>,
     /// Scores of other codes to set beside ours (a CSV).
     pub reference: Option<PathBuf>,
-    pub jobs: u64,
-    /// Changes made to every run.
-    pub set: Vec<String>,
-    pub out: PathBuf,
     /// Earlier studies whose same runs are taken over instead of made again.
     pub reuse: Vec<PathBuf>,
-    pub rerun: bool,
     /// Only report on the runs already made.
     pub no_run: bool,
     /// The measured data (default: the scenario's `output.experiment`).
     pub experiment: Option<PathBuf>,
-    /// Also write the report here.
-    pub report: Option<PathBuf>,
 }
 
 /// What a study made: its report (also written into its folder) and the runs that failed.
@@ -52,16 +43,13 @@ pub struct StudyOutcome {
 }
 
 pub fn study(args: &StudyRequest, log: Log) -> Result<StudyOutcome, LabError> {
-    let loaded = load_base(&args.file, &args.set, log)?;
+    let r = &args.runs;
+    let loaded = load_base(&r.file, &r.set, log)?;
     let planned = plan(args, &loaded).map_err(LabError::Request)?;
-    let out = &args.out;
+    let out = &r.out;
     let runner = Runner {
-        exe: &args.exe,
-        file: &args.file,
-        out,
+        runs: r,
         hash: fnv1a64_hex(&loaded.bytes),
-        jobs: args.jobs,
-        rerun: args.rerun,
         reuse: &args.reuse,
         extra: Vec::new(),
         failures_are_results: false,
@@ -72,7 +60,7 @@ pub fn study(args: &StudyRequest, log: Log) -> Result<StudyOutcome, LabError> {
     let failed = if args.no_run { Vec::new() } else { runner.run(&planned, &parameters) };
 
     let dir = args.experiment.clone().or_else(|| {
-        let scenario_dir = args.file.parent().unwrap_or(Path::new(""));
+        let scenario_dir = r.file.parent().unwrap_or(Path::new(""));
         loaded.scene.output.experiment.as_ref().map(|p| scenario_dir.join(p))
     });
     let experiment = match dir.as_deref().map(Experiment::load) {
@@ -94,20 +82,20 @@ pub fn study(args: &StudyRequest, log: Log) -> Result<StudyOutcome, LabError> {
         .transpose()
         .map_err(|e| LabError::Request(e.to_string()))?
         .unwrap_or_default();
-    let report = ReportRequest { scenario: &args.file, experiment: experiment.as_ref(), references: &references };
-    let text = write_report(out, &runs, &report, args.report.as_deref()).map_err(|e| LabError::Files(e.to_string()))?;
+    let report = ReportRequest { scenario: &r.file, experiment: experiment.as_ref(), references: &references };
+    let text = write_report(out, &runs, &report, r.report.as_deref()).map_err(|e| LabError::Files(e.to_string()))?;
     Ok(StudyOutcome { report: text, failed })
 }
 
 /// The declared variants (all, or `--only`), or the `--grid` points.
 fn plan(args: &StudyRequest, loaded: &Loaded) -> Result<Vec<PlannedRun>, String> {
-    let file = args.file.display();
+    let file = args.runs.file.display();
     if !args.grid.is_empty() {
         if !args.only.is_empty() {
             return Err("`--only` picks declared variants; a `--grid` study runs its grid points instead".into());
         }
         let axes = args.grid.iter().map(|g| GridAxis::parse(g)).collect::<Result<Vec<_>, _>>()?;
-        return grid_runs(&axes, &args.set);
+        return grid_runs(&axes, &args.runs.set);
     }
     let declared: Vec<String> = loaded.scene.variants.iter().map(|v| v.name.clone()).collect();
     if declared.is_empty() {
@@ -119,5 +107,5 @@ fn plan(args: &StudyRequest, loaded: &Loaded) -> Result<Vec<PlannedRun>, String>
     if let Some(unknown) = chosen.iter().find(|v| !declared.contains(v)) {
         return Err(format!("no variant `{unknown}` in {file}; it declares {}", declared.join(", ")));
     }
-    Ok(variant_runs(&chosen, &args.set))
+    Ok(variant_runs(&chosen, &args.runs.set))
 }
