@@ -12,6 +12,7 @@
 //! reservoir is 13 cells long). The order of the additions is fixed by the blocks, not by the
 //! threads: the sums do not depend on the thread count.
 
+use super::pair_terms::PairTerms;
 use super::physics::Physics;
 use crate::math::{widen, Stored, StoredVec3};
 use crate::neighbors::CellGrid;
@@ -126,8 +127,7 @@ fn block_pairs(input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
     let kernel = StoredKernel::new(ph);
     let radius = ph.kernel.radius();
     let radius2 = (radius * radius) as Stored;
-    let m = ph.mass as Stored;
-    let (viscous, eta2) = (ph.viscous_coefficient as Stored, ph.eta2 as Stored);
+    let terms = PairTerms::<Stored>::new(ph);
     let (pos, vel, rho, pterm) = (input.pos, input.vel, input.rho, input.pressure_term);
     let mut pairs = 0u64;
     // Neighbours within the support are collected first without branching on the distance test
@@ -154,10 +154,9 @@ fn block_pairs(input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
             let r2 = rab.norm_squared();
             let g = kernel.grad_over_r(r2.sqrt());
             let v_dot_r = (va - vel[j]).dot(&rab);
-            let dd = m * v_dot_r * g;
-            // Π_ab ≥ 0 for approaching particles (v·r < 0), so the term dissipates.
-            let pi = -viscous * v_dot_r / (rho_a * rho[j] * (r2 + eta2));
-            let fa = rab * (m * (pterm_a + pterm[j] + pi) * g);
+            let dd = terms.continuity(v_dot_r, g);
+            let pi = terms.viscosity(v_dot_r, rho_a, rho[j], r2);
+            let fa = rab * terms.momentum(pterm_a + pterm[j] + pi, g);
             f -= fa;
             d += dd;
             sums.add(j, fa, dd);

@@ -9,6 +9,7 @@
 //! Work items are fixed chunks of the particles near a plane, reduced in chunk order: the sums do
 //! not depend on the number of threads.
 
+use super::pair_terms::PairTerms;
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
@@ -91,7 +92,7 @@ fn image_neighbours(
 fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Physics, plane: &ImagePlane) -> ChunkTerms {
     let kernel = &ph.kernel;
     let radius = kernel.radius();
-    let m = ph.mass;
+    let terms = PairTerms::<Real>::new(ph);
     let centres: Vec<Vec3> = chunk.iter().map(|&a| widen(&f.pos_pred[a])).collect();
     let pairs = image_neighbours(&centres, &f.pos_pred, grid, radius, plane);
     let bs: Vec<Vec3> = pairs.iter().map(|&(_, b)| widen(&f.pos_pred[b])).collect();
@@ -105,11 +106,10 @@ fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Phys
         let g = kernel.grad_over_r(r2.sqrt());
         let v_dot_r = (widen(&f.vel_pred[a]) - image_vel[n]).dot(&rab);
         let (rho_a, rho_b) = (f.rho_pred[a] as Real, f.rho_pred[b] as Real);
-        // Π ≥ 0 for approaching particles, as between fluid particles (fluid_pairs.rs).
-        let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho_b * (r2 + ph.eta2));
+        let pi = terms.viscosity(v_dot_r, rho_a, rho_b, r2);
         let coef = f.pressure_term[a] as Real + f.pressure_term[b] as Real + pi;
-        adds[local].1 -= rab * (m * coef * g);
-        adds[local].2 += m * v_dot_r * g;
+        adds[local].1 -= rab * terms.momentum(coef, g);
+        adds[local].2 += terms.continuity(v_dot_r, g);
     }
     ChunkTerms { adds, pairs: pairs.len() as u64 }
 }
@@ -124,6 +124,7 @@ pub fn add_boundary_image_terms(
     planes: &[ImagePlane],
 ) {
     let radius = ph.kernel.radius();
+    let terms = PairTerms::<Real>::new(ph);
     for plane in planes {
         let near: Vec<usize> =
             (0..boundary.len()).filter(|&k| plane.distance(&widen(&boundary.pos[k])).abs() < radius).collect();
@@ -141,7 +142,7 @@ pub fn add_boundary_image_terms(
                     let k = chunk[local];
                     let rkb = centres[local] - image_pos[n];
                     let g = ph.kernel.grad_over_r(rkb.norm());
-                    adds[local].1 += ph.mass * (widen(&b.velocity(k)) - image_vel[n]).dot(&rkb) * g;
+                    adds[local].1 += terms.continuity((widen(&b.velocity(k)) - image_vel[n]).dot(&rkb), g);
                 }
                 adds
             })

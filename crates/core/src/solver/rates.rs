@@ -12,6 +12,7 @@
 
 use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
+use super::pair_terms::PairTerms;
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
@@ -155,6 +156,7 @@ fn chunk_wall_rates(
     let radius = kernel.radius();
     let radius2 = radius * radius;
     let m = ph.mass;
+    let terms = PairTerms::<Real>::new(ph);
     let b = inputs.boundary;
     let traits = inputs.wall_traits;
     let wall_reach = traits.force_range * kernel.h();
@@ -191,16 +193,16 @@ fn chunk_wall_rates(
                 let vak = va - widen(&b.velocity(k));
                 let v_dot_r = vak.dot(&rak);
                 let rho_k = b.density(k);
-                let pi = -ph.viscous_coefficient * v_dot_r / (rho_a * rho_k * (r2 + ph.eta2));
+                let pi = terms.viscosity(v_dot_r, rho_a, rho_k, r2);
                 let mut coef = pi;
                 if traits.joins_sums {
-                    let term = m * v_dot_r * g;
+                    let term = terms.continuity(v_dot_r, g);
                     d += term;
                     continuity.wall.push(k as u32);
                     continuity.term.push(term);
                     coef += pterm_a + b.pressure_of(k) / (rho_k * rho_k);
                 }
-                let fa = rak * (-m * coef * g);
+                let fa = rak * -terms.momentum(coef, g);
                 f += fa;
                 if owned {
                     out.body_forces[b.body[k] as usize] -= fa * m;
