@@ -37,6 +37,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
     let solver = SolverSettings {
         spacing: dp,
         smoothing_length: 1.3 * dp,
+        kernel: Default::default(),
         cfl: 0.3,
         end_time: 1.0,
         gravity: Vec3::new(0.0, 0.0, -9.81),

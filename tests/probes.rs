@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use sphwave::kernel::CubicSpline;
+use sphwave::kernel::{CubicSpline, Kernel};
 use sphwave::math::{narrow, Aabb, Real, Stored, StoredVec3, Vec3};
 use sphwave::neighbors::{permute, CellGrid};
 use sphwave::probes::ProbeSet;
@@ -55,6 +55,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
         solver: SolverSettings {
             spacing: DP,
             smoothing_length: 1.3 * DP,
+            kernel: Default::default(),
             cfl: 0.3,
             end_time: 1.0,
             gravity: Vec3::new(0.0, 0.0, -G),
@@ -74,7 +75,7 @@ struct Lattice {
     velocities: Vec<StoredVec3>,
     densities: Vec<Stored>,
     pressures: Vec<Stored>,
-    kernel: CubicSpline,
+    kernel: Kernel,
     grid: CellGrid,
     forces: Vec<Vec3>,
 }
@@ -90,7 +91,7 @@ impl Lattice {
                 }
             }
         }
-        let kernel = CubicSpline::new(1.3 * DP, 3);
+        let kernel = Kernel::CubicSpline(CubicSpline::new(1.3 * DP, 3));
         let mut grid = CellGrid::new(&Aabb::new(Vec3::zeros(), Vec3::new(0.3, 0.2, 0.3)), kernel.radius());
         let order = grid.sort(&positions).to_vec();
         permute(&mut positions, &order);

@@ -390,3 +390,18 @@ fn a_scene_that_needs_more_than_1e8_steps_is_refused_naming_the_value_that_limit
     let o = BuildOptions { overrides: vec![set("dp=5mm")], ..options() };
     assert!(check_scenario("s", BASE.as_bytes(), &o, &catalog()).diagnostics.iter().all(|d| d.kind != K::TooManySteps));
 }
+
+#[test]
+fn the_kernel_is_a_word_of_two_and_a_misspelt_one_points_at_the_right_one() {
+    let wendland = BASE.replacen("  spacing = $dp\n", "  spacing = $dp\n  kernel = wendland\n", 1);
+    let checked = check_scenario("case.wave", wendland.as_bytes(), &options(), &catalog());
+    let scene = checked.scene.expect("valid");
+    assert_eq!(scene.solver.kernel, sphwave::scene::KernelChoice::WendlandC2);
+    let unwritten = check_scenario("case.wave", BASE.as_bytes(), &options(), &catalog()).scene.unwrap();
+    assert_eq!(unwritten.solver.kernel, sphwave::scene::KernelChoice::CubicSpline);
+    let typo = BASE.replacen("  spacing = $dp\n", "  spacing = $dp\n  kernel = wendlnd\n", 1);
+    let found = findings_with_hints(&typo);
+    let (kind, line, _, severity, message, hints) = found.first().expect("an error").clone();
+    assert_eq!((kind, severity, line), (K::InvalidValue, Severity::Error, 58), "{found:?}");
+    assert!(message.contains("`wendlnd`") && hints.iter().any(|h| h.contains("`wendland`")), "{found:?}");
+}

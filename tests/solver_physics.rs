@@ -7,7 +7,7 @@ mod common;
 use common::hydrostatic::{hydrostatic_balance, HydrostaticPoints};
 use common::scenes::{pressure_at, simulation, simulation_with, still_tank};
 use nalgebra::Vector3;
-use sphwave::kernel::CubicSpline;
+use sphwave::kernel::{CubicSpline, WendlandC2};
 use sphwave::math::{narrow, widen};
 use sphwave::plugin::PluginSearch;
 
@@ -254,4 +254,75 @@ fn every_fluid_particle_is_kept_once_through_the_cell_sorts_of_a_dam_break() {
     sim.fluid.id[1] = sim.fluid.id[0];
     let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| assert_every_particle_kept_once(&sim, n0)));
     assert!(caught.is_err());
+}
+
+#[test]
+fn wendland_c2_integrates_to_one_in_3d_and_2d_and_its_gradient_is_dw_dr() {
+    let h = 0.013;
+    for dim in [3u32, 2] {
+        let k = WendlandC2::new(h, dim);
+        let n = 20_000;
+        let dr = k.radius() / n as f64;
+        let total: f64 = (0..n)
+            .map(|i| {
+                let r = (i as f64 + 0.5) * dr;
+                let shell = if dim == 3 { 4.0 * std::f64::consts::PI * r * r } else { 2.0 * std::f64::consts::PI * r };
+                k.w(r) * shell * dr
+            })
+            .sum();
+        assert!((total - 1.0).abs() < 1e-6, "dimension {dim}: ∫W = {total}");
+        // grad_over_r is (dW/dr)/r: against a central difference of W, across the support.
+        for q in [0.1, 0.5, 1.0, 1.5, 1.9] {
+            let (r, e) = (q * h, 1e-7 * h);
+            let dw_dr = (k.w(r + e) - k.w(r - e)) / (2.0 * e);
+            let g = k.grad_over_r(r) * r;
+            assert!((g - dw_dr).abs() <= 1e-6 * dw_dr.abs().max(1.0), "q = {q}: {g} against {dw_dr}");
+        }
+        let beyond = 2.0 * h * (1.0 + 1e-12);
+        assert_eq!((k.w(beyond), k.grad_over_r(beyond)), (0.0, 0.0));
+        assert!(k.w(2.0 * h) < 1e-40, "W(2h) = {}", k.w(2.0 * h));
+        assert!(k.grad_over_r(0.0).is_finite() && k.grad_over_r(0.0) < 0.0);
+    }
+}
+
+#[test]
+fn wendland_sums_on_a_lattice_reproduce_one_and_the_identity_gradient() {
+    // The seed's h = 1.3 dp, and 2 dp (about DualSPHysics's h = 1.2 √3 dp for Wendland in 3D).
+    for (ratio, tolerance) in [(1.3, 0.03), (2.0, 0.01)] {
+        let dp = 0.01;
+        let k = WendlandC2::new(ratio * dp, 3);
+        let (mut sum, mut grad, mut moment) = (0.0, Vector3::zeros(), nalgebra::Matrix3::zeros());
+        let reach = 5;
+        for i in -reach..=reach {
+            for j in -reach..=reach {
+                for l in -reach..=reach {
+                    let rb = Vector3::new(i as f64, j as f64, l as f64) * dp;
+                    let rab = -rb;
+                    let v = dp * dp * dp;
+                    sum += v * k.w(rab.norm());
+                    let g = rab * k.grad_over_r(rab.norm());
+                    grad += g * v;
+                    moment += rb * g.transpose() * v;
+                }
+            }
+        }
+        eprintln!("h = {ratio} dp: Σ V W = {sum:.5}, Σ V r ⊗ ∇W diagonal {:.5}", moment[(0, 0)]);
+        assert!((sum - 1.0).abs() < tolerance, "h = {ratio} dp: Σ V W = {sum}");
+        assert!(grad.norm() < 1e-9, "Σ V ∇W = {grad}");
+        let identity_error = (moment - nalgebra::Matrix3::identity()).abs().max();
+        assert!(identity_error < tolerance, "h = {ratio} dp: Σ V r ⊗ ∇W = {moment}");
+    }
+}
+
+#[test]
+fn still_tank_reaches_hydrostatic_pressure_with_the_wendland_kernel() {
+    let depth = 0.12;
+    let points = HydrostaticPoints { column: Vector3::new(0.1, 0.05, 0.0), depth };
+    // With about DualSPHysics's smoothing for this kernel (h = 1.2 √3 dp ≈ 2 dp): at the
+    // seed's 1.3 dp its too few neighbours leave the tank never settling (|v|rms grows from
+    // 1.4 to 19 mm/s over the test, measured).
+    let text = still_tank(depth)
+        .replace("solver { spacing = $dp", "solver { kernel = wendland  smoothing = 2 x spacing  spacing = $dp");
+    assert!(text.contains("kernel = wendland"), "{text}");
+    hydrostatic_balance(&text, "dynamic", points);
 }

@@ -47,10 +47,11 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     );
     let s = &scene.solver;
     println!(
-        "solver    spacing {:.2} mm, h = {:.2} mm ({:.2} x spacing), CFL {}, end {} s, boundary {}",
+        "solver    spacing {:.2} mm, h = {:.2} mm ({:.2} x spacing), kernel {}, CFL {}, end {} s, boundary {}",
         s.spacing * 1e3,
         s.smoothing_length * 1e3,
         s.smoothing_length / s.spacing,
+        s.kernel.word(),
         s.cfl,
         s.end_time,
         plugin(&s.boundary)

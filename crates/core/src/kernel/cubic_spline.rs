@@ -6,7 +6,7 @@
 use crate::math::Real;
 
 /// The cubic spline for one smoothing length, with its constants folded in once.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CubicSpline {
     h: Real,
     inv_h: Real,

@@ -196,6 +196,9 @@ pub struct SolverSettings {
     pub spacing: Real,
     /// Smoothing length h [m] (kernel radius 2h).
     pub smoothing_length: Real,
+    /// The smoothing kernel (`kernel = cubic_spline | wendland`; the seed's cubic spline unless
+    /// written).
+    pub kernel: KernelChoice,
     /// Courant factor of the time step.
     pub cfl: Real,
     pub end_time: Real,
@@ -204,6 +207,26 @@ pub struct SolverSettings {
     pub boundary: PluginChoice,
     /// What the health monitor watches for (`solver { health { ... } }`).
     pub health: HealthLimits,
+}
+
+/// Which smoothing kernel a scene uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum KernelChoice {
+    /// Monaghan & Lattanzio (1985), the seed's.
+    #[default]
+    CubicSpline,
+    /// Wendland C2.
+    WendlandC2,
+}
+
+impl KernelChoice {
+    /// The word a scenario writes for it.
+    pub fn word(self) -> &'static str {
+        match self {
+            KernelChoice::CubicSpline => "cubic_spline",
+            KernelChoice::WendlandC2 => "wendland",
+        }
+    }
 }
 
 /// Where the health monitor warns and where it stops a run. Shares are fractions (0.01 = 1 %).

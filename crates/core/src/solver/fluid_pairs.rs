@@ -14,6 +14,7 @@
 
 use super::pair_terms::PairTerms;
 use super::physics::Physics;
+use crate::kernel::{CubicSpline, Kernel, WendlandC2};
 use crate::math::{widen, Stored, StoredVec3};
 use crate::neighbors::CellGrid;
 use rayon::prelude::*;
@@ -56,8 +57,15 @@ impl Sums {
 }
 
 /// Overwrite `acc` and `drho` with the fluid–fluid sums; returns the number of pairs within the
-/// kernel support (each pair once).
+/// kernel support (each pair once). The loop is compiled once per kernel and chosen here, once.
 pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [Stored]) -> u64 {
+    match input.physics.kernel {
+        Kernel::CubicSpline(k) => pair_sums_with(StoredCubic::new(&k), input, acc, drho),
+        Kernel::WendlandC2(k) => pair_sums_with(StoredWendland::new(&k), input, acc, drho),
+    }
+}
+
+fn pair_sums_with<K: StoredKernel>(kernel: K, input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [Stored]) -> u64 {
     acc.par_iter_mut().for_each(|a| *a = StoredVec3::zeros());
     drho.par_iter_mut().for_each(|d| *d = 0.0);
     let sums = Sums { acc: acc.as_mut_ptr(), drho: drho.as_mut_ptr(), len: acc.len().min(drho.len()) };
@@ -80,7 +88,7 @@ pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [S
             .map(|_| {
                 let mut pairs = 0;
                 while let Some(block) = blocks.get(next.fetch_add(1, Ordering::Relaxed)) {
-                    pairs += block_pairs(input, block.clone(), &sums);
+                    pairs += block_pairs(kernel, input, block.clone(), &sums);
                 }
                 pairs
             })
@@ -89,22 +97,29 @@ pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [S
     pairs
 }
 
-/// The kernel gradient of `CubicSpline::grad_over_r` with its constants in `Stored`: the pair loop
-/// runs in the storage type, so that it converts nothing.
-struct StoredKernel {
+/// ∇W/r in `Stored` arithmetic, for the pair loop.
+trait StoredKernel: Copy + Send + Sync {
+    fn grad_over_r(&self, r: Stored) -> Stored;
+}
+
+/// The cubic spline's ∇W/r with its constants in `Stored`.
+#[derive(Clone, Copy)]
+struct StoredCubic {
     inv_h: Stored,
     /// σ / h^(d+2).
     scale: Stored,
 }
 
-impl StoredKernel {
-    fn new(ph: &Physics) -> Self {
-        let inv_h = 1.0 / ph.kernel.h();
+impl StoredCubic {
+    fn new(k: &CubicSpline) -> Self {
+        let inv_h = 1.0 / k.h();
         // grad_over_r(q h) at q = 1/2 is scale · (−3 + 9/8): read the scale back from the kernel.
-        let scale = ph.kernel.grad_over_r(0.5 * ph.kernel.h()) / (-3.0 + 2.25 * 0.5);
-        StoredKernel { inv_h: inv_h as Stored, scale: scale as Stored }
+        let scale = k.grad_over_r(0.5 * k.h()) / (-3.0 + 2.25 * 0.5);
+        StoredCubic { inv_h: inv_h as Stored, scale: scale as Stored }
     }
+}
 
+impl StoredKernel for StoredCubic {
     #[inline(always)]
     fn grad_over_r(&self, r: Stored) -> Stored {
         let q = r * self.inv_h;
@@ -119,12 +134,38 @@ impl StoredKernel {
     }
 }
 
+/// The Wendland C2 kernel's ∇W/r with its constants in `Stored`.
+#[derive(Clone, Copy)]
+struct StoredWendland {
+    inv_h: Stored,
+    /// −5 α / h², ∇W/r at r = 0.
+    scale: Stored,
+}
+
+impl StoredWendland {
+    fn new(k: &WendlandC2) -> Self {
+        StoredWendland { inv_h: (1.0 / k.h()) as Stored, scale: k.grad_over_r(0.0) as Stored }
+    }
+}
+
+impl StoredKernel for StoredWendland {
+    #[inline(always)]
+    fn grad_over_r(&self, r: Stored) -> Stored {
+        let q = r * self.inv_h;
+        if q < 2.0 {
+            let t = 1.0 - 0.5 * q;
+            self.scale * t * t * t
+        } else {
+            0.0
+        }
+    }
+}
+
 /// All forward pairs of the particles in one block (a sorted range). Arithmetic in `Stored`: the
 /// operands are stored so, and a pair's terms need no more than its inputs carry (the pair test
 /// checks the sums against an f64 evaluation).
-fn block_pairs(input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
+fn block_pairs<K: StoredKernel>(kernel: K, input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
     let ph = input.physics;
-    let kernel = StoredKernel::new(ph);
     let radius = ph.kernel.radius();
     let radius2 = (radius * radius) as Stored;
     let terms = PairTerms::<Stored>::new(ph);
@@ -170,7 +211,6 @@ fn block_pairs(input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::CubicSpline;
     use crate::math::{narrow, Aabb, Real, Vec3};
 
     /// A jittered lattice of 20 × 12 × 10 particles with random velocities and densities (and
@@ -221,7 +261,7 @@ mod tests {
             rho0: 1000.0,
             sound_speed: 20.0,
             spacing: dp,
-            kernel: CubicSpline::new(h, 3),
+            kernel: Kernel::CubicSpline(CubicSpline::new(h, 3)),
             gravity: Vec3::zeros(),
             viscous_coefficient: 5.0 * 2.0 * 0.01,
             eta2: 0.01 * h * h,

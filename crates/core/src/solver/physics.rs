@@ -1,7 +1,8 @@
 //! The constants of the equations, resolved once from the scene.
 
-use crate::kernel::CubicSpline;
+use crate::kernel::{CubicSpline, Kernel, WendlandC2};
 use crate::math::{Real, Vec3};
+use crate::scene::KernelChoice;
 use crate::scene::Scene;
 
 #[derive(Debug, Clone, Copy)]
@@ -11,7 +12,7 @@ pub struct Physics {
     pub rho0: Real,
     pub sound_speed: Real,
     pub spacing: Real,
-    pub kernel: CubicSpline,
+    pub kernel: Kernel,
     pub gravity: Vec3,
     /// ξ · 4 μa μb / (μa + μb) of eq. (6); one fluid, so 2 ξ μ.
     pub viscous_coefficient: Real,
@@ -37,7 +38,10 @@ impl Physics {
             rho0: scene.fluid.density,
             sound_speed: scene.fluid.sound_speed,
             spacing: dp,
-            kernel: CubicSpline::new(h, dimension),
+            kernel: match scene.solver.kernel {
+                KernelChoice::CubicSpline => Kernel::CubicSpline(CubicSpline::new(h, dimension)),
+                KernelChoice::WendlandC2 => Kernel::WendlandC2(WendlandC2::new(h, dimension)),
+            },
             gravity: scene.solver.gravity,
             viscous_coefficient: xi(dimension) * 2.0 * mu,
             eta2: 0.01 * h * h,

@@ -15,6 +15,7 @@ use super::models::{WallModel, WallTraits};
 use super::pair_terms::PairTerms;
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
+use crate::kernel::{Kernel, SmoothingKernel};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use rayon::prelude::*;
@@ -102,14 +103,12 @@ pub fn fluid_rates(
         halo: &fluid.halo,
     };
     wall_continuity.resize_with(fluid.acc.len().div_ceil(CHUNK), WallContinuity::default);
-    let outs: Vec<Result<ChunkOut, String>> = fluid
-        .acc
-        .par_chunks_mut(CHUNK)
-        .zip(fluid.drho.par_chunks_mut(CHUNK))
-        .zip(wall_continuity.par_iter_mut())
-        .enumerate()
-        .map(|(c, ((acc, drho), continuity))| chunk_wall_rates(c * CHUNK, acc, drho, continuity, fields, inputs))
-        .collect();
+    let (acc, drho) = (&mut fluid.acc, &mut fluid.drho);
+    // The wall pass compiled once per kernel, chosen here, once.
+    let outs = match inputs.physics.kernel {
+        Kernel::CubicSpline(k) => wall_pass(k, acc, drho, wall_continuity, fields, inputs),
+        Kernel::WendlandC2(k) => wall_pass(k, acc, drho, wall_continuity, fields, inputs),
+    };
     let mut summary = RateSummary {
         body_forces: vec![Vec3::zeros(); inputs.body_count],
         max_acceleration: 0.0,
@@ -125,6 +124,25 @@ pub fn fluid_rates(
         summary.interactions += out.interactions;
     }
     Ok(summary)
+}
+
+/// Every chunk's wall terms, in parallel, with the kernel `kernel`.
+fn wall_pass<K: SmoothingKernel>(
+    kernel: K,
+    acc: &mut [StoredVec3],
+    drho: &mut [Stored],
+    wall_continuity: &mut [WallContinuity],
+    fields: PredictedFluid,
+    inputs: &RateInputs,
+) -> Vec<Result<ChunkOut, String>> {
+    acc.par_chunks_mut(CHUNK)
+        .zip(drho.par_chunks_mut(CHUNK))
+        .zip(wall_continuity.par_iter_mut())
+        .enumerate()
+        .map(|(c, ((acc, drho), continuity))| {
+            chunk_wall_rates(&kernel, c * CHUNK, acc, drho, continuity, fields, inputs)
+        })
+        .collect()
 }
 
 /// The predicted fluid state the wall pass reads, by name (four slices of two types could be
@@ -143,7 +161,8 @@ struct PredictedFluid<'a> {
 
 /// Add the wall terms and gravity to the fluid–fluid sums of one chunk of fluid particles, and
 /// list the chunk's wall continuity terms in `continuity`.
-fn chunk_wall_rates(
+fn chunk_wall_rates<K: SmoothingKernel>(
+    kernel: &K,
     start: usize,
     acc: &mut [StoredVec3],
     drho: &mut [Stored],
@@ -152,7 +171,6 @@ fn chunk_wall_rates(
     inputs: &RateInputs,
 ) -> Result<ChunkOut, String> {
     let ph = inputs.physics;
-    let kernel = &ph.kernel;
     let radius = kernel.radius();
     let radius2 = radius * radius;
     let m = ph.mass;

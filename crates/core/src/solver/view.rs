@@ -2,7 +2,7 @@
 //! fluid state at the evaluated (predicted) state, the neighbour grid over it, and the forces
 //! the fluid exerted on each body in that evaluation.
 
-use crate::kernel::CubicSpline;
+use crate::kernel::Kernel;
 use crate::math::{Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 
@@ -20,7 +20,7 @@ pub struct StepView<'a> {
     pub pressures: &'a [Stored],
     /// Mass of every fluid particle [kg].
     pub particle_mass: Real,
-    pub kernel: &'a CubicSpline,
+    pub kernel: &'a Kernel,
     /// The cell grid over `positions`; cells are at least the kernel radius wide.
     pub grid: &'a CellGrid,
     /// Net force [N] of the fluid on each body, indexed by `BodyId`.

@@ -21,6 +21,10 @@ pub struct Manifest {
     pub particles: ParticleRecord,
     pub spacing_m: Real,
     pub smoothing_length_m: Real,
+    /// The smoothing kernel (`cubic_spline`, `wendland`); a manifest from before the choice
+    /// existed ran the cubic spline.
+    #[serde(default = "seed_kernel")]
+    pub kernel: String,
     pub sound_speed_m_per_s: Real,
     pub boundary: PluginRecord,
     pub eos: PluginRecord,
@@ -150,6 +154,7 @@ impl Manifest {
             },
             spacing_m: scene.solver.spacing,
             smoothing_length_m: scene.solver.smoothing_length,
+            kernel: scene.solver.kernel.word().to_string(),
             sound_speed_m_per_s: scene.fluid.sound_speed,
             boundary: plugin_record(&scene.solver.boundary),
             eos: plugin_record(&scene.fluid.eos),
@@ -212,4 +217,9 @@ fn plugin_record(p: &PluginChoice) -> PluginRecord {
         })
         .collect();
     PluginRecord { name: p.name.clone(), settings }
+}
+
+/// The kernel of a run whose manifest does not name one.
+fn seed_kernel() -> String {
+    "cubic_spline".to_string()
 }

@@ -1,19 +1,19 @@
-//! `solver { ... }` lowered into the solver's settings: spacing, smoothing, CFL factor, end time,
+//! `solver { ... }` lowered into the solver's settings: spacing, smoothing, kernel, CFL factor, end time,
 //! gravity, the wall model's name and the health monitor's limits.
 
 use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::{HealthLimits, PluginChoice, SolverSettings};
+use crate::scene::{HealthLimits, KernelChoice, PluginChoice, SolverSettings};
 use sphwave_core::math::Vec3;
 use sphwave_core::units::Dim;
 
-/// `solver { spacing smoothing cfl end_time gravity boundary health { ... } }`. The boundary plugin's settings
+/// `solver { spacing smoothing kernel cfl end_time gravity boundary health { ... } }`. The boundary plugin's settings
 /// are attached later from its `plugin` block.
 /// Returns the settings and the span of the boundary model's name.
 pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
-    let keys = ["spacing", "smoothing", "cfl", "end_time", "gravity", "boundary", "health"];
+    let keys = ["spacing", "smoothing", "kernel", "cfl", "end_time", "gravity", "boundary", "health"];
     let f = Fields::new(cx, &e.body, "the solver", e.keyword.span, &keys);
     let spacing = f.require(cx, "spacing", "12 mm").and_then(|v| cx.positive(v, "spacing", Dim::LENGTH));
     let end_time = f.require(cx, "end_time", "2 s").and_then(|v| cx.positive(v, "end_time", Dim::TIME));
@@ -45,6 +45,14 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
             _ => cx.positive(v, "smoothing", Dim::LENGTH),
         },
     };
+    let kernel = match f.get("kernel") {
+        Some(v) => match cx.choice(v, "kernel", &[KernelChoice::CubicSpline.word(), KernelChoice::WendlandC2.word()]) {
+            Some(w) if w == KernelChoice::WendlandC2.word() => Some(KernelChoice::WendlandC2),
+            Some(_) => Some(KernelChoice::CubicSpline),
+            None => None,
+        },
+        None => Some(KernelChoice::default()),
+    };
     let health = match f.get("health") {
         Some(v) => lower_health(cx, v),
         None => Some(HealthLimits::default()),
@@ -53,6 +61,7 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
     let settings = SolverSettings {
         spacing,
         smoothing_length: smoothing_length?,
+        kernel: kernel?,
         cfl: cfl?,
         end_time: end_time?,
         gravity: gravity?,
