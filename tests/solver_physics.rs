@@ -11,21 +11,25 @@ use sphwave::kernel::{CubicSpline, WendlandC2};
 use sphwave::math::{narrow, widen};
 use sphwave::plugin::PluginSearch;
 
+/// ∫ W dV over the support by the midpoint rule in r: 4π r² dr (3D) or 2π r dr (2D).
+fn integral_of(w: impl Fn(f64) -> f64, radius: f64, dim: u32) -> f64 {
+    let n = 20_000;
+    let dr = radius / n as f64;
+    (0..n)
+        .map(|i| {
+            let r = (i as f64 + 0.5) * dr;
+            let shell = if dim == 3 { 4.0 * std::f64::consts::PI * r * r } else { 2.0 * std::f64::consts::PI * r };
+            w(r) * shell * dr
+        })
+        .sum()
+}
+
 #[test]
 fn cubic_spline_integrates_to_one_in_3d_and_2d() {
     let h = 0.013;
     for dim in [3u32, 2] {
         let k = CubicSpline::new(h, dim);
-        // ∫ W dV by the midpoint rule in r: 4π r² dr (3D) or 2π r dr (2D).
-        let n = 20_000;
-        let dr = k.radius() / n as f64;
-        let total: f64 = (0..n)
-            .map(|i| {
-                let r = (i as f64 + 0.5) * dr;
-                let shell = if dim == 3 { 4.0 * std::f64::consts::PI * r * r } else { 2.0 * std::f64::consts::PI * r };
-                k.w(r) * shell * dr
-            })
-            .sum();
+        let total = integral_of(|r| k.w(r), k.radius(), dim);
         assert!((total - 1.0).abs() < 1e-6, "dimension {dim}: ∫W = {total}");
     }
 }
@@ -261,15 +265,7 @@ fn wendland_c2_integrates_to_one_in_3d_and_2d_and_its_gradient_is_dw_dr() {
     let h = 0.013;
     for dim in [3u32, 2] {
         let k = WendlandC2::new(h, dim);
-        let n = 20_000;
-        let dr = k.radius() / n as f64;
-        let total: f64 = (0..n)
-            .map(|i| {
-                let r = (i as f64 + 0.5) * dr;
-                let shell = if dim == 3 { 4.0 * std::f64::consts::PI * r * r } else { 2.0 * std::f64::consts::PI * r };
-                k.w(r) * shell * dr
-            })
-            .sum();
+        let total = integral_of(|r| k.w(r), k.radius(), dim);
         assert!((total - 1.0).abs() < 1e-6, "dimension {dim}: ∫W = {total}");
         // grad_over_r is (dW/dr)/r: against a central difference of W, across the support.
         for q in [0.1, 0.5, 1.0, 1.5, 1.9] {

@@ -21,43 +21,31 @@ pub trait SmoothingKernel: Copy + Send + Sync {
     fn grad_over_r(&self, r: Real) -> Real;
 }
 
-impl SmoothingKernel for CubicSpline {
-    #[inline(always)]
-    fn h(&self) -> Real {
-        CubicSpline::h(self)
-    }
-    #[inline(always)]
-    fn radius(&self) -> Real {
-        CubicSpline::radius(self)
-    }
-    #[inline(always)]
-    fn w(&self, r: Real) -> Real {
-        CubicSpline::w(self, r)
-    }
-    #[inline(always)]
-    fn grad_over_r(&self, r: Real) -> Real {
-        CubicSpline::grad_over_r(self, r)
-    }
+/// Each kernel's own methods as the trait's (they are written once, in its file).
+macro_rules! smoothing_kernel {
+    ($($kernel:ty),*) => {$(
+        impl SmoothingKernel for $kernel {
+            #[inline(always)]
+            fn h(&self) -> Real {
+                <$kernel>::h(self)
+            }
+            #[inline(always)]
+            fn radius(&self) -> Real {
+                <$kernel>::radius(self)
+            }
+            #[inline(always)]
+            fn w(&self, r: Real) -> Real {
+                <$kernel>::w(self, r)
+            }
+            #[inline(always)]
+            fn grad_over_r(&self, r: Real) -> Real {
+                <$kernel>::grad_over_r(self, r)
+            }
+        }
+    )*};
 }
 
-impl SmoothingKernel for WendlandC2 {
-    #[inline(always)]
-    fn h(&self) -> Real {
-        WendlandC2::h(self)
-    }
-    #[inline(always)]
-    fn radius(&self) -> Real {
-        WendlandC2::radius(self)
-    }
-    #[inline(always)]
-    fn w(&self, r: Real) -> Real {
-        WendlandC2::w(self, r)
-    }
-    #[inline(always)]
-    fn grad_over_r(&self, r: Real) -> Real {
-        WendlandC2::grad_over_r(self, r)
-    }
-}
+smoothing_kernel!(CubicSpline, WendlandC2);
 
 /// The scene's kernel, for the code that reads it outside a pair loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
