@@ -132,9 +132,7 @@ fn finish(r: &mut RecordedRun, args: &RunArgs, until: Option<f64>, every: Option
     let flag = stop.clone();
     // Without a handler (e.g. one already installed in this process) Ctrl-C simply kills.
     let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
-    let scene_end = r.scene.solver.end_time;
-    let end = until.or(r.resumed.as_ref().map(|p| p.end_s)).unwrap_or(scene_end).min(scene_end);
-    let mut progress = Progress::new(end, r.sim.fluid.len() + r.sim.boundary.len());
+    let mut progress = Progress::new(r.end(until), r.particle_count());
     let how = Recording { until, every, stop: &stop, experiment: args.experiment.clone() };
     let done = record(r, &how, &mut progress);
     progress.finish();

@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use super::hydrostatic::WaterColumns;
 use super::walls::WallSurfaces;
 use crate::math::{widen, Aabb, Real, Vec3};
-use crate::solver::FluidState;
+use crate::solver::{is_own, FluidState};
 
 /// Particles per chunk of the parallel pass.
 const CHUNK: usize = 4096;
@@ -96,7 +96,7 @@ fn chunk(first: usize, pos: &[Vec3], vel: &[crate::math::StoredVec3], rho: &[Rea
     let (watching, largest_factor) = (!b.surface.is_empty(), b.columns.largest_factor());
     let halo = b.halo.get(first..first + pos.len()).unwrap_or(&[]);
     for (k, ((p, v), &r)) in pos.iter().zip(vel).zip(rho).enumerate() {
-        if !halo.is_empty() && halo[k] {
+        if !is_own(halo, k) {
             continue;
         }
         let i = first + k;

@@ -67,21 +67,6 @@ impl SymmetryPlane {
         (point, normal)
     }
 
-    /// The mirror image of the point `r`: r − 2 ((r − p)·n) n. A reflection, its own inverse,
-    /// as the neighbour search of the images needs (|a − b'| = |a' − b|).
-    pub fn reflect_point(&self, r: &Vec3) -> Vec3 {
-        let (p, n) = self.point_and_normal();
-        let along = (0..3).map(|i| (r[i] - p[i]) * n[i]).sum::<Real>();
-        Vec3::new(r[0] - 2.0 * along * n[0], r[1] - 2.0 * along * n[1], r[2] - 2.0 * along * n[2])
-    }
-
-    /// The mirror image of the vector `v` (a velocity): v − 2 (v·n) n.
-    pub fn reflect_vector(&self, v: &Vec3) -> Vec3 {
-        let (_, n) = self.point_and_normal();
-        let along = (0..3).map(|i| v[i] * n[i]).sum::<Real>();
-        Vec3::new(v[0] - 2.0 * along * n[0], v[1] - 2.0 * along * n[1], v[2] - 2.0 * along * n[2])
-    }
-
     /// `shape` and its mirror image across the plane, together.
     pub fn mirrored_union(&self, shape: &Aabb) -> Aabb {
         let a = self.axis;

@@ -1,5 +1,5 @@
 //! Symmetry planes: the fluid near a plane sees the images of the fluid across it (the plane's
-//! reflection, `SymmetryPlane::reflect`: geometry, not a model), as if the other half of the
+//! reflection, `ImagePlane::reflect_point`: geometry, not a model), as if the other half of the
 //! symmetric scene were there. Nothing is stored for the images: a particle a near the plane finds the real particles
 //! b near its own image a' (the map is a reflection, so |a − b'| = |a' − b|) and takes the terms
 //! of continuity (eq. 3) and momentum (eq. 5, with Π of eq. 6) from each b', the same formulas
@@ -19,28 +19,41 @@ use rayon::prelude::*;
 
 const CHUNK: usize = 256;
 
-/// One symmetry plane, with its point and inward normal at hand.
+/// One symmetry plane, as a point of it and its unit normal into the fluid (found once).
 pub struct ImagePlane {
-    plane: SymmetryPlane,
     point: Vec3,
-    /// Unit normal into the fluid.
     normal: Vec3,
 }
 
 impl ImagePlane {
     pub fn new(plane: &SymmetryPlane) -> Self {
         let (point, normal) = plane.point_and_normal();
-        ImagePlane { plane: plane.clone(), point, normal }
+        ImagePlane { point, normal }
     }
 
     fn distance(&self, p: &Vec3) -> Real {
         (p - self.point).dot(&self.normal)
     }
 
+    /// The mirror image of the point `r`: r − 2 ((r − p)·n) n. A reflection, its own inverse,
+    /// as the neighbour search of the images needs (|a − b'| = |a' − b|).
+    fn reflect_point(&self, r: &Vec3) -> Vec3 {
+        let (p, n) = (&self.point, &self.normal);
+        let along = (0..3).map(|i| (r[i] - p[i]) * n[i]).sum::<Real>();
+        Vec3::new(r[0] - 2.0 * along * n[0], r[1] - 2.0 * along * n[1], r[2] - 2.0 * along * n[2])
+    }
+
+    /// The mirror image of the vector `v` (a velocity): v − 2 (v·n) n.
+    fn reflect_vector(&self, v: &Vec3) -> Vec3 {
+        let n = &self.normal;
+        let along = (0..3).map(|i| v[i] * n[i]).sum::<Real>();
+        Vec3::new(v[0] - 2.0 * along * n[0], v[1] - 2.0 * along * n[1], v[2] - 2.0 * along * n[2])
+    }
+
     /// The images of `points` and `velocities` across the plane.
     fn images(&self, points: &[Vec3], velocities: &[Vec3]) -> (Vec<Vec3>, Vec<Vec3>) {
-        let p = points.iter().map(|r| self.plane.reflect_point(r)).collect();
-        let v = velocities.iter().map(|u| self.plane.reflect_vector(u)).collect();
+        let p = points.iter().map(|r| self.reflect_point(r)).collect();
+        let v = velocities.iter().map(|u| self.reflect_vector(u)).collect();
         (p, v)
     }
 }
@@ -83,7 +96,7 @@ fn image_neighbours(
 ) -> Vec<(usize, usize)> {
     let mut pairs = Vec::new();
     for (local, centre) in centres.iter().enumerate() {
-        let at = plane.plane.reflect_point(centre);
+        let at = plane.reflect_point(centre);
         grid.for_each_within(positions, &at, radius, |b, _| pairs.push((local, b)));
     }
     pairs

@@ -28,6 +28,6 @@ pub use physics::{xi, Physics};
 pub use rates::RateSummary;
 pub use simulation::Simulation;
 pub use stage_times::StageTimes;
-pub use state::{BoundaryState, FluidState, WallSite};
+pub use state::{is_own, BoundaryState, FluidState, WallSite};
 pub use timestep::{expected_time_step, time_step, StepLimit};
 pub use view::StepView;

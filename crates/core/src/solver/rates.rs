@@ -14,7 +14,7 @@ use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
 use super::pair_terms::PairTerms;
 use super::physics::Physics;
-use super::state::{BoundaryState, FluidState};
+use super::state::{is_own, BoundaryState, FluidState};
 use crate::kernel::{Kernel, SmoothingKernel};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
@@ -193,7 +193,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
     for (local, (acc_a, drho_a)) in acc.iter_mut().zip(drho.iter_mut()).enumerate() {
         let a = start + local;
         let (ra, va, rho_a, pterm_a) = (widen(&pos[a]), widen(&vel[a]), rho[a] as Real, pressure_term[a] as Real);
-        let owned = halo.get(a).is_none_or(|h| !h);
+        let owned = is_own(halo, a);
         let mut f = Vec3::zeros();
         let mut d = 0.0;
         let mut count = 0u64;
@@ -250,7 +250,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
             let fa = push * mag;
             let a = &mut acc[local as usize];
             *a = narrow(&(widen(a) + fa));
-            if halo.get(start + local as usize).is_none_or(|h| !h) {
+            if is_own(halo, start + local as usize) {
                 out.body_forces[b.body[k as usize] as usize] -= fa * m;
             }
         }

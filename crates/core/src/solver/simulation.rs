@@ -127,8 +127,7 @@ impl Simulation {
         };
         sim.sort_boundary();
         // The rates at t = 0 feed the first predictor.
-        sim.evaluate()?;
-        sim.choose_dt();
+        sim.refresh()?;
         Ok(sim)
     }
 

@@ -31,6 +31,12 @@ pub struct FluidState {
     pub halo: Vec<bool>,
 }
 
+/// Whether particle `a` is its simulation's own, `halo` being `FluidState::halo` (empty: all are).
+#[inline(always)]
+pub fn is_own(halo: &[bool], a: usize) -> bool {
+    halo.get(a).is_none_or(|h| !h)
+}
+
 /// Bytes a vector's elements take.
 fn bytes_of<T>(v: &[T]) -> usize {
     std::mem::size_of_val(v)
@@ -64,7 +70,7 @@ impl FluidState {
 
     /// Whether particle `a` is this simulation's own (not a halo copy).
     pub fn owns(&self, a: usize) -> bool {
-        self.halo.get(a).is_none_or(|h| !h)
+        is_own(&self.halo, a)
     }
 
     pub fn len(&self) -> usize {

@@ -44,6 +44,20 @@ pub struct RecordedRun {
     pub resumed: Option<ResumePoint>,
 }
 
+impl RecordedRun {
+    /// Where this run stops: `until` if given, else where the run it resumes was to stop, else
+    /// the scene's end; never past the scene's end.
+    pub fn end(&self, until: Option<f64>) -> f64 {
+        let scene_end = self.scene.solver.end_time;
+        until.or(self.resumed.as_ref().map(|r| r.end_s)).unwrap_or(scene_end).min(scene_end)
+    }
+
+    /// Fluid and boundary particles together.
+    pub fn particle_count(&self) -> usize {
+        self.sim.fluid.len() + self.sim.boundary.len()
+    }
+}
+
 /// Where a checkpoint left the run that is resumed.
 #[derive(Debug, Clone)]
 pub struct ResumePoint {

@@ -74,9 +74,8 @@ pub struct Recorded {
 pub fn record(run: &mut RecordedRun, how: &Recording, watch: &mut dyn Watch) -> Recorded {
     let mut failure: Option<Box<Failure>> = None;
     // A resumed run stops where the run it goes on with was to stop, unless told otherwise.
-    let scene_end = run.scene.solver.end_time;
-    let end = how.until.or(run.resumed.as_ref().map(|r| r.end_s)).unwrap_or(scene_end).min(scene_end);
-    let particles = run.sim.fluid.len() + run.sim.boundary.len();
+    let end = run.end(how.until);
+    let particles = run.particle_count();
     let started = Instant::now();
     let mut recorder = Recorder {
         run: &mut *run,
