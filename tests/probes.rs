@@ -44,7 +44,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             max_speed: 2.0,
             eos: plugin("tait"),
         },
-        tank: Tank { body: BodyId(0), shape: tank, open_top: true },
+        tank: Tank { body: BodyId(0), shape: tank, open_top: true, periodic_x: false },
         bodies: vec![
             Body { name: "tank".into(), kind: BodyKind::Tank },
             Body { name: "column".into(), kind: BodyKind::Obstacle { shape: column } },
@@ -56,6 +56,8 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             spacing: DP,
             smoothing_length: 1.3 * DP,
             kernel: Default::default(),
+            diffusion: Default::default(),
+            integrator: Default::default(),
             cfl: 0.3,
             end_time: 1.0,
             gravity: Vec3::new(0.0, 0.0, -G),

@@ -258,10 +258,22 @@ fn every_plugin_block_is_checked_against_its_plugin_used_or_not() {
     // Issue 15, item 2. The base scene uses `repulsive`; its `dynamic` block is kept for a
     // one-word switch, and a typo in it is an error at the block, with a "did you mean".
     for (from, to, kind, marker, hint) in [
-        ("plugin dynamic { layers = 2 }", "plugin dynamic { layerz = 2 }", K::UnknownKey, "layerz", "`layers`"),
-        ("plugin dynamic { layers = 2 }", "plugin dynamic { layers = 2.5 }", K::InvalidValue, "2.5", ""),
-        ("plugin dynamic { layers = 2 }", "plugin dynamc { layers = 2 }", K::UnknownPlugin, "dynamc", "`dynamic`"),
-        ("plugin dynamic { layers = 2 }", "plugin mirror { layers = 2 }", K::UnknownPlugin, "mirror", ""),
+        (
+            "plugin dynamic { layers = $wall_layers }",
+            "plugin dynamic { layerz = 2 }",
+            K::UnknownKey,
+            "layerz",
+            "`layers`",
+        ),
+        ("plugin dynamic { layers = $wall_layers }", "plugin dynamic { layers = 2.5 }", K::InvalidValue, "2.5", ""),
+        (
+            "plugin dynamic { layers = $wall_layers }",
+            "plugin dynamc { layers = 2 }",
+            K::UnknownPlugin,
+            "dynamc",
+            "`dynamic`",
+        ),
+        ("plugin dynamic { layers = $wall_layers }", "plugin mirror { layers = 2 }", K::UnknownPlugin, "mirror", ""),
         ("plugin tait { gamma = 7 }", "plugin linear { gamma = 7 }", K::UnknownKey, "gamma", ""),
         ("plugin repulsive { s = 8  b = 1 }", "plugin repulsive { s = 8  bb = 1 }", K::UnknownKey, "bb", "`b`"),
     ] {
@@ -402,6 +414,62 @@ fn the_kernel_is_a_word_of_two_and_a_misspelt_one_points_at_the_right_one() {
     let typo = BASE.replacen("  spacing = $dp\n", "  spacing = $dp\n  kernel = wendlnd\n", 1);
     let found = findings_with_hints(&typo);
     let (kind, line, _, severity, message, hints) = found.first().expect("an error").clone();
-    assert_eq!((kind, severity, line), (K::InvalidValue, Severity::Error, 58), "{found:?}");
+    assert_eq!((kind, severity, line), (K::InvalidValue, Severity::Error, 60), "{found:?}");
     assert!(message.contains("`wendlnd`") && hints.iter().any(|h| h.contains("`wendland`")), "{found:?}");
+}
+
+#[test]
+fn a_scheme_preset_sets_its_choices_and_a_key_beside_it_changes_one() {
+    use sphwave::scene::{DensityDiffusion, Integrator, KernelChoice};
+    let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
+    let scene_of = |text: &str| {
+        let checked = check_scenario("case.wave", text.as_bytes(), &options(), &catalog());
+        checked.scene.unwrap_or_else(|| panic!("{:?}", checked.diagnostics))
+    };
+    let seed = scene_of(BASE).solver;
+    assert_eq!(
+        (seed.kernel, seed.diffusion, seed.integrator),
+        (KernelChoice::CubicSpline, DensityDiffusion::None, Integrator::PredictorCorrector)
+    );
+    assert!((seed.smoothing_length / seed.spacing - 1.3).abs() < 1e-12);
+    let modern = scene_of(&solver_with("  scheme = delta_sph")).solver;
+    assert_eq!(
+        (modern.kernel, modern.diffusion, modern.integrator),
+        (KernelChoice::WendlandC2, DensityDiffusion::Fourtakas { delta: 0.1 }, Integrator::Symplectic)
+    );
+    // The kernel's usual smoothing where none is written: 2 dp for Wendland C2.
+    assert!((modern.smoothing_length / modern.spacing - 2.0).abs() < 1e-12);
+    let changed = scene_of(&solver_with("  scheme = delta_sph\n  density_diffusion = molteni\n  delta = 0.05")).solver;
+    assert_eq!(changed.diffusion, DensityDiffusion::Molteni { delta: 0.05 });
+    assert_eq!(changed.integrator, Integrator::Symplectic);
+    let by_keys = scene_of(&solver_with("  density_diffusion = fourtakas\n  smoothing = 1.5 x spacing")).solver;
+    assert_eq!(
+        (by_keys.kernel, by_keys.diffusion),
+        (KernelChoice::CubicSpline, DensityDiffusion::Fourtakas { delta: 0.1 })
+    );
+    assert!((by_keys.smoothing_length / by_keys.spacing - 1.5).abs() < 1e-12);
+}
+
+#[test]
+fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
+    let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
+    let first = |text: &str| findings_with_hints(text).into_iter().find(|f| f.3 == Severity::Error).expect("an error");
+    let (kind, line, _, _, message, hints) = first(&solver_with("  scheme = delta_sp"));
+    assert_eq!((kind, line), (K::InvalidValue, 60));
+    assert!(message.contains("`delta_sp`") && hints.iter().any(|h| h.contains("`delta_sph`")), "{message} {hints:?}");
+    let (kind, line, _, _, message, hints) = first(&solver_with("  delta = 0.1"));
+    assert_eq!((kind, line), (K::InvalidValue, 60));
+    assert!(
+        message.contains("`delta`") && hints.iter().any(|h| h.contains("density_diffusion = fourtakas")),
+        "{hints:?}"
+    );
+    let (kind, _, _, _, message, _) = first(&solver_with("  density_diffusion = fourtakas\n  delta = 2"));
+    assert!(kind == K::InvalidValue && message.contains("past 1"), "{message}");
+    let (_, _, _, _, message, hints) = first(&solver_with("  density_diffusion = fourtaka"));
+    assert!(message.contains("`fourtaka`") && hints.iter().any(|h| h.contains("`fourtakas`")), "{hints:?}");
+    // The one combination that is valid but fails in use: a warning, at the integrator.
+    let found = findings_with_hints(&solver_with("  integrator = symplectic"));
+    let warning = found.iter().find(|f| f.3 == Severity::Warning && f.4.contains("symplectic")).expect("a warning");
+    assert_eq!(warning.1, 60);
+    assert!(warning.5.iter().any(|h| h.contains("density_diffusion = fourtakas")), "{found:?}");
 }

@@ -38,8 +38,8 @@ fn canonical_scenario_parses_without_diagnostics() {
     let source = canonical();
     let (document, diagnostics) = parse(&source);
     assert!(diagnostics.is_empty(), "{diagnostics:#?}");
-    // 1 title, 5 params, 13 entities, 8 variants.
-    assert_eq!(document.items.len(), 1 + 5 + 13 + 8);
+    // 1 title, 7 params, 13 entities, 8 variants.
+    assert_eq!(document.items.len(), 1 + 7 + 13 + 8);
     assert!(matches!(&document.items[0], Item::Title { text, .. } if text.starts_with("SPHERIC Test 1")));
 }
 
@@ -67,9 +67,7 @@ fn canonical_scenario_tree_spot_checks() {
     let ValueKind::Vector { elements, unit: Some(unit) } = &entry(&solver.body, "gravity").kind else { panic!() };
     assert_eq!((elements.len(), unit.text.as_str()), (3, "m/s^2"));
     assert!(matches!(elements[2].kind, ValueKind::Number { value, unit: None } if value == -9.81));
-    assert!(matches!(&entry(&solver.body, "smoothing").kind,
-        ValueKind::Multiple { factor, of } if of.text == "spacing"
-            && matches!(factor.kind, ValueKind::Number { value, .. } if value == 1.3)));
+    assert!(matches!(&entry(&solver.body, "scheme").kind, ValueKind::ParamRef(name) if name.text == "scheme"));
 
     let output = entity(&document.items, "output", None);
     let ValueKind::Block(vtk) = &entry(&output.body, "vtk").kind else { panic!("vtk is no block") };

@@ -5,6 +5,7 @@ use super::args::ScoreArgs;
 use super::Exit;
 use crate::validation::checker_format;
 use crate::validation::force_score::Shift;
+use crate::validation::noise::NoiseWindow;
 use crate::validation::run_score::{score_run, ScoreRequest};
 
 pub fn score(args: &ScoreArgs) -> Exit {
@@ -33,6 +34,14 @@ pub fn score(args: &ScoreArgs) -> Exit {
         println!("probe      {} ({})", scored.probe, scored.csv.display());
         println!("experiment {}", scored.experiment.display());
         print!("{}", checker_format::to_table(&scored.score, args.shift.trim()));
+        let w = NoiseWindow::TEST1;
+        match scored.noise {
+            Some(rms) => println!(
+                "noise      raw F_x above {} Hz, {}-{} s (Welch, detrended): {rms:.2} N RMS",
+                w.cutoff_hz, w.from, w.to
+            ),
+            None => println!("noise      not measured: the run does not cover {}-{} s", w.from, w.to),
+        }
     }
     Exit::Success
 }

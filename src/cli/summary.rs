@@ -47,13 +47,21 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     );
     let s = &scene.solver;
     println!(
-        "solver    spacing {:.2} mm, h = {:.2} mm ({:.2} x spacing), kernel {}, CFL {}, end {} s, boundary {}",
+        "solver    spacing {:.2} mm, h = {:.2} mm ({:.2} x spacing), CFL {}, end {} s",
         s.spacing * 1e3,
         s.smoothing_length * 1e3,
         s.smoothing_length / s.spacing,
-        s.kernel.word(),
         s.cfl,
         s.end_time,
+    );
+    let diffusion = match s.diffusion.delta() {
+        Some(delta) => format!("{} (delta = {delta})", s.diffusion.word()),
+        None => "none".to_string(),
+    };
+    println!(
+        "scheme    kernel {}, density diffusion {diffusion}, integrator {}, boundary {}",
+        s.kernel.word(),
+        s.integrator.word(),
         plugin(&s.boundary)
     );
     for (id, g) in scene.gates() {

@@ -95,7 +95,7 @@ impl FillPlan {
         for (i, body) in scene.bodies.iter().enumerate() {
             let id = BodyId(i);
             let shells = match &body.kind {
-                BodyKind::Tank => tank_shells(&whole, dp, &depths),
+                BodyKind::Tank => tank_shells(&whole, dp, &depths, 2.0 * scene.solver.smoothing_length + dp),
                 BodyKind::Obstacle { shape } => {
                     let shape = whole_solid(shape, planes, 1e-9 * dp);
                     let shells = obstacle_shells(&shape, &whole.shape, dp, &depths);

@@ -48,8 +48,12 @@ mod tests {
 
     #[test]
     fn the_whole_tank_is_the_half_mirrored_and_a_column_on_the_plane_is_whole_again() {
-        let half =
-            Tank { body: BodyId(0), shape: Aabb::new(Vec3::zeros(), Vec3::new(1.6, 0.305, 0.75)), open_top: true };
+        let half = Tank {
+            body: BodyId(0),
+            shape: Aabb::new(Vec3::zeros(), Vec3::new(1.6, 0.305, 0.75)),
+            open_top: true,
+            periodic_x: false,
+        };
         let planes = [plane_at_high_y(0.305)];
         let whole = whole_tank(&half, &planes);
         assert!((whole.shape.max.y - 0.61).abs() < 1e-12 && whole.shape.min.y == 0.0);

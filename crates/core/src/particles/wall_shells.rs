@@ -8,14 +8,23 @@ use super::axis_samples::AxisSamples;
 use super::shell::{LayerShell, NormalRule};
 
 /// The tank's layers: the surface of the tank grown by `d_k` on every present face. An open top
-/// has no face, and its walls stop at the tank's top instead of growing upward.
-pub(crate) fn tank_shells(tank: &Tank, dp: Real, depths: &[Real]) -> Vec<LayerShell> {
+/// has no face, and its walls stop at the tank's top instead of growing upward. A periodic x
+/// axis has no x faces: the walls along it run `beyond` past both ends, on the fluid's lattice
+/// (x = min + (i + ½) dp), so that what lies past one end is what lies inside the other.
+pub(crate) fn tank_shells(tank: &Tank, dp: Real, depths: &[Real], beyond: Real) -> Vec<LayerShell> {
     let (min, max) = (tank.shape.min, tank.shape.max);
+    let along_x = |d: Real| match tank.periodic_x {
+        false => AxisSamples::spanning(min.x - d, max.x + d, dp, true, true),
+        true => {
+            let past = (beyond / dp).ceil() * dp;
+            AxisSamples::spanning(min.x + 0.5 * dp - past, max.x - 0.5 * dp + past, dp, false, false)
+        }
+    };
     layers(depths)
         .map(|(layer, d)| {
             let top = if tank.open_top { max.z } else { max.z + d };
             let axes = [
-                AxisSamples::spanning(min.x - d, max.x + d, dp, true, true),
+                along_x(d),
                 AxisSamples::spanning(min.y - d, max.y + d, dp, true, true),
                 AxisSamples::spanning(min.z - d, top, dp, true, !tank.open_top),
             ];
@@ -91,8 +100,8 @@ mod tests {
     #[test]
     fn open_top_tank_walls_stop_at_the_top_and_have_no_lid() {
         let shape = cube([0.0; 3], [1.0, 1.0, 1.0]);
-        let tank = Tank { body: BodyId(0), shape, open_top: true };
-        let shells = tank_shells(&tank, 0.1, &[0.05]);
+        let tank = Tank { body: BodyId(0), shape, open_top: true, periodic_x: false };
+        let shells = tank_shells(&tank, 0.1, &[0.05], 0.0);
         let mut top = Real::MIN;
         shells[0].for_each(|p, n| {
             top = top.max(p.z);

@@ -121,6 +121,10 @@ pub struct Tank {
     pub body: BodyId,
     pub shape: Aabb,
     pub open_top: bool,
+    /// The fluid leaving through one x face comes back through the other (`periodic = x`): no
+    /// walls on the x faces, the walls along x run on past them, and the fluid near one face sees
+    /// the fluid near the other.
+    pub periodic_x: bool,
 }
 
 /// A rigid solid that carries boundary particles and may be the target of a force probe.
@@ -199,6 +203,11 @@ pub struct SolverSettings {
     /// The smoothing kernel (`kernel = cubic_spline | wendland`; the seed's cubic spline unless
     /// written).
     pub kernel: KernelChoice,
+    /// Density diffusion in the continuity equation (`density_diffusion`, `delta`; none in the
+    /// seed's scheme).
+    pub diffusion: DensityDiffusion,
+    /// The time integrator (`integrator`; the seed's predictor–corrector unless written).
+    pub integrator: Integrator,
     /// Courant factor of the time step.
     pub cfl: Real,
     pub end_time: Real,
@@ -225,6 +234,76 @@ impl KernelChoice {
         match self {
             KernelChoice::CubicSpline => "cubic_spline",
             KernelChoice::WendlandC2 => "wendland",
+        }
+    }
+
+    /// h / Δp where a scenario does not write `smoothing`: the seed's 1.3 for the cubic spline;
+    /// 2 for Wendland C2, about DualSPHysics's h = 1.2 √3 Δp, since at 1.3 Δp its fewer
+    /// neighbours leave a still tank never settling (|v|rms 1.4 -> 19 mm/s over 1 s, measured).
+    pub fn usual_smoothing(self) -> Real {
+        match self {
+            KernelChoice::CubicSpline => 1.3,
+            KernelChoice::WendlandC2 => 2.0,
+        }
+    }
+}
+
+/// Density diffusion (δ-SPH): a term δ h c0 ∇²ρ added to the continuity equation, which damps
+/// the density (and so pressure) noise of weakly compressible SPH.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum DensityDiffusion {
+    /// The seed's continuity equation, eq. (3), alone.
+    #[default]
+    None,
+    /// Molteni & Colagrossi (2009): diffusion towards a uniform density. In water at rest it
+    /// fights the hydrostatic density gradient.
+    Molteni { delta: Real },
+    /// Fourtakas et al. (2019): the same, less the hydrostatic part of each pair's density
+    /// difference, so water at rest is left at rest.
+    Fourtakas { delta: Real },
+}
+
+impl DensityDiffusion {
+    /// The coefficient δ of the diffusion commonly used (Antuono et al. 2010; DualSPHysics's default).
+    pub const USUAL_DELTA: Real = 0.1;
+
+    /// The word a scenario writes for it.
+    pub fn word(self) -> &'static str {
+        match self {
+            DensityDiffusion::None => "none",
+            DensityDiffusion::Molteni { .. } => "molteni",
+            DensityDiffusion::Fourtakas { .. } => "fourtakas",
+        }
+    }
+
+    /// δ, or `None` without diffusion.
+    pub fn delta(self) -> Option<Real> {
+        match self {
+            DensityDiffusion::None => None,
+            DensityDiffusion::Molteni { delta } | DensityDiffusion::Fourtakas { delta } => Some(delta),
+        }
+    }
+}
+
+/// How a step advances the state; both take one evaluation of the rates per step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// The seed's eqs. (11) and (12): an Euler predictor over the whole step, then the rates at
+    /// the predicted state from the start of the step.
+    #[default]
+    PredictorCorrector,
+    /// Kick–drift–kick (velocity Verlet): half a kick with the last rates, a drift with the half-step
+    /// velocity, the rates at the new positions, the second half kick. Symplectic for forces of
+    /// position alone.
+    Symplectic,
+}
+
+impl Integrator {
+    /// The word a scenario writes for it.
+    pub fn word(self) -> &'static str {
+        match self {
+            Integrator::PredictorCorrector => "predictor_corrector",
+            Integrator::Symplectic => "symplectic",
         }
     }
 }

@@ -12,7 +12,7 @@
 //! reservoir is 13 cells long). The order of the additions is fixed by the blocks, not by the
 //! threads: the sums do not depend on the thread count.
 
-use super::pair_terms::PairTerms;
+use super::pair_terms::{with_diffusion, DiffusionTerm, DiffusionVisitor, PairTerms};
 use super::physics::Physics;
 use crate::kernel::{CubicSpline, Kernel, WendlandC2};
 use crate::math::{widen, Stored, StoredVec3};
@@ -57,15 +57,40 @@ impl Sums {
 }
 
 /// Overwrite `acc` and `drho` with the fluid–fluid sums; returns the number of pairs within the
-/// kernel support (each pair once). The loop is compiled once per kernel and chosen here, once.
+/// kernel support (each pair once). The loop is compiled once per kernel and diffusion model
+/// and chosen here, once.
 pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [Stored]) -> u64 {
     match input.physics.kernel {
-        Kernel::CubicSpline(k) => pair_sums_with(StoredCubic::new(&k), input, acc, drho),
-        Kernel::WendlandC2(k) => pair_sums_with(StoredWendland::new(&k), input, acc, drho),
+        Kernel::CubicSpline(k) => {
+            with_diffusion(input.physics, PairPass { kernel: StoredCubic::new(&k), input, acc, drho })
+        }
+        Kernel::WendlandC2(k) => {
+            with_diffusion(input.physics, PairPass { kernel: StoredWendland::new(&k), input, acc, drho })
+        }
     }
 }
 
-fn pair_sums_with<K: StoredKernel>(kernel: K, input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [Stored]) -> u64 {
+/// The pass with its kernel chosen, waiting for its diffusion model.
+struct PairPass<'a, 'b, K> {
+    kernel: K,
+    input: &'a PairInputs<'b>,
+    acc: &'a mut [StoredVec3],
+    drho: &'a mut [Stored],
+}
+
+impl<K: StoredKernel> DiffusionVisitor<Stored, u64> for PairPass<'_, '_, K> {
+    fn visit<D: DiffusionTerm<Stored>>(self, diffusion: D) -> u64 {
+        pair_sums_with(self.kernel, diffusion, self.input, self.acc, self.drho)
+    }
+}
+
+fn pair_sums_with<K: StoredKernel, D: DiffusionTerm<Stored>>(
+    kernel: K,
+    diffusion: D,
+    input: &PairInputs,
+    acc: &mut [StoredVec3],
+    drho: &mut [Stored],
+) -> u64 {
     acc.par_iter_mut().for_each(|a| *a = StoredVec3::zeros());
     drho.par_iter_mut().for_each(|d| *d = 0.0);
     let sums = Sums { acc: acc.as_mut_ptr(), drho: drho.as_mut_ptr(), len: acc.len().min(drho.len()) };
@@ -88,7 +113,7 @@ fn pair_sums_with<K: StoredKernel>(kernel: K, input: &PairInputs, acc: &mut [Sto
             .map(|_| {
                 let mut pairs = 0;
                 while let Some(block) = blocks.get(next.fetch_add(1, Ordering::Relaxed)) {
-                    pairs += block_pairs(kernel, input, block.clone(), &sums);
+                    pairs += block_pairs(kernel, diffusion, input, block.clone(), &sums);
                 }
                 pairs
             })
@@ -164,7 +189,13 @@ impl StoredKernel for StoredWendland {
 /// All forward pairs of the particles in one block (a sorted range). Arithmetic in `Stored`: the
 /// operands are stored so, and a pair's terms need no more than its inputs carry (the pair test
 /// checks the sums against an f64 evaluation).
-fn block_pairs<K: StoredKernel>(kernel: K, input: &PairInputs, block: Range<usize>, sums: &Sums) -> u64 {
+fn block_pairs<K: StoredKernel, D: DiffusionTerm<Stored>>(
+    kernel: K,
+    diffusion: D,
+    input: &PairInputs,
+    block: Range<usize>,
+    sums: &Sums,
+) -> u64 {
     let ph = input.physics;
     let radius = ph.kernel.radius();
     let radius2 = (radius * radius) as Stored;
@@ -196,11 +227,13 @@ fn block_pairs<K: StoredKernel>(kernel: K, input: &PairInputs, block: Range<usiz
             let g = kernel.grad_over_r(r2.sqrt());
             let v_dot_r = (va - vel[j]).dot(&rab);
             let dd = terms.continuity(v_dot_r, g);
+            let (mut dd_a, mut dd_b) = (dd, dd);
+            diffusion.add(rho_a, rho[j], &rab, g, &mut dd_a, &mut dd_b);
             let pi = terms.viscosity(v_dot_r, rho_a, rho[j], r2);
             let fa = rab * terms.momentum(pterm_a + pterm[j] + pi, g);
             f -= fa;
-            d += dd;
-            sums.add(j, fa, dd);
+            d += dd_a;
+            sums.add(j, fa, dd_b);
         }
         pairs += near.len() as u64;
         sums.add(i, f, d);
@@ -212,6 +245,7 @@ fn block_pairs<K: StoredKernel>(kernel: K, input: &PairInputs, block: Range<usiz
 mod tests {
     use super::*;
     use crate::math::{narrow, Aabb, Real, Vec3};
+    use crate::scene::DensityDiffusion;
 
     /// A jittered lattice of 20 × 12 × 10 particles with random velocities and densities (and
     /// one far outside the grid's domain, clamped into a border cell), sorted into its grid.
@@ -262,6 +296,7 @@ mod tests {
             sound_speed: 20.0,
             spacing: dp,
             kernel: Kernel::CubicSpline(CubicSpline::new(h, 3)),
+            diffusion: DensityDiffusion::None,
             gravity: Vec3::zeros(),
             viscous_coefficient: 5.0 * 2.0 * 0.01,
             eta2: 0.01 * h * h,
@@ -324,6 +359,60 @@ mod tests {
         }
         assert_eq!(2 * pairs, brute_pairs);
         assert!(pairs > 1000);
+    }
+
+    /// The diffusion of δ-SPH, written out per pair: 2 δ h c0 Σ_b ψ_ab (∇W/r) m/ρ_b with
+    /// ψ_ab = ρ_a − ρ_b, less ρ0 g·r_ab / c0² for Fourtakas et al.
+    fn brute_diffusion(c: &Cloud, a: usize) -> (Real, Real) {
+        let ph = &c.physics;
+        let (h, c0, radius) = (ph.kernel.h(), ph.sound_speed, ph.kernel.radius());
+        let (delta, hydrostatic) = match ph.diffusion {
+            DensityDiffusion::None => return (0.0, 1e-3),
+            DensityDiffusion::Molteni { delta } => (delta, false),
+            DensityDiffusion::Fourtakas { delta } => (delta, true),
+        };
+        let (mut sum, mut scale) = (0.0, 1e-3);
+        for b in (0..c.pos.len()).filter(|&b| b != a) {
+            if (c.pos[a] - c.pos[b]).norm_squared() >= (radius * radius) as Stored {
+                continue;
+            }
+            let rab = widen(&c.pos[a]) - widen(&c.pos[b]);
+            let (rho_a, rho_b) = (c.rho[a] as Real, c.rho[b] as Real);
+            let mut psi = rho_a - rho_b;
+            if hydrostatic {
+                psi -= ph.rho0 * ph.gravity.dot(&rab) / (c0 * c0);
+            }
+            let term = 2.0 * delta * h * c0 * psi * ph.kernel.grad_over_r(rab.norm()) * ph.mass / rho_b;
+            sum += term;
+            scale = Real::max(scale, term.abs());
+        }
+        (sum, scale)
+    }
+
+    #[test]
+    fn density_diffusion_adds_its_laplacian_to_both_particles_of_a_pair_and_creates_no_volume() {
+        let mut c = cloud();
+        c.physics.gravity = Vec3::new(0.0, 0.0, -9.81);
+        let (_, plain, _) = pair_sums(&c);
+        let tolerance = if std::mem::size_of::<Stored>() == 4 { 2e-4 } else { 1e-9 };
+        for diffusion in [DensityDiffusion::Molteni { delta: 0.1 }, DensityDiffusion::Fourtakas { delta: 0.1 }] {
+            c.physics.diffusion = diffusion;
+            let (_, with, _) = pair_sums(&c);
+            let (mut volume_change, mut volume_scale) = (0.0, 0.0);
+            for a in 0..c.pos.len() {
+                let (expected, scale) = brute_diffusion(&c, a);
+                let got = with[a] as Real - plain[a] as Real;
+                assert!(
+                    (got - expected).abs() < tolerance * scale,
+                    "{diffusion:?}, particle {a}: {got} against {expected}"
+                );
+                volume_change += c.physics.mass / c.rho[a] as Real * got;
+                volume_scale += (c.physics.mass / c.rho[a] as Real * got).abs();
+            }
+            // Σ_a (m/ρ_a) dρ_a/dt of the diffusion alone: zero but for rounding.
+            assert!(volume_change.abs() < 1e-5 * volume_scale, "{diffusion:?}: {volume_change} of {volume_scale}");
+            assert!(volume_scale > 0.0);
+        }
     }
 
     #[test]

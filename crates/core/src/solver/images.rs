@@ -9,7 +9,7 @@
 //! Work items are fixed chunks of the particles near a plane, reduced in chunk order: the sums do
 //! not depend on the number of threads.
 
-use super::pair_terms::PairTerms;
+use super::pair_terms::{DiffusionTerm, PairTerms, SceneDiffusion};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
@@ -106,6 +106,7 @@ fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Phys
     let kernel = &ph.kernel;
     let radius = kernel.radius();
     let terms = PairTerms::<Real>::new(ph);
+    let diffusion = SceneDiffusion::<Real>::new(ph);
     let centres: Vec<Vec3> = chunk.iter().map(|&a| widen(&f.pos_pred[a])).collect();
     let pairs = image_neighbours(&centres, &f.pos_pred, grid, radius, plane);
     let bs: Vec<Vec3> = pairs.iter().map(|&(_, b)| widen(&f.pos_pred[b])).collect();
@@ -122,7 +123,10 @@ fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Phys
         let pi = terms.viscosity(v_dot_r, rho_a, rho_b, r2);
         let coef = f.pressure_term[a] as Real + f.pressure_term[b] as Real + pi;
         adds[local].1 -= rab * terms.momentum(coef, g);
-        adds[local].2 += terms.continuity(v_dot_r, g);
+        // One-sided: the image's own share (`_to_image`) belongs to no particle here.
+        let (mut d, mut _to_image) = (terms.continuity(v_dot_r, g), 0.0);
+        diffusion.add(rho_a, rho_b, &rab, g, &mut d, &mut _to_image);
+        adds[local].2 += d;
     }
     ChunkTerms { adds, pairs: pairs.len() as u64 }
 }

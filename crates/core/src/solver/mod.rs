@@ -9,6 +9,7 @@ mod images;
 mod integrate;
 mod models;
 mod pair_terms;
+mod periodic;
 mod physics;
 mod rates;
 mod setup;

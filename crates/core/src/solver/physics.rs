@@ -2,8 +2,8 @@
 
 use crate::kernel::{CubicSpline, Kernel, WendlandC2};
 use crate::math::{Real, Vec3};
-use crate::scene::KernelChoice;
 use crate::scene::Scene;
+use crate::scene::{DensityDiffusion, KernelChoice};
 
 #[derive(Debug, Clone, Copy)]
 pub struct Physics {
@@ -13,6 +13,8 @@ pub struct Physics {
     pub sound_speed: Real,
     pub spacing: Real,
     pub kernel: Kernel,
+    /// Density diffusion in the continuity equation (none in the seed's scheme).
+    pub diffusion: DensityDiffusion,
     pub gravity: Vec3,
     /// ξ · 4 μa μb / (μa + μb) of eq. (6); one fluid, so 2 ξ μ.
     pub viscous_coefficient: Real,
@@ -42,6 +44,7 @@ impl Physics {
                 KernelChoice::CubicSpline => Kernel::CubicSpline(CubicSpline::new(h, dimension)),
                 KernelChoice::WendlandC2 => Kernel::WendlandC2(WendlandC2::new(h, dimension)),
             },
+            diffusion: scene.solver.diffusion,
             gravity: scene.solver.gravity,
             viscous_coefficient: xi(dimension) * 2.0 * mu,
             eta2: 0.01 * h * h,

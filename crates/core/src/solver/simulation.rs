@@ -8,9 +8,11 @@
 
 use super::domain::{fluid_grid_domain, grid_domain};
 use super::gate_motion::lift_at;
+use super::halo::Halo;
 use super::images::{add_boundary_image_terms, add_fluid_image_terms, return_crossed, ImagePlane};
-use super::integrate::{correct, correct_boundary, predict, predict_boundary};
+use super::integrate::{halves, Half};
 use super::models::{EquationOfState, WallModel, WallTraits};
+use super::periodic::PeriodicAxis;
 use super::physics::Physics;
 use super::rates::{boundary_continuity, fluid_rates, RateInputs, RateSummary, WallContinuity};
 use super::setup::{initial_boundary, initial_fluid};
@@ -21,7 +23,7 @@ use super::{SolverError, StepView};
 use crate::math::{widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::FilledParticles;
-use crate::scene::{GateMotion, Scene};
+use crate::scene::{GateMotion, Integrator, Scene};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -45,8 +47,11 @@ pub struct Simulation {
     eos: Box<dyn EquationOfState>,
     wall: Box<dyn WallModel>,
     wall_traits: WallTraits,
+    integrator: Integrator,
     /// Symmetry planes and their image models (none unless the scene declares one).
     planes: Vec<ImagePlane>,
+    /// The periodic x axis, if the tank declares one.
+    periodic: Option<PeriodicAxis>,
     pub(super) gates: Vec<MovingGate>,
     cfl: Real,
     pub(super) body_count: usize,
@@ -110,7 +115,9 @@ impl Simulation {
             eos,
             wall,
             wall_traits,
+            integrator: scene.solver.integrator,
             planes,
+            periodic: PeriodicAxis::of(scene),
             gates,
             cfl: scene.solver.cfl,
             body_count: scene.bodies.len(),
@@ -126,41 +133,60 @@ impl Simulation {
             times: StageTimes::default(),
         };
         sim.sort_boundary();
-        // The rates at t = 0 feed the first predictor.
-        sim.refresh()?;
+        // The rates at t = 0 feed the first predictor (with the periodic images in the sums).
+        sim.take_periodic_images();
+        let first = sim.refresh();
+        sim.drop_periodic_images();
+        first?;
         Ok(sim)
     }
 
     /// Advance by `self.dt`: the predictor half, then the rest. Between the two, a simulation
-    /// that is one subdomain of several takes its halo (`solver/halo.rs`).
+    /// that is one subdomain of several takes its halo (`solver/halo.rs`), and one with a
+    /// periodic axis the images of its own particles near the faces (`solver/periodic.rs`).
     pub fn step(&mut self) -> Result<(), SolverError> {
         self.predict_half();
-        self.finish_step()
+        self.take_periodic_images();
+        let finished = self.finish_step();
+        self.drop_periodic_images();
+        finished
     }
 
-    /// The predictor (eq. 11) over `self.dt`, and the gates moved to the end of the step.
+    /// The periodic images of the particles near the x faces as halo, at the predicted state.
+    fn take_periodic_images(&mut self) {
+        if let Some(axis) = self.periodic {
+            let images = axis.images(&self.fluid, self.physics.kernel.radius());
+            self.set_halo(images);
+        }
+    }
+
+    /// The images dropped and every particle that crossed a face put back inside.
+    fn drop_periodic_images(&mut self) {
+        if let Some(axis) = self.periodic {
+            self.set_halo(Halo::default());
+            axis.wrap(&mut self.fluid);
+        }
+    }
+
+    /// The predictor (eq. 11, or the first kick and the drift) over `self.dt`, and the gates
+    /// moved to the end of the step.
     pub fn predict_half(&mut self) {
         let dt = self.dt;
         let t = Instant::now();
-        predict(&mut self.fluid, dt);
-        if self.wall_traits.joins_sums {
-            predict_boundary(&mut self.boundary, dt);
-        }
+        self.advance(halves(self.integrator).0, dt);
         self.times.integration += t.elapsed();
         let t = Instant::now();
         self.move_gates(self.time + dt);
         self.times.gates += t.elapsed();
     }
 
-    /// The rates at the predicted state, the corrector (eq. 12) and the next time step.
+    /// The rates at the predicted state, the corrector (eq. 12, or the second kick) and the next
+    /// time step.
     pub fn finish_step(&mut self) -> Result<(), SolverError> {
         let dt = self.dt;
         self.evaluate()?;
         let t = Instant::now();
-        correct(&mut self.fluid, dt);
-        if self.wall_traits.joins_sums {
-            correct_boundary(&mut self.boundary, dt);
-        }
+        self.advance(halves(self.integrator).1, dt);
         return_crossed(&mut self.fluid, &self.planes);
         self.times.integration += t.elapsed();
         self.time += dt;
@@ -168,6 +194,14 @@ impl Simulation {
         self.steps += 1;
         self.choose_dt();
         Ok(())
+    }
+
+    /// One half of the integrator's step over `dt`, on the fluid and the walls that join the sums.
+    fn advance(&mut self, half: Half, dt: Real) {
+        (half.fluid)(&mut self.fluid, dt);
+        if self.wall_traits.joins_sums {
+            (half.boundary)(&mut self.boundary, dt);
+        }
     }
 
     /// Shorten the next step, if need be, so that it ends exactly at `end` instead of past it

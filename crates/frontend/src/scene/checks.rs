@@ -145,7 +145,84 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         }
     }
     check_gate_speeds(cx, scene, spans);
+    check_wall_depth(cx, scene, layout, spans);
+    check_periodic(cx, scene, layout, spans);
     check_count(cx, scene, layout, spans);
+}
+
+/// A periodic x axis as `solver/periodic.rs` builds it: the walls along x run on past the faces
+/// as copies of themselves, so they must be the same all along (no obstacle, gate or symmetry
+/// plane), the period a whole number of spacings (so the lattice closes on itself), and the wall
+/// model one whose particles join the sums (a repulsive wall's corner and edge sites at the
+/// faces would push the fluid where no wall is).
+fn check_periodic(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
+    if !scene.tank.periodic_x {
+        return;
+    }
+    let at = spans.bodies[0];
+    let dp = scene.solver.spacing;
+    let length = scene.tank.shape.max.x - scene.tank.shape.min.x;
+    let spacings = length / dp;
+    if (spacings - spacings.round()).abs() > 1e-6 * spacings.max(1.0) {
+        cx.diags.push(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                at,
+                format!(
+                    "a periodic tank must be a whole number of spacings long: {:.4} m is {spacings:.3} spacings of {:.2} mm",
+                    length,
+                    dp * 1e3
+                ),
+            )
+            .with_hint(format!("make the tank {:.4} m long", spacings.round().max(1.0) * dp)),
+        );
+    }
+    if scene.bodies.len() > 1 || !scene.symmetry.is_empty() {
+        cx.error(
+            DiagnosticKind::InvalidValue,
+            at,
+            "a periodic tank holds no obstacle, gate or symmetry plane yet: its walls run on past the faces as copies of themselves",
+        );
+    }
+    if !layout.evolves_density {
+        cx.diags.push(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                at,
+                format!("a periodic tank needs walls that join the sums; `{}` does not", scene.solver.boundary.name),
+            )
+            .with_hint("write `boundary = dynamic`"),
+        );
+    }
+}
+
+/// Walls that join the sums stand in for the fluid beyond the wall only as deep as their layers
+/// reach: a fluid particle half a spacing from the wall sees 2h − Δp/2 past it. The seed's two
+/// layers fall 0.1 Δp short of its 2.6 Δp support (accepted: the last layer carries half a
+/// spacing of its own); a kernel support past the layers by more than half a spacing leaves the
+/// fluid near every wall with a truncated kernel (measured: Wendland at h = 2 Δp with 2 layers).
+fn check_wall_depth(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
+    if !layout.evolves_density {
+        return;
+    }
+    let dp = scene.solver.spacing;
+    let reach = layout.first_layer_depth + layout.layers as Real;
+    let support = 2.0 * scene.solver.smoothing_length / dp;
+    if support - reach > 0.5 + TOL {
+        let needed = (support - layout.first_layer_depth - 0.5).ceil().max(1.0);
+        cx.diags.push(
+            Diagnostic::warning(
+                DiagnosticKind::InvalidValue,
+                spans.bodies[0],
+                format!(
+                    "the wall's {} layers of boundary particles reach {reach:.1} spacings behind the wall, the kernel \
+                     {support:.1}: fluid near a wall sees a truncated kernel",
+                    layout.layers
+                ),
+            )
+            .with_hint(format!("write `plugin {} {{ layers = {needed} }}`", scene.solver.boundary.name)),
+        );
+    }
 }
 
 /// A gate that moves faster than the sound speed outruns the pressure waves that push the water

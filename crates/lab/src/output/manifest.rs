@@ -25,6 +25,14 @@ pub struct Manifest {
     /// existed ran the cubic spline.
     #[serde(default = "seed_kernel")]
     pub kernel: String,
+    /// The density diffusion (`none`, `molteni`, `fourtakas`) and its δ; none before the choice existed.
+    #[serde(default = "no_diffusion")]
+    pub density_diffusion: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub diffusion_delta: Option<Real>,
+    /// The integrator (`predictor_corrector`, `symplectic`); the seed's before the choice existed.
+    #[serde(default = "seed_integrator")]
+    pub integrator: String,
     pub sound_speed_m_per_s: Real,
     pub boundary: PluginRecord,
     pub eos: PluginRecord,
@@ -155,6 +163,9 @@ impl Manifest {
             spacing_m: scene.solver.spacing,
             smoothing_length_m: scene.solver.smoothing_length,
             kernel: scene.solver.kernel.word().to_string(),
+            density_diffusion: scene.solver.diffusion.word().to_string(),
+            diffusion_delta: scene.solver.diffusion.delta(),
+            integrator: scene.solver.integrator.word().to_string(),
             sound_speed_m_per_s: scene.fluid.sound_speed,
             boundary: plugin_record(&scene.solver.boundary),
             eos: plugin_record(&scene.fluid.eos),
@@ -222,4 +233,14 @@ fn plugin_record(p: &PluginChoice) -> PluginRecord {
 /// The kernel of a run whose manifest does not name one.
 fn seed_kernel() -> String {
     "cubic_spline".to_string()
+}
+
+/// The density diffusion of a run whose manifest does not name one.
+fn no_diffusion() -> String {
+    "none".to_string()
+}
+
+/// The integrator of a run whose manifest does not name one.
+fn seed_integrator() -> String {
+    "predictor_corrector".to_string()
 }

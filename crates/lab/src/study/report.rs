@@ -14,6 +14,7 @@ use crate::study::cost_accuracy;
 use crate::validation::experiment::Experiment;
 use crate::validation::force_score::FILTER_WIDTH;
 use crate::validation::force_score::{score, ForceScore, Samples, Shift};
+use crate::validation::noise::{rms_above_cutoff, NoiseWindow};
 use crate::validation::reference_scores::ReferenceScore;
 use sphwave_core::signal::{filter, impulse};
 
@@ -35,6 +36,8 @@ pub struct VariantRun {
     force: Option<(Vec<f64>, Vec<f64>)>,
     pub aligned: Option<ForceScore>,
     pub unshifted: Option<ForceScore>,
+    /// RMS of the raw F_x above 30 Hz over 0.5-1.5 s [N] (`validation::noise`).
+    pub noise_n: Option<f64>,
 }
 
 impl VariantRun {
@@ -58,6 +61,7 @@ impl VariantRun {
                 force: None,
                 aligned: None,
                 unshifted: None,
+                noise_n: None,
             };
         };
         let parameters = m
@@ -84,6 +88,7 @@ impl VariantRun {
             force,
             aligned: None,
             unshifted: None,
+            noise_n: None,
         }
     }
 
@@ -93,6 +98,7 @@ impl VariantRun {
             let (sim, exp) = (Samples { t, v: fx }, Samples { t: &m.t, v: &m.v });
             self.aligned = Some(score(sim, exp, Shift::AlignArrivals));
             self.unshifted = Some(score(sim, exp, Shift::Seconds(0.0)));
+            self.noise_n = rms_above_cutoff(t, fx, &NoiseWindow::TEST1);
         }
         self
     }
@@ -200,6 +206,7 @@ fn score_table(runs: &[VariantRun], pick: fn(&VariantRun) -> Option<&ForceScore>
         ("impulse 1.2 s", Align::Right),
         ("impulse 2.0 s", Align::Right),
         ("nrmse", Align::Right),
+        ("noise > 30 Hz [N]", Align::Right),
     ];
     let rows: Vec<Vec<String>> = runs
         .iter()
@@ -215,6 +222,7 @@ fn score_table(runs: &[VariantRun], pick: fn(&VariantRun) -> Option<&ForceScore>
                 signed_percent(s.relative_error(|f| f.impulse_ns[1])),
                 signed_percent(s.relative_error(|f| f.impulse_ns[2])),
                 format!("{:.3}", s.nrmse),
+                r.noise_n.map_or("n/a".into(), |n| format!("{n:.2}")),
             ]
         })
         .collect();

@@ -6,5 +6,6 @@ pub mod checker_format;
 pub mod experiment;
 pub mod force_score;
 pub mod history;
+pub mod noise;
 pub mod reference_scores;
 pub mod run_score;

@@ -5,6 +5,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use super::force_score::{score, ForceScore, Samples, Shift};
+use super::noise::{rms_above_cutoff, NoiseWindow};
 use crate::output::plots::Table;
 use crate::output::Manifest;
 use crate::validation::experiment::Experiment;
@@ -25,6 +26,9 @@ pub struct RunScore {
     pub csv: PathBuf,
     pub experiment: PathBuf,
     pub score: ForceScore,
+    /// RMS of the raw F_x above 30 Hz over 0.5-1.5 s [N] (`NoiseWindow::TEST1`); `None` when
+    /// the run does not cover the window.
+    pub noise: Option<f64>,
 }
 
 /// Why a run folder cannot be scored; each says what to do.
@@ -108,6 +112,7 @@ pub fn score_run(dir: &Path, request: &ScoreRequest, shift: Shift) -> Result<Run
     if t.len() < 10 {
         return Err(ScoreError::Csv { path: csv, why: format!("{} samples; at least 10 are needed", t.len()) });
     }
+    let noise = rms_above_cutoff(t, fx, &NoiseWindow::TEST1);
     let score = score(Samples { t, v: fx }, Samples { t: &measured.t, v: &measured.v }, shift);
-    Ok(RunScore { probe, csv, experiment: experiment_dir, score })
+    Ok(RunScore { probe, csv, experiment: experiment_dir, score, noise })
 }

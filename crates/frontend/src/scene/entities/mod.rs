@@ -7,6 +7,7 @@ pub mod gate;
 pub mod output;
 pub mod plugin;
 pub mod probe;
+pub mod scheme;
 pub mod solver;
 pub mod symmetry;
 pub mod tank;

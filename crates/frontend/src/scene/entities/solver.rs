@@ -1,19 +1,22 @@
-//! `solver { ... }` lowered into the solver's settings: spacing, smoothing, kernel, CFL factor, end time,
+//! `solver { ... }` lowered into the solver's settings: spacing, smoothing, the scheme (`scheme.rs`), CFL factor, end time,
 //! gravity, the wall model's name and the health monitor's limits.
 
+use super::scheme::{lower_scheme, SCHEME_KEYS};
 use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::{HealthLimits, KernelChoice, PluginChoice, SolverSettings};
+use crate::scene::{HealthLimits, PluginChoice, SolverSettings};
 use sphwave_core::math::Vec3;
 use sphwave_core::units::Dim;
 
-/// `solver { spacing smoothing kernel cfl end_time gravity boundary health { ... } }`. The boundary plugin's settings
+/// `solver { spacing smoothing scheme kernel density_diffusion delta integrator cfl end_time gravity boundary
+/// health { ... } }`. The boundary plugin's settings
 /// are attached later from its `plugin` block.
 /// Returns the settings and the span of the boundary model's name.
 pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
-    let keys = ["spacing", "smoothing", "kernel", "cfl", "end_time", "gravity", "boundary", "health"];
+    let keys = ["spacing", "smoothing", "cfl", "end_time", "gravity", "boundary", "health"];
+    let keys: Vec<&str> = keys.into_iter().chain(SCHEME_KEYS).collect();
     let f = Fields::new(cx, &e.body, "the solver", e.keyword.span, &keys);
     let spacing = f.require(cx, "spacing", "12 mm").and_then(|v| cx.positive(v, "spacing", Dim::LENGTH));
     let end_time = f.require(cx, "end_time", "2 s").and_then(|v| cx.positive(v, "end_time", Dim::TIME));
@@ -26,10 +29,12 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
         Some(v) => cx.vec3(v, "gravity", Dim::ACCELERATION),
         None => Some(Vec3::new(0.0, 0.0, -9.81)),
     };
+    let scheme = lower_scheme(cx, &f);
     let spacing = spacing?;
-    // The smoothing length: `1.3 x spacing`, or a length.
+    // The smoothing length: the kernel's usual multiple of the spacing, `1.3 x spacing`, or a length.
+    let usual = scheme.map_or(1.3, |s| s.kernel.usual_smoothing());
     let smoothing_length = match f.get("smoothing") {
-        None => Some(1.3 * spacing),
+        None => Some(usual * spacing),
         Some(v) => match &v.kind {
             ValueKind::Multiple { factor, of } if of.text == "spacing" => {
                 cx.positive(factor, "smoothing", Dim::NONE).map(|k| k * spacing)
@@ -45,14 +50,6 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
             _ => cx.positive(v, "smoothing", Dim::LENGTH),
         },
     };
-    let kernel = match f.get("kernel") {
-        Some(v) => match cx.choice(v, "kernel", &[KernelChoice::CubicSpline.word(), KernelChoice::WendlandC2.word()]) {
-            Some(w) if w == KernelChoice::WendlandC2.word() => Some(KernelChoice::WendlandC2),
-            Some(_) => Some(KernelChoice::CubicSpline),
-            None => None,
-        },
-        None => Some(KernelChoice::default()),
-    };
     let health = match f.get("health") {
         Some(v) => lower_health(cx, v),
         None => Some(HealthLimits::default()),
@@ -61,7 +58,9 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
     let settings = SolverSettings {
         spacing,
         smoothing_length: smoothing_length?,
-        kernel: kernel?,
+        kernel: scheme?.kernel,
+        diffusion: scheme?.diffusion,
+        integrator: scheme?.integrator,
         cfl: cfl?,
         end_time: end_time?,
         gravity: gravity?,

@@ -8,18 +8,22 @@ use crate::scene::{BodyId, Tank};
 use sphwave_core::math::Aabb;
 use sphwave_core::units::Dim;
 
-/// `tank { min = (..) m  max = (..) m  top = open|closed }`.
+/// `tank { min = (..) m  max = (..) m  top = open|closed  periodic = x }`.
 pub fn lower_tank(cx: &mut Cx, e: &Entity) -> Option<Tank> {
     if let Some(extra) = e.labels.first() {
         cx.error(DiagnosticKind::UnexpectedToken, extra.span, "a tank takes no name: it is always called `tank`");
     }
-    let f = Fields::new(cx, &e.body, "the tank", e.keyword.span, &["min", "max", "top"]);
+    let f = Fields::new(cx, &e.body, "the tank", e.keyword.span, &["min", "max", "top", "periodic"]);
     let shape = lower_box(cx, &f)?;
     let open_top = match f.get("top") {
         Some(v) => cx.choice(v, "top", &["open", "closed"])? == "open",
         None => false,
     };
-    Some(Tank { body: BodyId(0), shape, open_top })
+    let periodic_x = match f.get("periodic") {
+        Some(v) => cx.choice(v, "periodic", &["x"])? == "x",
+        None => false,
+    };
+    Some(Tank { body: BodyId(0), shape, open_top, periodic_x })
 }
 
 /// `min` and `max` corners of a box, each a vector of lengths, with a positive size.
