@@ -14,6 +14,7 @@ fn env() -> PluginEnv {
         smoothing_length: 0.013,
         viscosity: 1e-3,
         dimension: 3,
+        gravity: [0.0, 0.0, -9.81],
     }
 }
 

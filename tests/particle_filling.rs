@@ -80,7 +80,7 @@ fn lift() -> GateMotion {
 }
 
 fn layout(layers: usize) -> BoundaryLayout {
-    BoundaryLayout { layers, first_layer_depth: 0.5, evolves_density: false }
+    BoundaryLayout { layers, first_layer_depth: 0.5, joins_sums: false }
 }
 
 /// For every point, the distance to its nearest other point (a hash grid of cell `cell`, so

@@ -7,6 +7,7 @@ use sphwave::plugin::{
     available, BoundaryPlugin, EosPlugin, PluginEnv, PluginError, PluginErrorKind, PluginSearch, Role,
 };
 use sphwave::scene::{BoundaryLayout, PluginChoice, PluginSetting, PluginValue};
+use sphwave::solver::GhostSamples;
 
 const RHO0: f64 = 1000.0;
 const CS: f64 = 24.26;
@@ -14,7 +15,15 @@ const DP: f64 = 0.01;
 const H: f64 = 0.013;
 
 fn env() -> PluginEnv {
-    PluginEnv { density: RHO0, sound_speed: CS, spacing: DP, smoothing_length: H, viscosity: 1e-3, dimension: 3 }
+    PluginEnv {
+        density: RHO0,
+        sound_speed: CS,
+        spacing: DP,
+        smoothing_length: H,
+        viscosity: 1e-3,
+        dimension: 3,
+        gravity: [0.0, 0.0, -9.81],
+    }
 }
 
 fn choice(name: &str, settings: &[(&str, PluginValue)]) -> PluginChoice {
@@ -53,7 +62,7 @@ fn built_plugins_are_found_next_to_the_test_binary() {
     for name in ["linear", "tait"] {
         assert!(eos.contains(&name.to_string()), "{name} not in {eos:?}, searched {:?}", search.dirs());
     }
-    for name in ["dynamic", "repulsive"] {
+    for name in ["dynamic", "mdbc", "repulsive"] {
         assert!(boundary.contains(&name.to_string()), "{name} not in {boundary:?}, searched {:?}", search.dirs());
     }
     let exe_dir = std::env::current_exe().unwrap().parent().unwrap().to_path_buf();
@@ -221,9 +230,9 @@ fn repulsive_tangential_weight_and_range() {
 #[test]
 fn repulsive_layout_and_settings() {
     let plugin = boundary("repulsive", &[]).unwrap();
-    assert_eq!(plugin.layout(), BoundaryLayout { layers: 1, first_layer_depth: 0.5, evolves_density: false });
+    assert_eq!(plugin.layout(), BoundaryLayout { layers: 1, first_layer_depth: 0.5, joins_sums: false });
     let t = plugin.traits();
-    assert!(!t.joins_sums && t.pair_forces);
+    assert!(!t.joins_sums && t.pair_forces && !t.ghost_state);
     assert_eq!(t.force_range, 1.0);
 
     let wide = boundary("repulsive", &[("s", n(4.0)), ("b", n(1.5))]).unwrap();
@@ -243,10 +252,11 @@ fn repulsive_layout_and_settings() {
 #[test]
 fn dynamic_plugin_layers_from_its_setting() {
     let two = boundary("dynamic", &[]).unwrap();
-    assert_eq!(two.layout(), BoundaryLayout { layers: 2, first_layer_depth: 0.5, evolves_density: true });
+    assert_eq!(two.layout(), BoundaryLayout { layers: 2, first_layer_depth: 0.5, joins_sums: true });
     let t = two.traits();
-    assert!(t.joins_sums && !t.pair_forces);
+    assert!(t.joins_sums && !t.pair_forces && !t.ghost_state);
     assert_eq!(t.force_range, 0.0);
+    assert_eq!(two.abi_version(), sphwave_plugin_api::ABI_VERSION);
     let three = boundary("dynamic", &[("layers", n(3.0))]).unwrap();
     assert_eq!(three.layout().layers, 3);
     let err = two.wall_acceleration(&[0.0], &[0.0], &mut [0.0]).unwrap_err();
@@ -268,6 +278,107 @@ fn dynamic_plugin_refuses_bad_layers_naming_itself_and_its_keys() {
         assert!(err.message.contains("allowed keys: layers"), "{key} = {value}: {err}");
         assert!(err.to_string().contains("plugin `dynamic`: bad settings"), "{err}");
     }
+}
+
+/// Ghost samples of three boundary particles under still water (ρ0 = 1000 kg/m³): wet and well
+/// conditioned, wet with a near-singular correction matrix, and dry.
+struct Ghosts {
+    shepard: [f64; 3],
+    corrected: [f64; 3],
+    gradient: [[f64; 3]; 3],
+    kernel_sum: [f64; 3],
+    determinant: [f64; 3],
+    offset: [[f64; 3]; 3],
+    zero: [[f64; 3]; 3],
+}
+
+fn still_water_ghosts() -> Ghosts {
+    Ghosts {
+        shepard: [1000.9, 1000.4, f64::NAN],
+        corrected: [1001.0, 1000.5, f64::NAN],
+        gradient: [[0.0, 0.0, -0.7], [0.0, 0.0, -0.7], [0.0; 3]],
+        kernel_sum: [0.98, 0.4, 0.0],
+        determinant: [0.5, 1e-4, 0.0],
+        offset: [[0.0, 0.0, -0.015]; 3],
+        zero: [[0.0; 3]; 3],
+    }
+}
+
+impl Ghosts {
+    fn samples(&self) -> GhostSamples<'_> {
+        GhostSamples {
+            shepard_density: &self.shepard,
+            corrected_density: &self.corrected,
+            density_gradient: &self.gradient,
+            kernel_sum: &self.kernel_sum,
+            determinant: &self.determinant,
+            wall_offset: &self.offset,
+            ghost_position: &self.zero,
+            normal: &self.zero,
+            wall_velocity: &self.zero,
+        }
+    }
+}
+
+#[test]
+fn mdbc_plugin_extrapolates_wall_densities_from_its_ghost_nodes() {
+    let mdbc = boundary("mdbc", &[]).unwrap();
+    assert_eq!(mdbc.layout(), BoundaryLayout { layers: 3, first_layer_depth: 0.5, joins_sums: true });
+    let t = mdbc.traits();
+    assert!(t.joins_sums && t.ghost_state && !t.pair_forces, "{t:?}");
+    let ghosts = still_water_ghosts();
+    let mut density = [f64::NAN; 3];
+    mdbc.wall_density(&ghosts.samples(), &mut density).unwrap();
+    // 1001 + (−0.015)(−0.7); the Shepard density continued 1.5 cm down by ρ g Δz / c² (the
+    // environment's gravity, 9.81 m/s² down z); ρ0 for the dry ghost.
+    assert!((density[0] - 1001.0105).abs() < 1e-12, "{density:?}");
+    let continued = 1000.4 * (1.0 + 9.81 * 0.015 / (CS * CS));
+    assert!((density[1] - continued).abs() < 1e-9, "{density:?}");
+    assert_eq!(density[2], RHO0);
+    // Through the solver's trait too.
+    use sphwave::solver::WallModel;
+    assert!(WallModel::traits(&mdbc).ghost_state);
+    let mut again = [0.0; 3];
+    WallModel::wall_density(&mdbc, &ghosts.samples(), &mut again).unwrap();
+    assert_eq!(again, density);
+    // A model without ghost state refuses the call.
+    let err = boundary("dynamic", &[]).unwrap().wall_density(&ghosts.samples(), &mut again).unwrap_err();
+    assert!(err.message.contains("sets no wall density"), "{err}");
+}
+
+#[test]
+fn mdbc_settings_move_the_clamp_and_the_determinant_limit() {
+    let ghosts = still_water_ghosts();
+    let mut density = [0.0; 3];
+    // The second ghost extrapolates once the limit is below its determinant.
+    let loose = boundary("mdbc", &[("determinant_limit", n(1e-5))]).unwrap();
+    loose.wall_density(&ghosts.samples(), &mut density).unwrap();
+    assert!((density[1] - 1000.5105).abs() < 1e-12, "{density:?}");
+    // A still-water ghost that reads low is lifted to ρ0 by the default clamp, not with it off.
+    let mut low = still_water_ghosts();
+    low.shepard[1] = 999.0;
+    for (minimum, expected) in [(1.0, RHO0), (0.0, 999.0)] {
+        let m = boundary("mdbc", &[("minimum_density", n(minimum)), ("hydrostatic", n(0.0))]).unwrap();
+        m.wall_density(&low.samples(), &mut density).unwrap();
+        assert_eq!(density[1], expected, "minimum_density = {minimum}");
+    }
+    // `hydrostatic = 0` is English et al.'s fallback, the Shepard density alone.
+    let shepard_only = boundary("mdbc", &[("hydrostatic", n(0.0))]).unwrap();
+    shepard_only.wall_density(&ghosts.samples(), &mut density).unwrap();
+    assert_eq!(density[1], 1000.4);
+    for (key, value, says) in [
+        ("layers", 9.0, "whole number from 1 to 8"),
+        ("determinant_limit", -1.0, "at least 0"),
+        ("minimum_density", -0.5, "0 disables the clamp"),
+        ("hydrostatic", 0.5, "whole number from 0 to 1"),
+        ("layer", 2.0, "unknown setting `layer`"),
+    ] {
+        let err = boundary("mdbc", &[(key, n(value))]).unwrap_err();
+        assert_eq!(err.kind, PluginErrorKind::BadSettings, "{key}: {err}");
+        assert!(err.message.contains(says), "{key}: {err}");
+        assert!(err.message.contains("allowed keys: layers, determinant_limit, minimum_density"), "{err}");
+    }
+    assert_eq!(boundary("mdbc", &[("layers", n(4.0))]).unwrap().layout().layers, 4);
 }
 
 // ---- discovery errors ----
@@ -301,7 +412,7 @@ fn plugin_names_that_are_paths_are_refused() {
 fn a_plugin_of_the_other_role_is_not_found() {
     let err = boundary("tait", &[]).unwrap_err();
     assert_eq!(err.kind, PluginErrorKind::NotFound);
-    assert!(err.message.contains("available: dynamic, repulsive"), "{err}");
+    assert!(err.message.contains("available: dynamic, mdbc, repulsive"), "{err}");
 }
 
 // ---- broken plugins ----
@@ -315,12 +426,13 @@ fn bad_plugins_are_listed_from_file_names_without_loading() {
 
 #[test]
 fn a_wrong_abi_version_is_refused_naming_both_versions() {
+    // The plugin reports 99; the host reads the current version and version 1 only.
     let err = bad_eos("wrong_abi").unwrap_err();
     assert_eq!((err.kind, err.plugin.as_str()), (PluginErrorKind::AbiMismatch, "wrong_abi"));
-    let theirs = sphwave_plugin_api::ABI_VERSION + 1;
     let ours = sphwave_plugin_api::ABI_VERSION;
-    assert!(err.message.contains(&format!("built for plugin ABI version {theirs}")), "{err}");
-    assert!(err.message.contains(&format!("this sphwave uses version {ours}")), "{err}");
+    assert!(err.message.contains("built for plugin ABI version 99"), "{err}");
+    assert!(err.message.contains(&format!("this sphwave uses version {ours} (and still loads version 1)")), "{err}");
+    assert!(err.message.contains(&format!("rebuild the plugin against sphwave-plugin-api with ABI_VERSION = {ours}")));
 }
 
 #[test]

@@ -227,7 +227,7 @@ fn the_memory_estimate_check_prints_is_the_size_of_the_solvers_own_arrays() {
         );
         assert_eq!(
             sim.boundary.heap_bytes(),
-            sim.boundary.len() * BoundaryState::bytes_per_particle(layout.evolves_density, gates_move),
+            sim.boundary.len() * BoundaryState::bytes_per_particle(layout.joins_sums, gates_move),
             "{sets:?}"
         );
     }

@@ -57,6 +57,44 @@ pub fn build_out_of_tree_plugin() -> PathBuf {
     })
     .clone()
 }
+/// Compiles the C plugins of `tests/c-plugin/` once per test binary with the system C compiler
+/// (`$CC`, else `cc`) against the headers in `plugins/api/include/`; returns the directory of
+/// the libraries, each named by the host's rule (`libsphwave_boundary_shepard.so`, ...). No C
+/// compiler is a failure that says so, never a skip: CI has gcc.
+#[allow(dead_code)] // not every test binary uses every helper
+pub fn build_c_plugins() -> PathBuf {
+    use sphwave::plugin::{library_file_name, Role};
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let out_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("c-plugins");
+        std::fs::create_dir_all(&out_dir).expect("cannot make the C plugins' folder");
+        let cc = std::env::var_os("CC").unwrap_or_else(|| "cc".into());
+        let sources = repo_root().join("tests/c-plugin");
+        for (source, role, name) in [
+            ("boundary_shepard.c", Role::Boundary, "shepard"),
+            ("boundary_legacy_spring.c", Role::Boundary, "legacy_spring"),
+            ("eos_offset_linear.c", Role::Eos, "offset_linear"),
+        ] {
+            let mut command = Command::new(&cc);
+            command
+                .args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC", "-O2", "-I"])
+                .arg(repo_root().join("plugins/api/include"))
+                .arg("-o")
+                .arg(out_dir.join(library_file_name(role, name)))
+                .arg(sources.join(source));
+            let out = command.output().unwrap_or_else(|e| {
+                panic!(
+                    "cannot run the C compiler `{}` ({e}): the C plugin tests need one; install gcc (or set CC)",
+                    cc.to_string_lossy()
+                )
+            });
+            assert!(out.status.success(), "{command:?} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+        }
+        out_dir
+    })
+    .clone()
+}
+
 pub mod frames;
 pub mod hydrostatic;
 pub mod scenes;

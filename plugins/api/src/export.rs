@@ -1,5 +1,5 @@
-//! What a plugin needs to export itself: the two entry symbols, its state behind an opaque handle,
-//! and the append-only read of a struct whose writer may be older or newer than the reader.
+//! What a plugin needs to export itself: the two entry symbols and its state behind an opaque
+//! handle.
 
 use std::ffi::c_void;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -59,33 +59,9 @@ pub unsafe fn destroy_handle<T>(handle: *mut c_void) {
     let _ = catch_unwind(AssertUnwindSafe(move || drop(state)));
 }
 
-/// Copies the first `declared_size` bytes of `*src` over `into` (at most `size_of::<T>()`): the
-/// append-only rule. Fields the writer did not know keep `into`'s values ("absent").
-///
-/// # Safety
-/// `src` points to at least `min(declared_size, size_of::<T>())` readable bytes, and `T` is a
-/// `#[repr(C)]` struct for which any prefix copied over a valid value is still valid (plain
-/// numbers, raw pointers, `Option<fn>`).
-pub unsafe fn read_prefix<T: Copy>(src: *const T, declared_size: usize, into: &mut T) {
-    let n = declared_size.min(std::mem::size_of::<T>());
-    // SAFETY: the caller vouches for `n` readable bytes; `into` is a valid, distinct `T`.
-    unsafe { std::ptr::copy_nonoverlapping(src.cast::<u8>(), (into as *mut T).cast::<u8>(), n) };
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Environment;
-
-    #[test]
-    fn a_shorter_struct_leaves_later_fields_absent() {
-        let written = Environment { density: 1000.0, sound_speed: 24.0, ..Environment::EMPTY };
-        let mut read = Environment::EMPTY;
-        let up_to_density = std::mem::offset_of!(Environment, sound_speed);
-        unsafe { read_prefix(&written, up_to_density, &mut read) };
-        assert_eq!(read.density, 1000.0);
-        assert!(read.sound_speed.is_nan());
-    }
 
     #[test]
     fn handles_round_trip() {

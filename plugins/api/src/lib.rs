@@ -1,17 +1,23 @@
 //! The C ABI shared by the sphwave host and its plugins (boundary models, equations of state).
 //!
 //! Only plain data crosses this boundary: `#[repr(C)]` structs, pointers and lengths, `extern "C"`
-//! functions. Nothing here is a Rust trait object or a Rust-owned collection.
+//! functions. Nothing here is a Rust trait object or a Rust-owned collection. The same ABI is
+//! described for C by `include/sphwave_plugin.h`, generated from this crate by cbindgen.
 //!
 //! # Rules of the ABI
 //! - **Version first.** Every plugin exports [`VERSION_SYMBOL`] (`sphwave_plugin_abi_version`,
 //!   returning [`ABI_VERSION`]) and [`DESCRIPTOR_SYMBOL`] (`sphwave_plugin_descriptor`, returning
 //!   `*const PluginDescriptor`). The host calls the version function before it reads any other
-//!   symbol and refuses a plugin built against another version.
-//! - **Append only.** [`PluginDescriptor`] and [`Environment`] start with their own size as built
-//!   (`size`). They only ever grow by appending fields at the end; no field is ever removed,
-//!   reordered or retyped without bumping [`ABI_VERSION`]. A reader checks `size` before it reads
-//!   a field added later and treats a field beyond `size` as absent ([`read_prefix`] does this).
+//!   symbol. It reads version 2 (this crate) and version 1 (frozen in [`v1`]) and refuses any
+//!   other.
+//! - **Size first.** Every struct that may grow starts with its size as its writer built it
+//!   (`size: u32`); the descriptor with a fixed 8-byte header, `abi_version` then `size`, the same
+//!   in every version. [`StrRef`] and [`ErrorBuf`] are frozen value types and carry no size.
+//! - **Append only, whole fields.** A growable struct only ever grows by appending fields at the
+//!   end; no field is removed, reordered or retyped without bumping [`ABI_VERSION`]. A reader
+//!   copies only the whole fields that lie within the writer's `size` ([`read_whole_fields`]);
+//!   a field beyond it, or cut by it, keeps the reader's "absent" value. `layout.rs` pins every
+//!   offset at compile time.
 //! - **Batches.** Every call processes a whole array or a chunk of one, never one particle pair.
 //! - **Threads.** Plugin state is immutable after `create`. The host calls a plugin's batch
 //!   functions concurrently from its own threads on disjoint chunks; a plugin never starts threads.
@@ -25,43 +31,39 @@
 //! for its state and call [`eos_plugin!`] or [`boundary_plugin!`] once; the macro writes every
 //! `extern "C"` function, the descriptor and the entry symbols.
 //!
-//! `docs/plugins.md` in the sphwave repository walks through writing a plugin out of tree.
+//! `docs/plugins.md` in the sphwave repository walks through writing a plugin out of tree, in
+//! Rust or in C.
 
 mod abi;
+mod append_only;
+mod codes;
 mod export;
+mod ghost;
 mod guard;
+mod layout;
 mod macros;
 mod plugin;
 mod settings;
+mod str_ref;
+pub mod v1;
 
 pub use abi::*;
-pub use export::{destroy_handle, handle_ref, into_handle, read_prefix};
+#[doc(hidden)]
+pub use append_only::{check_field_ends, field_size};
+pub use append_only::{read_whole_fields, whole_fields_len, write_whole_fields, AppendOnly};
+pub use codes::*;
+pub use export::{destroy_handle, handle_ref, into_handle};
+pub use ghost::GhostView;
 pub use guard::{guard, input, output, ErrorBuf, Failure, ERROR_CAPACITY};
 pub use plugin::{
-    boundary_create, boundary_layout, boundary_wall_acceleration, eos_create, eos_pressure, plugin_destroy,
-    BoundaryModel, EquationOfState,
+    boundary_create, boundary_layout, boundary_wall_acceleration, boundary_wall_density, eos_create, eos_pressure,
+    plugin_destroy, BoundaryModel, EquationOfState,
 };
 pub use settings::{create, SettingValue, Settings};
-
-/// ABI version; a plugin built against another version is refused before any other symbol is read.
-pub const ABI_VERSION: u32 = 1;
+pub use str_ref::StrRef;
 
 /// Name of the symbol every plugin exports, returning its [`ABI_VERSION`].
 pub const VERSION_SYMBOL: &[u8] = b"sphwave_plugin_abi_version\0";
 
 /// Name of the symbol every plugin exports, returning `*const PluginDescriptor` (static data).
 pub const DESCRIPTOR_SYMBOL: &[u8] = b"sphwave_plugin_descriptor\0";
-
-/// Status: the call succeeded.
-pub const STATUS_OK: i32 = 0;
-/// Status: the call failed; the error buffer says why.
-pub const STATUS_FAILED: i32 = 1;
-/// Status: the settings given to `create` are unusable; the error buffer says why.
-pub const STATUS_BAD_SETTINGS: i32 = 2;
-/// Status: the plugin panicked; the error buffer holds the panic message.
-pub const STATUS_PANICKED: i32 = 3;
-
-/// Role code of a boundary model in [`PluginDescriptor::role`].
-pub const ROLE_BOUNDARY: u32 = 1;
-/// Role code of an equation of state in [`PluginDescriptor::role`].
-pub const ROLE_EOS: u32 = 2;

@@ -66,7 +66,8 @@ macro_rules! eos_plugin {
 
 /// Declares a boundary-model plugin whose state is `$state` (a [`BoundaryModel`](crate::BoundaryModel)): writes its
 /// `extern "C"` functions, `pub static DESCRIPTOR` and the two entry symbols. `wall_acceleration`
-/// is exported only when `$state::PAIR_FORCES` is `true`.
+/// is exported only when `$state::PAIR_FORCES` is `true`, `wall_density` only when
+/// `$state::GHOST_STATE` is.
 ///
 /// ```ignore
 /// sphwave_plugin_api::boundary_plugin!(Dynamic, name = "dynamic", keys = ["layers"], description = "…");
@@ -120,6 +121,16 @@ macro_rules! boundary_plugin {
                 unsafe { $crate::boundary_wall_acceleration::<$state>(handle, batch, accel_out, err) }
             }
 
+            unsafe extern "C" fn wall_density(
+                handle: *const ::std::ffi::c_void,
+                ghosts: *const $crate::GhostBatch,
+                density_out: *mut f64,
+                err: *mut $crate::ErrorBuf,
+            ) -> i32 {
+                // SAFETY: the host's pointers, passed on as the ABI describes.
+                unsafe { $crate::boundary_wall_density::<$state>(handle, ghosts, density_out, err) }
+            }
+
             $crate::PluginDescriptor {
                 role: $crate::ROLE_BOUNDARY,
                 name: $crate::StrRef::new(NAME),
@@ -132,6 +143,7 @@ macro_rules! boundary_plugin {
                 } else {
                     None
                 },
+                wall_density: if <$state as $crate::BoundaryModel>::GHOST_STATE { Some(wall_density) } else { None },
                 setting_keys: KEY_REFS.as_ptr(),
                 setting_key_count: KEY_REFS.len(),
                 ..$crate::PluginDescriptor::EMPTY

@@ -4,8 +4,10 @@
 use std::ffi::c_void;
 use std::ops::RangeInclusive;
 
-use crate::abi::{Environment, Setting, SETTING_NUMBER, SETTING_WORD};
-use crate::export::{into_handle, read_prefix};
+use crate::abi::{Environment, Setting};
+use crate::append_only::read_whole_fields;
+use crate::codes::{SETTING_NUMBER, SETTING_WORD};
+use crate::export::into_handle;
 use crate::guard::{guard, ErrorBuf, Failure};
 
 /// The value of one setting.
@@ -42,26 +44,32 @@ impl<'a> Settings<'a> {
         Ok(settings)
     }
 
-    /// Reads the host's C array of settings.
+    /// Reads the host's C array of settings: `n` elements lying `size` bytes apart (the `size` of
+    /// the first), each read with whole fields only.
     ///
     /// # Safety
-    /// `ptr` is null with `n == 0`, or points to `n` [`Setting`]s whose strings outlive `'a`.
+    /// `ptr` is null with `n == 0`, or points to `n` [`Setting`]s of the host's `size` whose
+    /// strings outlive `'a`.
     pub unsafe fn from_raw(
         plugin: &'a str,
         allowed: &'a [&'a str],
         ptr: *const Setting,
         n: usize,
     ) -> Result<Self, Failure> {
-        let raw: &[Setting] = if n == 0 {
-            &[]
-        } else if ptr.is_null() {
+        if n > 0 && ptr.is_null() {
             return Err(Failure::failed("null settings array"));
-        } else {
-            // SAFETY: non-null; the caller vouches for `n` settings.
-            unsafe { std::slice::from_raw_parts(ptr, n) }
-        };
+        }
+        // SAFETY: non-null when `n > 0`; `size` is the first field of every version.
+        let stride = if n == 0 { 0 } else { unsafe { std::ptr::addr_of!((*ptr).size).read() as usize } };
+        if n > 0 && stride < std::mem::size_of::<u32>() {
+            return Err(Failure::failed(format!("settings of {stride} bytes")));
+        }
         let mut entries = Vec::with_capacity(n);
-        for s in raw {
+        for i in 0..n {
+            let mut s = Setting::EMPTY;
+            // SAFETY: element `i` of the host's array starts `i * stride` bytes in and is `stride`
+            // bytes long; the read needs no alignment.
+            unsafe { read_whole_fields(ptr.cast::<u8>().add(i * stride).cast::<Setting>(), stride, &mut s) };
             // SAFETY: the caller vouches that the strings live for `'a`.
             let key = unsafe { s.key.as_str() }.ok_or_else(|| Failure::bad_settings("a setting key is not UTF-8"))?;
             let value = match s.kind {
@@ -142,7 +150,7 @@ pub unsafe fn create<T: Send + Sync + 'static>(
         let settings = unsafe { Settings::from_raw(plugin, allowed, settings, n_settings) }?;
         let mut environment = Environment::EMPTY;
         // SAFETY: non-null; the host's struct is at least as long as its own `size` says.
-        unsafe { read_prefix(env, (*env).size as usize, &mut environment) };
+        unsafe { read_whole_fields(env, std::ptr::addr_of!((*env).size).read() as usize, &mut environment) };
         let state = build(&settings, &environment)?;
         // SAFETY: non-null, writable by the ABI.
         unsafe { *handle_out = into_handle(state) };
@@ -171,5 +179,23 @@ mod tests {
         assert_eq!(s.whole_number("layers", 2, 1..=8).unwrap(), 3);
         let s = Settings::new("dynamic", &["layers"], vec![]).unwrap();
         assert_eq!(s.whole_number("layers", 2, 1..=8).unwrap(), 2);
+    }
+
+    #[test]
+    fn a_settings_array_is_walked_by_the_hosts_size() {
+        // A host whose settings are 8 bytes longer than ours: each element is read at its own
+        // offset, and the tail we do not know is skipped.
+        #[repr(C)]
+        #[derive(Clone, Copy)]
+        struct Longer {
+            setting: Setting,
+            later: f64,
+        }
+        let size = std::mem::size_of::<Longer>() as u32;
+        let first = Setting { size, key: crate::StrRef::new("s"), number: 8.0, ..Setting::EMPTY };
+        let second = Setting { size, key: crate::StrRef::new("b"), number: 1.5, ..Setting::EMPTY };
+        let host = [Longer { setting: first, later: -1.0 }, Longer { setting: second, later: -1.0 }];
+        let s = unsafe { Settings::from_raw("repulsive", &["s", "b"], host.as_ptr().cast(), 2) }.unwrap();
+        assert_eq!((s.number("s", 0.0).unwrap(), s.number("b", 0.0).unwrap()), (8.0, 1.5));
     }
 }

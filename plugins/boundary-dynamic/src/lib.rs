@@ -23,7 +23,7 @@ impl BoundaryModel for Dynamic {
     }
 
     fn layout(&self) -> BoundaryLayoutC {
-        BoundaryLayoutC { layers: self.layers, first_layer_depth: 0.5, joins_sums: 1, pair_forces: 0, force_range: 0.0 }
+        BoundaryLayoutC { layers: self.layers, first_layer_depth: 0.5, joins_sums: 1, ..BoundaryLayoutC::EMPTY }
     }
 }
 

@@ -85,7 +85,13 @@ impl BoundaryModel for Repulsive {
 
     fn layout(&self) -> BoundaryLayoutC {
         // One line of particles (seed §3), the fluid lattice continued through the wall.
-        BoundaryLayoutC { layers: 1, first_layer_depth: 0.5, joins_sums: 0, pair_forces: 1, force_range: self.b }
+        BoundaryLayoutC {
+            layers: 1,
+            first_layer_depth: 0.5,
+            pair_forces: 1,
+            force_range: self.b,
+            ..BoundaryLayoutC::EMPTY
+        }
     }
 
     fn wall_acceleration(&self, perpendicular: &[f64], tangential: &[f64], out: &mut [f64]) -> Result<(), Failure> {

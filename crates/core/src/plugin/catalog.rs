@@ -3,7 +3,7 @@
 
 use super::{available, check_settings, BoundaryPlugin, EosPlugin, PluginEnv, PluginSearch, Role};
 use crate::scene::{BoundaryLayout, PluginCatalog, PluginRole, PluginSetting, Scene, SettingsVerdict};
-use crate::solver::{EquationOfState, WallModel, WallTraits};
+use crate::solver::{EquationOfState, GhostSamples, WallModel, WallTraits};
 
 /// Plugins found through a [`PluginSearch`].
 pub struct HostCatalog {
@@ -25,6 +25,7 @@ pub fn plugin_env(scene: &Scene) -> PluginEnv {
         smoothing_length: scene.solver.smoothing_length,
         viscosity: scene.fluid.viscosity,
         dimension: scene.dimension.count(),
+        gravity: [scene.solver.gravity.x, scene.solver.gravity.y, scene.solver.gravity.z],
     }
 }
 
@@ -83,10 +84,15 @@ impl WallModel for BoundaryPlugin {
             pair_forces: t.pair_forces,
             force_range: t.force_range,
             first_layer_depth: self.layout().first_layer_depth,
+            ghost_state: t.ghost_state,
         }
     }
 
     fn wall_acceleration(&self, perpendicular: &[f64], tangential: &[f64], accel: &mut [f64]) -> Result<(), String> {
         BoundaryPlugin::wall_acceleration(self, perpendicular, tangential, accel).map_err(|e| e.to_string())
+    }
+
+    fn wall_density(&self, ghosts: &GhostSamples, density: &mut [f64]) -> Result<(), String> {
+        BoundaryPlugin::wall_density(self, ghosts, density).map_err(|e| e.to_string())
     }
 }

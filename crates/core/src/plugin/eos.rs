@@ -1,7 +1,6 @@
 //! Equation-of-state plugins: density to pressure, a batch at a time.
 
-use sphwave_plugin_api::PressureFn;
-
+use super::descriptor::Function;
 use super::error::{check_finite, PluginError, PluginErrorKind};
 use super::instance::{Instance, PluginEnv};
 use super::library::open;
@@ -12,17 +11,20 @@ use crate::scene::PluginChoice;
 #[derive(Debug)]
 pub struct EosPlugin {
     instance: Instance,
-    pressure: PressureFn,
 }
 
 impl EosPlugin {
     /// Finds the plugin `choice.name`, checks it and creates it with `choice`'s settings.
     pub fn load(search: &PluginSearch, choice: &PluginChoice, env: &PluginEnv) -> Result<Self, PluginError> {
         let library = open(search, Role::Eos, &choice.name)?;
-        let pressure = library.descriptor.pressure.ok_or_else(|| {
-            PluginError::new(&choice.name, PluginErrorKind::MissingSymbol, "the descriptor has no `pressure` function")
-        })?;
-        Ok(EosPlugin { instance: Instance::create(library, choice, env)?, pressure })
+        if !library.descriptor.has(Function::Pressure) {
+            return Err(PluginError::new(
+                &choice.name,
+                PluginErrorKind::MissingSymbol,
+                "the descriptor has no `pressure` function",
+            ));
+        }
+        Ok(EosPlugin { instance: Instance::create(library, choice, env)? })
     }
 
     /// The plugin's name.
@@ -39,11 +41,8 @@ impl EosPlugin {
     /// non-finite output, naming the first bad index. Panics if the lengths differ.
     pub fn pressure(&self, density: &[f64], pressure: &mut [f64]) -> Result<(), PluginError> {
         assert_eq!(density.len(), pressure.len(), "density and pressure batches differ in length");
-        let f = self.pressure;
-        // SAFETY: both arrays hold `len` values for the whole call; the output is ours alone.
-        self.instance.call("pressure", |handle, err| unsafe {
-            f(handle, density.as_ptr(), pressure.as_mut_ptr(), density.len(), err)
-        })?;
+        // SAFETY: the handle is live and the lengths match.
+        self.instance.call("pressure", |d, handle, err| unsafe { d.pressure(handle, density, pressure, err) })?;
         check_finite(self.name(), "pressure", pressure).map_err(|mut e| {
             if let Some(i) = pressure.iter().position(|p| !p.is_finite()) {
                 e.message.push_str(&format!(" for density {}", density[i]));

@@ -3,14 +3,12 @@
 
 use std::ffi::c_void;
 
-use sphwave_plugin_api::{
-    Environment, ErrorBuf, Setting, StrRef, SETTING_NUMBER, SETTING_WORD, STATUS_BAD_SETTINGS, STATUS_OK,
-    STATUS_PANICKED,
-};
+use sphwave_plugin_api::{Environment, ErrorBuf, STATUS_BAD_SETTINGS, STATUS_OK, STATUS_PANICKED};
 
+use super::descriptor::Descriptor;
 use super::error::{PluginError, PluginErrorKind};
 use super::library::PluginLibrary;
-use crate::scene::{PluginChoice, PluginValue};
+use crate::scene::PluginChoice;
 
 /// What a plugin is told about the simulation when it is created (the C [`Environment`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,10 +25,13 @@ pub struct PluginEnv {
     pub viscosity: f64,
     /// 2 or 3.
     pub dimension: u32,
+    /// Gravity [m/s²], z = 0 in 2D.
+    pub gravity: [f64; 3],
 }
 
 impl PluginEnv {
-    fn to_c(self) -> Environment {
+    /// The current version's environment.
+    pub(super) fn to_c(self) -> Environment {
         Environment {
             size: std::mem::size_of::<Environment>() as u32,
             dimension: self.dimension,
@@ -39,6 +40,7 @@ impl PluginEnv {
             spacing: self.spacing,
             smoothing_length: self.smoothing_length,
             viscosity: self.viscosity,
+            gravity: self.gravity,
         }
     }
 }
@@ -59,25 +61,10 @@ unsafe impl Sync for Instance {}
 impl Instance {
     /// Calls the plugin's `create` with the scenario's settings and the environment.
     pub fn create(library: PluginLibrary, choice: &PluginChoice, env: &PluginEnv) -> Result<Self, PluginError> {
-        let create = library.descriptor.create.expect("checked when the library was opened");
-        // The strings stay owned by `choice`, alive for the whole call.
-        let settings: Vec<Setting> = choice
-            .settings
-            .iter()
-            .map(|s| match &s.value {
-                PluginValue::Number(v) => {
-                    Setting { key: StrRef::new(&s.key), kind: SETTING_NUMBER, number: *v, word: StrRef::EMPTY }
-                }
-                PluginValue::Word(w) => {
-                    Setting { key: StrRef::new(&s.key), kind: SETTING_WORD, number: f64::NAN, word: StrRef::new(w) }
-                }
-            })
-            .collect();
-        let environment = env.to_c();
         let mut handle: *mut c_void = std::ptr::null_mut();
         let mut err = ErrorBuf::new();
-        // SAFETY: the arrays and structs are valid for the call, as the ABI describes.
-        let status = unsafe { create(settings.as_ptr(), settings.len(), &environment, &mut handle, &mut err) };
+        // SAFETY: `handle` and `err` are valid and writable for the call.
+        let status = unsafe { library.descriptor.create(&choice.settings, env, &mut handle, &mut err) };
         check_status(&library.name, "create", status, &err)?;
         if handle.is_null() {
             return Err(PluginError::new(
@@ -99,24 +86,22 @@ impl Instance {
         &self.library.path
     }
 
-    /// Runs `call(handle, err)` and turns its status into a `Result`.
+    /// Runs `call(descriptor, handle, err)` and turns its status into a `Result`.
     pub fn call(
         &self,
         function: &str,
-        call: impl FnOnce(*const c_void, *mut ErrorBuf) -> i32,
+        call: impl FnOnce(&Descriptor, *const c_void, &mut ErrorBuf) -> i32,
     ) -> Result<(), PluginError> {
         let mut err = ErrorBuf::new();
-        let status = call(self.handle, &mut err);
+        let status = call(&self.library.descriptor, self.handle, &mut err);
         check_status(self.name(), function, status, &err)
     }
 }
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        if let Some(destroy) = self.library.descriptor.destroy {
-            // SAFETY: the handle came from `create` and is used no more.
-            unsafe { destroy(self.handle) };
-        }
+        // SAFETY: the handle came from `create` and is used no more.
+        unsafe { self.library.descriptor.destroy(self.handle) };
     }
 }
 

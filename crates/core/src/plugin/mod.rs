@@ -4,12 +4,14 @@
 
 mod boundary;
 mod catalog;
+mod descriptor;
 mod eos;
 mod error;
 mod instance;
 mod library;
 mod search;
 mod settings_check;
+mod v1;
 
 pub use boundary::{BoundaryPlugin, BoundaryTraits};
 pub use catalog::{plugin_env, HostCatalog};

@@ -369,9 +369,9 @@ pub struct BoundaryLayout {
     /// Depth of the first layer behind the wall surface, in units of Δp (0.5: the fluid lattice
     /// continued through the wall, so the wall lies midway between fluid and boundary).
     pub first_layer_depth: Real,
-    /// Whether the boundary particles have their density evolved (they join the sums), so the
-    /// solver keeps density arrays for them.
-    pub evolves_density: bool,
+    /// Whether the boundary particles join the continuity and pressure sums, so the solver keeps
+    /// density and pressure arrays for them (evolved by continuity, or set from ghost nodes).
+    pub joins_sums: bool,
 }
 
 #[derive(Debug, Clone)]

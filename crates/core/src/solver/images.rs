@@ -31,20 +31,20 @@ impl ImagePlane {
         ImagePlane { point, normal }
     }
 
-    fn distance(&self, p: &Vec3) -> Real {
+    pub(super) fn distance(&self, p: &Vec3) -> Real {
         (p - self.point).dot(&self.normal)
     }
 
     /// The mirror image of the point `r`: r − 2 ((r − p)·n) n. A reflection, its own inverse,
     /// as the neighbour search of the images needs (|a − b'| = |a' − b|).
-    fn reflect_point(&self, r: &Vec3) -> Vec3 {
+    pub(super) fn reflect_point(&self, r: &Vec3) -> Vec3 {
         let (p, n) = (&self.point, &self.normal);
         let along = (0..3).map(|i| (r[i] - p[i]) * n[i]).sum::<Real>();
         Vec3::new(r[0] - 2.0 * along * n[0], r[1] - 2.0 * along * n[1], r[2] - 2.0 * along * n[2])
     }
 
     /// The mirror image of the vector `v` (a velocity): v − 2 (v·n) n.
-    fn reflect_vector(&self, v: &Vec3) -> Vec3 {
+    pub(super) fn reflect_vector(&self, v: &Vec3) -> Vec3 {
         let n = &self.normal;
         let along = (0..3).map(|i| v[i] * n[i]).sum::<Real>();
         Vec3::new(v[0] - 2.0 * along * n[0], v[1] - 2.0 * along * n[1], v[2] - 2.0 * along * n[2])

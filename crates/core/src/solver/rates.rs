@@ -216,8 +216,10 @@ fn chunk_wall_rates<K: SmoothingKernel>(
                 if traits.joins_sums {
                     let term = terms.continuity(v_dot_r, g);
                     d += term;
-                    continuity.wall.push(k as u32);
-                    continuity.term.push(term);
+                    if !traits.ghost_state {
+                        continuity.wall.push(k as u32);
+                        continuity.term.push(term);
+                    }
                     coef += pterm_a + b.pressure_of(k) / (rho_k * rho_k);
                 }
                 let fa = rak * -terms.momentum(coef, g);

@@ -1,7 +1,8 @@
 //! The state at t = 0 from the particle fill: at rest, with densities in hydrostatic balance so
 //! the run does not start with a pressure shock.
 
-use super::models::EquationOfState;
+use super::ghost_nodes::ghost_offsets;
+use super::models::{EquationOfState, WallTraits};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
 use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
@@ -91,10 +92,11 @@ pub fn initial_boundary(
     scene: &Scene,
     filled: BoundarySet,
     eos: &dyn EquationOfState,
-    joins_sums: bool,
+    traits: WallTraits,
     ph: &Physics,
 ) -> Result<BoundaryState, String> {
     let b = &filled;
+    let joins_sums = traits.joins_sums;
     // Densities only where the model evolves them; elsewhere every wall particle is at ρ0.
     let rho = if joins_sums {
         // Walls under water carry the pressure of the water above them.
@@ -124,6 +126,10 @@ pub fn initial_boundary(
         pressure: vec![0.0; rho.len()],
         drho: vec![0.0; rho.len()],
         rho,
+        ghost_offset: match traits.ghost_state {
+            true => ghost_offsets(&b.normals, &b.layer, traits.first_layer_depth, ph.spacing),
+            false => Vec::new(),
+        },
         rest_density: scene.fluid.density,
     })
 }

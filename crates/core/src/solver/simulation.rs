@@ -8,6 +8,7 @@
 
 use super::domain::{fluid_grid_domain, grid_domain};
 use super::gate_motion::lift_at;
+use super::ghost_nodes::{set_wall_densities, GhostInputs};
 use super::halo::Halo;
 use super::images::{add_boundary_image_terms, add_fluid_image_terms, return_crossed, ImagePlane};
 use super::integrate::{halves, Half};
@@ -46,7 +47,7 @@ pub struct Simulation {
     boundary_grid: CellGrid,
     eos: Box<dyn EquationOfState>,
     wall: Box<dyn WallModel>,
-    wall_traits: WallTraits,
+    pub(super) wall_traits: WallTraits,
     integrator: Integrator,
     /// Symmetry planes and their image models (none unless the scene declares one).
     planes: Vec<ImagePlane>,
@@ -89,7 +90,7 @@ impl Simulation {
         // The fill is used up here: its arrays become the state or are freed before the first
         // evaluation, so the fill and the state never both stand at full size.
         let FilledParticles { fluid, boundary, .. } = filled;
-        let boundary = initial_boundary(scene, boundary, eos.as_ref(), wall_traits.joins_sums, &physics);
+        let boundary = initial_boundary(scene, boundary, eos.as_ref(), wall_traits, &physics);
         let boundary = boundary.map_err(at_start)?;
         let fluid = initial_fluid(scene, fluid, eos.as_ref()).map_err(at_start)?;
         let domain = grid_domain(scene, physics.spacing);
@@ -196,10 +197,11 @@ impl Simulation {
         Ok(())
     }
 
-    /// One half of the integrator's step over `dt`, on the fluid and the walls that join the sums.
+    /// One half of the integrator's step over `dt`, on the fluid and the walls whose density
+    /// evolves (those that join the sums, unless a wall-state model sets it from ghost nodes).
     fn advance(&mut self, half: Half, dt: Real) {
         (half.fluid)(&mut self.fluid, dt);
-        if self.wall_traits.joins_sums {
+        if self.evolves_wall_density() {
             (half.boundary)(&mut self.boundary, dt);
         }
     }
@@ -220,12 +222,32 @@ impl Simulation {
         self.fluid.permute(order);
     }
 
-    /// Sort by the predicted positions, then pressures and rates at the predicted state.
+    /// Whether the walls' density is evolved by continuity (the dynamic wall) rather than set
+    /// from ghost nodes (mDBC) or fixed at ρ0 (the repulsive wall).
+    fn evolves_wall_density(&self) -> bool {
+        self.wall_traits.joins_sums && !self.wall_traits.ghost_state
+    }
+
+    /// Sort by the predicted positions, then (for a wall-state model) the walls' densities from
+    /// their ghost nodes, pressures and rates at the predicted state.
     pub(super) fn evaluate(&mut self) -> Result<(), SolverError> {
         let t = Instant::now();
         let order = self.fluid_grid.sort(&self.fluid.pos_pred);
         self.fluid.permute(order);
         self.times.neighbour_search += t.elapsed();
+        if self.wall_traits.ghost_state {
+            let t = Instant::now();
+            let inputs = GhostInputs {
+                fluid: &self.fluid,
+                fluid_grid: &self.fluid_grid,
+                physics: &self.physics,
+                planes: &self.planes,
+                wall: self.wall.as_ref(),
+            };
+            let set = set_wall_densities(&mut self.boundary, &inputs);
+            set.map_err(|m| self.error(m, None))?;
+            self.times.boundary_density += t.elapsed();
+        }
         let t = Instant::now();
         self.pressures()?;
         self.times.pressure += t.elapsed();
@@ -245,7 +267,7 @@ impl Simulation {
         let summary = summary.map_err(|m| self.error(m, None))?;
         self.times.fluid_pairs += summary.fluid_pairs_time;
         self.times.rates += elapsed.saturating_sub(summary.fluid_pairs_time);
-        if self.wall_traits.joins_sums {
+        if self.evolves_wall_density() {
             let t = Instant::now();
             boundary_continuity(&mut self.boundary, &self.wall_continuity);
             add_boundary_image_terms(&mut self.boundary, &self.fluid, &self.fluid_grid, &self.physics, &self.planes);

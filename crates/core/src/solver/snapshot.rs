@@ -45,6 +45,10 @@ impl Simulation {
         e.u64(self.interactions);
         e.f64(self.max_acceleration);
         e.reals(&self.gates.iter().flat_map(|g| [g.lift, g.speed]).collect::<Vec<_>>());
+        // Last, and only for a wall-state model, so that every other checkpoint is as before.
+        if self.wall_traits.ghost_state {
+            e.stored_vec3s(&self.boundary.ghost_offset);
+        }
     }
 
     /// Take the state saved by [`Simulation::save`] of the same scene; the simulation must have
@@ -108,6 +112,10 @@ impl Simulation {
         same("gate lifts", lifts.len(), 2 * self.gates.len())?;
         for (g, pair) in self.gates.iter_mut().zip(lifts.chunks_exact(2)) {
             (g.lift, g.speed) = (pair[0], pair[1]);
+        }
+        if self.wall_traits.ghost_state {
+            self.boundary.ghost_offset = d.stored_vec3s()?;
+            same("ghost offsets", self.boundary.ghost_offset.len(), boundary_count)?;
         }
         // The grids index the arrays as they now stand (both already in cell order).
         self.sort_boundary();

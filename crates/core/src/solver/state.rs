@@ -126,19 +126,22 @@ pub struct BoundaryState {
     pub rho_pred: Vec<Stored>,
     pub pressure: Vec<Stored>,
     pub drho: Vec<Stored>,
+    /// From each particle to its ghost node, x_g − x_k (see `solver/ghost_nodes.rs`): only for a
+    /// wall-state model (mDBC), else empty.
+    pub ghost_offset: Vec<StoredVec3>,
     /// ρ0, the density of every boundary particle whose density is not evolved.
     pub rest_density: Real,
 }
 
 impl BoundaryState {
     /// Bytes of one particle's state in these arrays as the solver allocates them:
-    /// `evolves_density` for a model that joins the sums (density, pressure and rate arrays),
+    /// `joins_sums` for a model that joins the sums (density, pressure and rate arrays),
     /// `gates_move` when a gate moves (rest heights kept).
-    pub fn bytes_per_particle(evolves_density: bool, gates_move: bool) -> usize {
+    pub fn bytes_per_particle(joins_sums: bool, gates_move: bool) -> usize {
         use std::mem::size_of;
         let always = 2 * size_of::<StoredVec3>() + size_of::<u32>() + size_of::<WallSite>(); // pos, normal, body, site
         let density = size_of::<Real>() + 3 * size_of::<Stored>(); // rho; rho_pred, pressure, drho
-        always + if evolves_density { density } else { 0 } + if gates_move { size_of::<Stored>() } else { 0 }
+        always + if joins_sums { density } else { 0 } + if gates_move { size_of::<Stored>() } else { 0 }
     }
 
     /// Bytes the per-particle arrays hold now (the per-body velocities left out).
@@ -152,6 +155,7 @@ impl BoundaryState {
             + bytes_of(&self.rho_pred)
             + bytes_of(&self.pressure)
             + bytes_of(&self.drho)
+            + bytes_of(&self.ghost_offset)
     }
 
     /// The velocity of particle k: its body's.
@@ -191,6 +195,7 @@ impl BoundaryState {
         permute(&mut self.rho_pred, order);
         permute(&mut self.pressure, order);
         permute(&mut self.drho, order);
+        permute(&mut self.ghost_offset, order);
     }
 }
 

@@ -184,7 +184,7 @@ fn check_periodic(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &E
             "a periodic tank holds no obstacle, gate or symmetry plane yet: its walls run on past the faces as copies of themselves",
         );
     }
-    if !layout.evolves_density {
+    if !layout.joins_sums {
         cx.diags.push(
             Diagnostic::error(
                 DiagnosticKind::InvalidValue,
@@ -202,7 +202,7 @@ fn check_periodic(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &E
 /// spacing of its own); a kernel support past the layers by more than half a spacing leaves the
 /// fluid near every wall with a truncated kernel (measured: Wendland at h = 2 Δp with 2 layers).
 fn check_wall_depth(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &EntitySpans) {
-    if !layout.evolves_density {
+    if !layout.joins_sums {
         return;
     }
     let dp = scene.solver.spacing;

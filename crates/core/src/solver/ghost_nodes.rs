@@ -1,0 +1,242 @@
+//! Ghost nodes of the wall-state models (the mDBC family, English et al. 2022): each boundary
+//! particle's density is set, every evaluation, from what the fluid has at its ghost node, the
+//! particle's position mirrored across the wall surface into the fluid, instead of being evolved
+//! by continuity as the seed's dynamic wall does.
+//!
+//! The host samples, the plugin decides: at the ghost node x_g the host gathers the Shepard
+//! density and the first-order kernel-corrected density and gradient (the Taylor expansion
+//! ρ_j = ρ_g + ∇ρ_g·(x_j − x_g), tested against W and ∇W over the neighbours), then hands the
+//! batch to the plugin's `wall_density`, which turns it into the wall particle's density (mDBC:
+//! ρ_k = ρ_g + (x_k − x_g)·∇ρ_g). The wall pressure then comes from the EOS like the fluid's.
+//!
+//! Work items are fixed chunks of boundary particles, each written only by its own chunk: the
+//! densities do not depend on the number of threads.
+
+use nalgebra::{Matrix4, Vector4};
+use rayon::prelude::*;
+
+use super::images::ImagePlane;
+use super::models::{GhostSamples, WallModel};
+use super::physics::Physics;
+use super::state::{BoundaryState, FluidState};
+use crate::kernel::{Kernel, SmoothingKernel};
+use crate::math::{widen, Real, Stored, StoredVec3, Vec3};
+use crate::neighbors::CellGrid;
+
+/// Boundary particles per parallel work item and per plugin call.
+const CHUNK: usize = 512;
+
+/// From a boundary particle to its ghost node, x_g − x_k, for a particle `layer` layers behind
+/// the first, which lies `first_layer_depth` Δp behind the wall surface. On a face the ghost is
+/// the particle mirrored across the face; on an edge or a corner of a box wall, across each face
+/// the particle is on, which is where the normal (the normalised sum of the faces' normals)
+/// points, 2 d along each face's axis: the offset is 2 d n̂ / max |n̂_i|.
+pub fn ghost_offset(normal: &Vec3, layer: u8, first_layer_depth: Real, spacing: Real) -> Vec3 {
+    let depth = (first_layer_depth + Real::from(layer)) * spacing;
+    let largest = normal.iter().fold(0.0, |m: Real, c| m.max(c.abs()));
+    if largest == 0.0 {
+        return Vec3::zeros();
+    }
+    normal * (2.0 * depth / largest)
+}
+
+/// What the wall-density pass reads besides the boundary itself.
+pub struct GhostInputs<'a> {
+    pub fluid: &'a FluidState,
+    pub fluid_grid: &'a CellGrid,
+    pub physics: &'a Physics,
+    pub planes: &'a [ImagePlane],
+    pub wall: &'a dyn WallModel,
+}
+
+/// Sets `boundary.rho_pred` of every boundary particle from its ghost node through the wall
+/// model, at the predicted fluid state.
+pub fn set_wall_densities(boundary: &mut BoundaryState, inputs: &GhostInputs) -> Result<(), String> {
+    match inputs.physics.kernel {
+        Kernel::CubicSpline(k) => set_with(k, boundary, inputs),
+        Kernel::WendlandC2(k) => set_with(k, boundary, inputs),
+    }
+}
+
+fn set_with<K: SmoothingKernel>(kernel: K, boundary: &mut BoundaryState, inputs: &GhostInputs) -> Result<(), String> {
+    let b = &*boundary;
+    let densities: Vec<Result<Vec<Real>, String>> = (0..b.len())
+        .into_par_iter()
+        .step_by(CHUNK)
+        .map(|start| {
+            let end = (start + CHUNK).min(b.len());
+            let samples = ChunkSamples::gather(&kernel, b, start..end, inputs);
+            let mut density = vec![0.0; end - start];
+            inputs.wall.wall_density(&samples.view(), &mut density)?;
+            Ok(density)
+        })
+        .collect();
+    for (chunk, density) in densities.into_iter().enumerate() {
+        let start = chunk * CHUNK;
+        for (k, rho) in density?.into_iter().enumerate() {
+            boundary.rho_pred[start + k] = rho as Stored;
+        }
+    }
+    Ok(())
+}
+
+/// The ghost samples of one chunk of boundary particles, as the columns [`GhostSamples`] views.
+#[derive(Default)]
+struct ChunkSamples {
+    shepard_density: Vec<Real>,
+    corrected_density: Vec<Real>,
+    density_gradient: Vec<[Real; 3]>,
+    kernel_sum: Vec<Real>,
+    determinant: Vec<Real>,
+    wall_offset: Vec<[Real; 3]>,
+    ghost_position: Vec<[Real; 3]>,
+    normal: Vec<[Real; 3]>,
+    wall_velocity: Vec<[Real; 3]>,
+}
+
+impl ChunkSamples {
+    fn gather<K: SmoothingKernel>(
+        kernel: &K,
+        b: &BoundaryState,
+        range: std::ops::Range<usize>,
+        inputs: &GhostInputs,
+    ) -> Self {
+        let mut s = ChunkSamples::default();
+        for k in range {
+            let xk = widen(&b.pos[k]);
+            let xg = xk + widen(&b.ghost_offset[k]);
+            let moments = Moments::at(kernel, &xg, inputs);
+            let (shepard, kernel_sum) = moments.shepard(inputs.physics.rho0);
+            let (corrected, gradient, determinant) = moments.corrected(shepard, inputs.physics.dimension);
+            s.shepard_density.push(shepard);
+            s.corrected_density.push(corrected);
+            s.density_gradient.push(gradient.into());
+            s.kernel_sum.push(kernel_sum);
+            s.determinant.push(determinant);
+            s.wall_offset.push((xk - xg).into());
+            s.ghost_position.push(xg.into());
+            s.normal.push(widen(&b.normal[k]).into());
+            s.wall_velocity.push(widen(&b.velocity(k)).into());
+        }
+        s
+    }
+
+    fn view(&self) -> GhostSamples<'_> {
+        GhostSamples {
+            shepard_density: &self.shepard_density,
+            corrected_density: &self.corrected_density,
+            density_gradient: &self.density_gradient,
+            kernel_sum: &self.kernel_sum,
+            determinant: &self.determinant,
+            wall_offset: &self.wall_offset,
+            ghost_position: &self.ghost_position,
+            normal: &self.normal,
+            wall_velocity: &self.wall_velocity,
+        }
+    }
+}
+
+/// The kernel moments of the fluid around a ghost node: the matrix
+/// A = Σ_j V_j [[W, W x_jgᵀ], [∇W, ∇W ⊗ x_jg]] and b = Σ_j m_j [W, ∇W], x_jg = x_j − x_g and
+/// ∇W = ∇_j W(|x_jg|), so that A [ρ_g, ∇ρ_g] = b for a density linear in space (A ≈
+/// diag(1, −1, −1, −1) inside the fluid, ∇ being taken at x_j: |det A| ≈ 1, det A ≈ −1 in 3D).
+struct Moments {
+    a: Matrix4<Real>,
+    b: Vector4<Real>,
+}
+
+impl Moments {
+    /// Sums over the fluid near `ghost`, and over the images of the fluid across each symmetry
+    /// plane near it (found as the fluid near the ghost's own image, the map being a reflection).
+    fn at<K: SmoothingKernel>(kernel: &K, ghost: &Vec3, inputs: &GhostInputs) -> Self {
+        let mut m = Moments { a: Matrix4::zeros(), b: Vector4::zeros() };
+        m.add_around(kernel, ghost, inputs, None);
+        for plane in inputs.planes {
+            if plane.distance(ghost).abs() < kernel.radius() {
+                m.add_around(kernel, &plane.reflect_point(ghost), inputs, Some(plane));
+            }
+        }
+        m
+    }
+
+    /// Adds the fluid within the kernel's reach of `centre`; with `mirror`, `centre` is the
+    /// ghost's image and each x_j − centre is reflected back to the ghost's side.
+    fn add_around<K: SmoothingKernel>(
+        &mut self,
+        kernel: &K,
+        centre: &Vec3,
+        inputs: &GhostInputs,
+        mirror: Option<&ImagePlane>,
+    ) {
+        let (radius, mass) = (kernel.radius(), inputs.physics.mass);
+        let radius2 = radius * radius;
+        let fluid = inputs.fluid;
+        inputs.fluid_grid.neighbour_ranges(centre, radius, |range| {
+            for j in range {
+                let d = widen(&fluid.pos_pred[j]) - centre;
+                let r2 = d.norm_squared();
+                if r2 >= radius2 {
+                    continue;
+                }
+                let x = mirror.map_or(d, |plane| plane.reflect_vector(&d));
+                let r = r2.sqrt();
+                let (w, grad) = (kernel.w(r), x * kernel.grad_over_r(r));
+                let volume = mass / fluid.rho_pred[j] as Real;
+                let row = Vector4::new(1.0, x.x, x.y, x.z);
+                let weights = Vector4::new(w, grad.x, grad.y, grad.z);
+                self.a += weights * row.transpose() * volume;
+                self.b += weights * mass;
+            }
+        });
+    }
+
+    /// (Shepard density Σ m W / Σ V W, kernel sum Σ V W); `rest` where no fluid is near.
+    fn shepard(&self, rest: Real) -> (Real, Real) {
+        let kernel_sum = self.a[(0, 0)];
+        match kernel_sum > 0.0 {
+            true => (self.b[0] / kernel_sum, kernel_sum),
+            false => (rest, 0.0),
+        }
+    }
+
+    /// (ρ_g, ∇ρ_g, det A) from A [ρ_g, ∇ρ_g] = b; the Shepard density and no gradient where A
+    /// is singular. In 2D the y row and column are empty and stand as the identity.
+    fn corrected(&self, shepard: Real, dimension: u32) -> (Real, Vec3, Real) {
+        let mut a = self.a;
+        if dimension == 2 {
+            a[(2, 2)] = 1.0;
+        }
+        let determinant = a.determinant();
+        match a.lu().solve(&self.b).filter(|x| x.iter().all(|v| v.is_finite())) {
+            Some(x) if determinant != 0.0 => (x[0], Vec3::new(x[1], x[2], x[3]), determinant),
+            _ => (shepard, Vec3::zeros(), 0.0),
+        }
+    }
+}
+
+/// The ghost offsets of boundary particles with these normals and layers.
+pub fn ghost_offsets(normals: &[Vec3], layers: &[u8], first_layer_depth: Real, spacing: Real) -> Vec<StoredVec3> {
+    normals
+        .iter()
+        .zip(layers)
+        .map(|(n, &layer)| crate::math::narrow(&ghost_offset(n, layer, first_layer_depth, spacing)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_face_particle_mirrors_across_its_face() {
+        let g = ghost_offset(&Vec3::new(0.0, 0.0, 1.0), 1, 0.5, 0.01);
+        assert!((g - Vec3::new(0.0, 0.0, 0.03)).norm() < 1e-15, "{g}");
+    }
+
+    #[test]
+    fn a_corner_particle_mirrors_across_every_face_it_is_on() {
+        let n = Vec3::new(1.0, 1.0, 1.0).normalize();
+        let g = ghost_offset(&n, 0, 0.5, 0.02);
+        assert!((g - Vec3::repeat(0.02)).norm() < 1e-15, "{g}");
+    }
+}
