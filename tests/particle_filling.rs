@@ -39,6 +39,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
         smoothing_length: 1.3 * dp,
         kernel: Default::default(),
         diffusion: Default::default(),
+        artificial_viscosity: 0.0,
         integrator: Default::default(),
         cfl: 0.3,
         end_time: 1.0,

@@ -366,10 +366,17 @@ fn mdbc_settings_move_the_clamp_and_the_determinant_limit() {
     let shepard_only = boundary("mdbc", &[("hydrostatic", n(0.0))]).unwrap();
     shepard_only.wall_density(&ghosts.samples(), &mut density).unwrap();
     assert_eq!(density[1], 1000.4);
+    // A wall density of zero or below is refused by the host, naming the particle.
+    let mut broken = still_water_ghosts();
+    broken.shepard[1] = -1.0; // clamped at 0 · ρ0, still not positive
+    let unclamped = boundary("mdbc", &[("minimum_density", n(0.0)), ("hydrostatic", n(0.0))]).unwrap();
+    let err = unclamped.wall_density(&broken.samples(), &mut density).unwrap_err();
+    assert!(err.message.contains("wall density[1] = 0 kg/m³: a density must be positive"), "{err}");
     for (key, value, says) in [
         ("layers", 9.0, "whole number from 1 to 8"),
         ("determinant_limit", -1.0, "at least 0"),
         ("minimum_density", -0.5, "0 disables the clamp"),
+        ("minimum_density", 1.5, "from 0 to 1"),
         ("hydrostatic", 0.5, "whole number from 0 to 1"),
         ("layer", 2.0, "unknown setting `layer`"),
     ] {

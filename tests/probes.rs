@@ -57,6 +57,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             smoothing_length: 1.3 * DP,
             kernel: Default::default(),
             diffusion: Default::default(),
+            artificial_viscosity: 0.0,
             integrator: Default::default(),
             cfl: 0.3,
             end_time: 1.0,

@@ -448,6 +448,28 @@ fn a_scheme_preset_sets_its_choices_and_a_key_beside_it_changes_one() {
         (KernelChoice::CubicSpline, DensityDiffusion::Fourtakas { delta: 0.1 })
     );
     assert!((by_keys.smoothing_length / by_keys.spacing - 1.5).abs() < 1e-12);
+    // Artificial viscosity: none in either preset, α where written beside a diffusion.
+    assert_eq!((seed.artificial_viscosity, modern.artificial_viscosity), (0.0, 0.0));
+    let damped = scene_of(&solver_with("  scheme = delta_sph\n  artificial_viscosity = 0.02")).solver;
+    assert_eq!(damped.artificial_viscosity, 0.02);
+}
+
+#[test]
+fn artificial_viscosity_needs_a_diffusion_and_lies_between_0_and_1() {
+    let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
+    let first = |text: &str| findings_with_hints(text).into_iter().find(|f| f.3 == Severity::Error).expect("an error");
+    let (kind, line, _, _, message, hints) = first(&solver_with("  artificial_viscosity = 0.01"));
+    assert_eq!((kind, line), (K::InvalidValue, 60));
+    assert!(
+        message.contains("momentum half of δ-SPH") && hints.iter().any(|h| h.contains("density_diffusion = fourtakas")),
+        "{message} {hints:?}"
+    );
+    let (kind, _, _, _, message, hints) = first(&solver_with("  scheme = delta_sph\n  artificial_viscosity = 1.5"));
+    assert!(kind == K::InvalidValue && message.contains("not from 0 to 1"), "{message}");
+    assert!(hints.iter().any(|h| h.contains("artificial_viscosity = 0.01")), "{hints:?}");
+    // 0 is the seed's own value: allowed without diffusion.
+    let found = findings_with_hints(&solver_with("  artificial_viscosity = 0"));
+    assert!(found.iter().all(|f| f.3 != Severity::Error), "{found:?}");
 }
 
 #[test]

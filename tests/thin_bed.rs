@@ -10,7 +10,7 @@
 //! which is everywhere under a single row) gives the floor the row's own near-zero pressure:
 //! nothing carries the row's weight, and within 0.3 s a particle is 0.92 Δp inside the floor.
 //! With the fallback continued hydrostatically (the `mdbc` plugin's default, `hydrostatic = 1`)
-//! the row stays within 0.04 Δp of its rest height, the lowest particle 0.12 Δp below the
+//! the row stays within 0.07 Δp of its rest height, the lowest particle 0.12 Δp below the
 //! floor's surface (at the column's foot), the column force under 0.08 N.
 
 mod common;

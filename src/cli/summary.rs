@@ -54,10 +54,13 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
         s.cfl,
         s.end_time,
     );
-    let diffusion = match s.diffusion.delta() {
+    let mut diffusion = match s.diffusion.delta() {
         Some(delta) => format!("{} (delta = {delta})", s.diffusion.word()),
         None => "none".to_string(),
     };
+    if s.artificial_viscosity > 0.0 {
+        diffusion += &format!(", artificial viscosity alpha = {}", s.artificial_viscosity);
+    }
     println!(
         "scheme    kernel {}, density diffusion {diffusion}, integrator {}, boundary {}",
         s.kernel.word(),

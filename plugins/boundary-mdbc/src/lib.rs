@@ -85,9 +85,10 @@ impl BoundaryModel for Mdbc {
             return Err(settings.error(format!("`determinant_limit` must be at least 0, got {determinant_limit}")));
         }
         let minimum_density = settings.number("minimum_density", 1.0)?;
-        if minimum_density < 0.0 {
+        if !(0.0..=1.0).contains(&minimum_density) {
             return Err(settings.error(format!(
-                "`minimum_density` must be at least 0 (a fraction of ρ0; 0 disables the clamp), got {minimum_density}"
+                "`minimum_density` must be from 0 to 1 (a fraction of ρ0; 0 disables the clamp, above 1 the walls \
+                 would push on still water), got {minimum_density}"
             )));
         }
         if !(env.density > 0.0 && env.density.is_finite()) {

@@ -197,6 +197,16 @@ impl BoundaryPlugin {
             // and `density` holds `n` values that are ours alone.
             unsafe { d.wall_density(handle, &batch, density, err) }
         })?;
-        check_finite(self.name(), "wall density", density)
+        check_finite(self.name(), "wall density", density)?;
+        // A density of zero or below has no pressure in any equation of state and would divide
+        // by zero in P/ρ²: refuse it here, where the plugin and the particle are known.
+        match density.iter().position(|&rho| rho <= 0.0) {
+            None => Ok(()),
+            Some(i) => Err(PluginError::new(
+                self.name(),
+                PluginErrorKind::Failed,
+                format!("wall density[{i}] = {} kg/m³: a density must be positive", density[i]),
+            )),
+        }
     }
 }

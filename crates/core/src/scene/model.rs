@@ -206,6 +206,9 @@ pub struct SolverSettings {
     /// Density diffusion in the continuity equation (`density_diffusion`, `delta`; none in the
     /// seed's scheme).
     pub diffusion: DensityDiffusion,
+    /// α of Monaghan's artificial viscosity in the momentum equation, δ-SPH's dissipation of
+    /// the velocity beside the density diffusion (`artificial_viscosity`; 0, none, unless written).
+    pub artificial_viscosity: Real,
     /// The time integrator (`integrator`; the seed's predictor–corrector unless written).
     pub integrator: Integrator,
     /// Courant factor of the time step.

@@ -229,7 +229,7 @@ fn block_pairs<K: StoredKernel, D: DiffusionTerm<Stored>>(
             let dd = terms.continuity(v_dot_r, g);
             let (mut dd_a, mut dd_b) = (dd, dd);
             diffusion.add(rho_a, rho[j], &rab, g, &mut dd_a, &mut dd_b);
-            let pi = terms.viscosity(v_dot_r, rho_a, rho[j], r2);
+            let pi = diffusion.viscosity(terms.viscosity(v_dot_r, rho_a, rho[j], r2), v_dot_r, rho_a, rho[j], r2);
             let fa = rab * terms.momentum(pterm_a + pterm[j] + pi, g);
             f -= fa;
             d += dd_a;
@@ -300,6 +300,7 @@ mod tests {
             gravity: Vec3::zeros(),
             viscous_coefficient: 5.0 * 2.0 * 0.01,
             eta2: 0.01 * h * h,
+            artificial_viscosity: 0.0,
             viscosity: 0.01,
             dimension: 3,
         };
@@ -323,8 +324,23 @@ mod tests {
 
     #[test]
     fn pair_sums_equal_eqs_3_and_5_summed_over_every_neighbour_of_every_particle() {
-        let c = cloud();
-        let (acc, drho, pairs) = pair_sums(&c);
+        assert_pair_sums_are_the_brute_sums(&cloud());
+    }
+
+    #[test]
+    fn with_delta_sph_the_pair_sums_add_the_diffusion_and_the_artificial_viscosity() {
+        let mut c = cloud();
+        c.physics.gravity = Vec3::new(0.0, 0.0, -9.81);
+        c.physics.diffusion = DensityDiffusion::Fourtakas { delta: 0.1 };
+        // α = 0.05: α c0 h.
+        c.physics.artificial_viscosity = 0.05 * c.physics.sound_speed * c.physics.kernel.h();
+        assert_pair_sums_are_the_brute_sums(&c);
+    }
+
+    /// Eqs. (3) and (5) per pair over every neighbour, with the diffusion of `brute_diffusion`
+    /// and Monaghan's artificial viscosity where the cloud's physics has them.
+    fn assert_pair_sums_are_the_brute_sums(c: &Cloud) {
+        let (acc, drho, pairs) = pair_sums(c);
         let ph = &c.physics;
         let (m, radius) = (ph.mass, ph.kernel.radius());
         let mut brute_pairs = 0;
@@ -347,12 +363,18 @@ mod tests {
                 let g = ph.kernel.grad_over_r(r2.sqrt());
                 let v_dot_r = (vel[a] - vel[b]).dot(&rab);
                 d += m * v_dot_r * g;
-                let pi = -ph.viscous_coefficient * v_dot_r / (rho[a] * rho[b] * (r2 + ph.eta2));
+                let mut pi = -ph.viscous_coefficient * v_dot_r / (rho[a] * rho[b] * (r2 + ph.eta2));
+                if v_dot_r < 0.0 {
+                    pi -= ph.artificial_viscosity * v_dot_r / ((rho[a] + rho[b]) / 2.0 * (r2 + ph.eta2));
+                }
                 let term = rab * (m * (pterm[a] + pterm[b] + pi) * g);
                 f -= term;
                 f_scale = Real::max(f_scale, term.norm());
                 d_scale = Real::max(d_scale, (m * v_dot_r * g).abs());
             }
+            let (diffusion, diffusion_scale) = brute_diffusion(c, a);
+            d += diffusion;
+            d_scale = Real::max(d_scale, diffusion_scale);
             let (got_f, got_d) = (widen(&acc[a]), drho[a] as Real);
             assert!((got_f - f).norm() < tolerance * f_scale, "particle {a}: {got_f:?} against {f:?}");
             assert!((got_d - d).abs() < tolerance * d_scale, "particle {a}: {got_d} against {d}");

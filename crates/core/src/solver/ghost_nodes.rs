@@ -20,8 +20,10 @@ use super::models::{GhostSamples, WallModel};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::kernel::{Kernel, SmoothingKernel};
-use crate::math::{widen, Real, Stored, StoredVec3, Vec3};
+use crate::math::{widen, Aabb, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
+use crate::particles::BoundarySet;
+use crate::scene::{BodyKind, Scene};
 
 /// Boundary particles per parallel work item and per plugin call.
 const CHUNK: usize = 512;
@@ -38,6 +40,18 @@ pub fn ghost_offset(normal: &Vec3, layer: u8, first_layer_depth: Real, spacing: 
         return Vec3::zeros();
     }
     normal * (2.0 * depth / largest)
+}
+
+/// From a tank wall particle at `p` to its ghost node: `p` mirrored through the nearest point of
+/// the tank's interior box `interior`, that is across every face it lies behind, by its own depth
+/// behind each. A particle of a shell at an edge of the tank is behind both faces by different
+/// depths (1.5 Δp behind the side wall and 0.5 Δp below the floor, say), and its shell's normal
+/// names only one face: mirrored along the normal alone its ghost stays below the floor, inside
+/// the wall, where no fluid is (measured: Test 1 at 12 mm leaked through the floor–wall edges of
+/// the reservoir at 0.36 s with that ghost).
+pub fn tank_ghost_offset(interior: &Aabb, p: &Vec3) -> Vec3 {
+    let nearest = Vec3::from_fn(|i, _| p[i].clamp(interior.min[i], interior.max[i]));
+    2.0 * (nearest - p)
 }
 
 /// What the wall-density pass reads besides the boundary itself.
@@ -105,7 +119,14 @@ impl ChunkSamples {
         for k in range {
             let xk = widen(&b.pos[k]);
             let xg = xk + widen(&b.ghost_offset[k]);
-            let moments = Moments::at(kernel, &xg, inputs);
+            // A wall particle no fluid particle sees this evaluation has a density nothing reads:
+            // give it a dry sample (ρ0 through the model) instead of the sums at its ghost. Most
+            // of a dam break's walls are dry (measured: the ghost pass took 53 % of a 12 mm step
+            // of Test 1 without this test).
+            let moments = match seen_by_fluid(kernel.radius(), &xk, inputs) {
+                true => Moments::at(kernel, &xg, inputs),
+                false => Moments::dry(),
+            };
             let (shepard, kernel_sum) = moments.shepard(inputs.physics.rho0);
             let (corrected, gradient, determinant) = moments.corrected(shepard, inputs.physics.dimension);
             s.shepard_density.push(shepard);
@@ -145,11 +166,30 @@ struct Moments {
     b: Vector4<Real>,
 }
 
+/// Whether a fluid particle lies within `radius` of `x`, as the wall pass decides it (the same
+/// predicted positions, widened, and the same strict comparison).
+fn seen_by_fluid(radius: Real, x: &Vec3, inputs: &GhostInputs) -> bool {
+    let radius2 = radius * radius;
+    let pos = &inputs.fluid.pos_pred;
+    let mut seen = false;
+    inputs.fluid_grid.neighbour_ranges(x, radius, |range| {
+        if !seen {
+            seen = range.into_iter().any(|j| (widen(&pos[j]) - x).norm_squared() < radius2);
+        }
+    });
+    seen
+}
+
 impl Moments {
+    /// No fluid: a zero kernel sum, which every model reads as a dry ghost.
+    fn dry() -> Self {
+        Moments { a: Matrix4::zeros(), b: Vector4::zeros() }
+    }
+
     /// Sums over the fluid near `ghost`, and over the images of the fluid across each symmetry
     /// plane near it (found as the fluid near the ghost's own image, the map being a reflection).
     fn at<K: SmoothingKernel>(kernel: &K, ghost: &Vec3, inputs: &GhostInputs) -> Self {
-        let mut m = Moments { a: Matrix4::zeros(), b: Vector4::zeros() };
+        let mut m = Moments::dry();
         m.add_around(kernel, ghost, inputs, None);
         for plane in inputs.planes {
             if plane.distance(ghost).abs() < kernel.radius() {
@@ -214,12 +254,19 @@ impl Moments {
     }
 }
 
-/// The ghost offsets of boundary particles with these normals and layers.
-pub fn ghost_offsets(normals: &[Vec3], layers: &[u8], first_layer_depth: Real, spacing: Real) -> Vec<StoredVec3> {
-    normals
-        .iter()
-        .zip(layers)
-        .map(|(n, &layer)| crate::math::narrow(&ghost_offset(n, layer, first_layer_depth, spacing)))
+/// The ghost offset of every boundary particle of `b`: a tank's through the nearest point of
+/// the tank ([`tank_ghost_offset`]), an obstacle's and a gate's along its normal by its layer's
+/// depth ([`ghost_offset`]; a convex box or a plate, whose shells' normals name every face a
+/// particle is nearest to).
+pub fn ghost_offsets(scene: &Scene, b: &BoundarySet, first_layer_depth: Real, spacing: Real) -> Vec<StoredVec3> {
+    (0..b.positions.len())
+        .map(|k| {
+            let offset = match scene.body(b.body[k]).kind {
+                BodyKind::Tank => tank_ghost_offset(&scene.tank.shape, &b.positions[k]),
+                _ => ghost_offset(&b.normals[k], b.layer[k], first_layer_depth, spacing),
+            };
+            crate::math::narrow(&offset)
+        })
         .collect()
 }
 
@@ -231,6 +278,19 @@ mod tests {
     fn a_face_particle_mirrors_across_its_face() {
         let g = ghost_offset(&Vec3::new(0.0, 0.0, 1.0), 1, 0.5, 0.01);
         assert!((g - Vec3::new(0.0, 0.0, 0.03)).norm() < 1e-15, "{g}");
+    }
+
+    #[test]
+    fn a_tank_particle_mirrors_through_the_nearest_point_of_the_tank() {
+        let tank = Aabb { min: Vec3::zeros(), max: Vec3::new(1.0, 0.6, 0.5) };
+        // 1.5 spacings behind the side wall y = 0.6 and 0.5 below the floor (Δp = 1 cm): the
+        // ghost is 1.5 spacings in front of the wall and 0.5 above the floor.
+        let p = Vec3::new(0.3, 0.615, -0.005);
+        let ghost = p + tank_ghost_offset(&tank, &p);
+        assert!((ghost - Vec3::new(0.3, 0.585, 0.005)).norm() < 1e-15, "{ghost}");
+        // On a face, the plain mirror.
+        let p = Vec3::new(0.3, 0.2, -0.025);
+        assert!((p + tank_ghost_offset(&tank, &p) - Vec3::new(0.3, 0.2, 0.025)).norm() < 1e-15);
     }
 
     #[test]

@@ -120,7 +120,7 @@ fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Phys
         let g = kernel.grad_over_r(r2.sqrt());
         let v_dot_r = (widen(&f.vel_pred[a]) - image_vel[n]).dot(&rab);
         let (rho_a, rho_b) = (f.rho_pred[a] as Real, f.rho_pred[b] as Real);
-        let pi = terms.viscosity(v_dot_r, rho_a, rho_b, r2);
+        let pi = diffusion.viscosity(terms.viscosity(v_dot_r, rho_a, rho_b, r2), v_dot_r, rho_a, rho_b, r2);
         let coef = f.pressure_term[a] as Real + f.pressure_term[b] as Real + pi;
         adds[local].1 -= rab * terms.momentum(coef, g);
         // One-sided: the image's own share (`_to_image`) belongs to no particle here.

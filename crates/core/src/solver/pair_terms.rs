@@ -15,7 +15,14 @@ use crate::scene::DensityDiffusion;
 
 /// The float types the pair terms are taken in.
 pub trait PairScalar:
-    Scalar + Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+    Scalar
+    + Copy
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     /// `x` rounded to this type.
     fn of(x: Real) -> Self;
@@ -80,6 +87,41 @@ pub trait DiffusionTerm<T>: Copy + Send + Sync {
     /// Add the pair's diffusion to dρ_a/dt (`d_a`) and dρ_b/dt (`d_b`); `rab` = r_a − r_b and
     /// `g` = ∇W/r of the pair.
     fn add(&self, rho_a: T, rho_b: T, rab: &Vector3<T>, g: T, d_a: &mut T, d_b: &mut T);
+
+    /// The pair's Π with the scheme's artificial viscosity added to the laminar `pi`: δ-SPH
+    /// damps the velocity beside the density (Marrone et al. 2011), so the term is carried by
+    /// the diffusion models; without diffusion (the seed's scheme) `pi` is returned untouched.
+    #[inline(always)]
+    fn viscosity(&self, pi: T, _v_dot_r: T, _rho_a: T, _rho_b: T, _r2: T) -> T {
+        pi
+    }
+}
+
+/// Monaghan's artificial viscosity, Π_ab = −α c0 h (v_ab·r_ab) / (ρ̄_ab (r² + η²)) for
+/// approaching particles (v_ab·r_ab < 0), 0 for receding ones; ρ̄_ab = (ρ_a + ρ_b) / 2.
+#[derive(Debug, Clone, Copy)]
+pub struct ArtificialViscosity<T> {
+    /// α c0 h; 0 turns the term off.
+    coefficient: T,
+    /// η² = 0.01 h².
+    eta2: T,
+}
+
+impl<T: PairScalar> ArtificialViscosity<T> {
+    pub fn new(ph: &Physics) -> Self {
+        ArtificialViscosity { coefficient: T::of(ph.artificial_viscosity), eta2: T::of(ph.eta2) }
+    }
+
+    /// `pi` plus the pair's artificial viscosity.
+    #[inline(always)]
+    pub fn add(&self, pi: T, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
+        let zero = T::of(0.0);
+        if self.coefficient > zero && v_dot_r < zero {
+            pi - self.coefficient * v_dot_r * T::of(2.0) / ((rho_a + rho_b) * (r2 + self.eta2))
+        } else {
+            pi
+        }
+    }
 }
 
 /// The seed's continuity equation: nothing added.
@@ -96,6 +138,7 @@ impl<T> DiffusionTerm<T> for NoDiffusion {
 pub struct MolteniDiffusion<T> {
     /// 2 δ h c0 m.
     coefficient: T,
+    artificial: ArtificialViscosity<T>,
 }
 
 /// Fourtakas et al. (2019): ψ_ab = (ρ_a − ρ_b) − (ρ^H_a − ρ^H_b), the hydrostatic density
@@ -108,6 +151,7 @@ pub struct FourtakasDiffusion<T> {
     coefficient: T,
     /// ρ0 g / c0².
     hydrostatic: [T; 3],
+    artificial: ArtificialViscosity<T>,
 }
 
 /// 2 δ h c0 m, the diffusion's coefficient for volumes m/ρ_b.
@@ -117,7 +161,10 @@ fn diffusion_coefficient(ph: &Physics, delta: Real) -> Real {
 
 impl<T: PairScalar> MolteniDiffusion<T> {
     pub fn new(ph: &Physics, delta: Real) -> Self {
-        MolteniDiffusion { coefficient: T::of(diffusion_coefficient(ph, delta)) }
+        MolteniDiffusion {
+            coefficient: T::of(diffusion_coefficient(ph, delta)),
+            artificial: ArtificialViscosity::new(ph),
+        }
     }
 }
 
@@ -128,6 +175,7 @@ impl<T: PairScalar> FourtakasDiffusion<T> {
         FourtakasDiffusion {
             coefficient: T::of(diffusion_coefficient(ph, delta)),
             hydrostatic: [T::of(k * g.x), T::of(k * g.y), T::of(k * g.z)],
+            artificial: ArtificialViscosity::new(ph),
         }
     }
 }
@@ -145,6 +193,11 @@ impl<T: PairScalar + Send + Sync> DiffusionTerm<T> for MolteniDiffusion<T> {
     fn add(&self, rho_a: T, rho_b: T, _: &Vector3<T>, g: T, d_a: &mut T, d_b: &mut T) {
         add_psi(self.coefficient, rho_a - rho_b, rho_a, rho_b, g, d_a, d_b);
     }
+
+    #[inline(always)]
+    fn viscosity(&self, pi: T, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
+        self.artificial.add(pi, v_dot_r, rho_a, rho_b, r2)
+    }
 }
 
 impl<T: PairScalar + Send + Sync> DiffusionTerm<T> for FourtakasDiffusion<T> {
@@ -153,6 +206,11 @@ impl<T: PairScalar + Send + Sync> DiffusionTerm<T> for FourtakasDiffusion<T> {
         let k = &self.hydrostatic;
         let hydrostatic = k[0] * rab[0] + k[1] * rab[1] + k[2] * rab[2];
         add_psi(self.coefficient, (rho_a - rho_b) - hydrostatic, rho_a, rho_b, g, d_a, d_b);
+    }
+
+    #[inline(always)]
+    fn viscosity(&self, pi: T, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
+        self.artificial.add(pi, v_dot_r, rho_a, rho_b, r2)
     }
 }
 
@@ -198,5 +256,49 @@ impl<T: PairScalar + Send + Sync> DiffusionTerm<T> for SceneDiffusion<T> {
             SceneDiffusion::Molteni(m) => m.add(rho_a, rho_b, rab, g, d_a, d_b),
             SceneDiffusion::Fourtakas(f) => f.add(rho_a, rho_b, rab, g, d_a, d_b),
         }
+    }
+
+    #[inline(always)]
+    fn viscosity(&self, pi: T, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
+        match self {
+            SceneDiffusion::None => pi,
+            SceneDiffusion::Molteni(m) => m.viscosity(pi, v_dot_r, rho_a, rho_b, r2),
+            SceneDiffusion::Fourtakas(f) => f.viscosity(pi, v_dot_r, rho_a, rho_b, r2),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn alpha(coefficient: f64) -> ArtificialViscosity<f64> {
+        ArtificialViscosity { coefficient, eta2: 1e-6 }
+    }
+
+    #[test]
+    fn artificial_viscosity_damps_approaching_pairs_only() {
+        // α c h = 0.01 × 20 m/s × 0.02 m; v·r = −1e-3 m²/s at r² = 1e-4 m², ρ = 1000 kg/m³.
+        let a = alpha(0.01 * 20.0 * 0.02);
+        let pi = a.add(0.0, -1e-3, 1000.0, 1000.0, 1e-4);
+        let expected = 0.004 * 1e-3 / (1000.0 * (1e-4 + 1e-6));
+        assert!((pi - expected).abs() < 1e-15 * expected.abs().max(1.0) && pi > 0.0, "{pi} against {expected}");
+        // Receding pairs and a zero coefficient leave the laminar Π exactly as it was.
+        for (coefficient, v_dot_r) in [(0.004, 1e-3), (0.004, 0.0), (0.0, -1e-3)] {
+            let laminar = -0.0_f64;
+            let out = alpha(coefficient).add(laminar, v_dot_r, 1000.0, 1000.0, 1e-4);
+            assert_eq!(out.to_bits(), laminar.to_bits(), "α c h = {coefficient}, v·r = {v_dot_r}");
+        }
+        // The mean density ρ̄ = (ρ_a + ρ_b)/2 divides it: symmetric in a and b.
+        let ab = a.add(0.0, -1e-3, 990.0, 1010.0, 1e-4);
+        let ba = a.add(0.0, -1e-3, 1010.0, 990.0, 1e-4);
+        assert_eq!(ab, ba);
+        assert!((ab - expected).abs() < 1e-12 * expected, "{ab}");
+    }
+
+    #[test]
+    fn without_diffusion_the_laminar_term_is_returned_untouched() {
+        let pi = 1.25e-3_f64;
+        assert_eq!(NoDiffusion.viscosity(pi, -1.0, 1000.0, 1000.0, 1e-4).to_bits(), pi.to_bits());
     }
 }

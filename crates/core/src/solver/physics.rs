@@ -20,6 +20,8 @@ pub struct Physics {
     pub viscous_coefficient: Real,
     /// η² of eq. (6): 0.01 h², removing the singularity at r = 0.
     pub eta2: Real,
+    /// α c0 h of Monaghan's artificial viscosity (0 without it, as in the seed's scheme).
+    pub artificial_viscosity: Real,
     pub viscosity: Real,
     pub dimension: u32,
 }
@@ -48,6 +50,7 @@ impl Physics {
             gravity: scene.solver.gravity,
             viscous_coefficient: xi(dimension) * 2.0 * mu,
             eta2: 0.01 * h * h,
+            artificial_viscosity: scene.solver.artificial_viscosity * scene.fluid.sound_speed * h,
             viscosity: mu,
             dimension,
         }

@@ -127,7 +127,7 @@ pub fn initial_boundary(
         drho: vec![0.0; rho.len()],
         rho,
         ghost_offset: match traits.ghost_state {
-            true => ghost_offsets(&b.normals, &b.layer, traits.first_layer_depth, ph.spacing),
+            true => ghost_offsets(scene, b, traits.first_layer_depth, ph.spacing),
             false => Vec::new(),
         },
         rest_density: scene.fluid.density,

@@ -30,6 +30,9 @@ pub struct Manifest {
     pub density_diffusion: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub diffusion_delta: Option<Real>,
+    /// α of the artificial viscosity, when the scheme has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub artificial_viscosity: Option<Real>,
     /// The integrator (`predictor_corrector`, `symplectic`); the seed's before the choice existed.
     #[serde(default = "seed_integrator")]
     pub integrator: String,
@@ -165,6 +168,7 @@ impl Manifest {
             kernel: scene.solver.kernel.word().to_string(),
             density_diffusion: scene.solver.diffusion.word().to_string(),
             diffusion_delta: scene.solver.diffusion.delta(),
+            artificial_viscosity: Some(scene.solver.artificial_viscosity).filter(|&alpha| alpha > 0.0),
             integrator: scene.solver.integrator.word().to_string(),
             sound_speed_m_per_s: scene.fluid.sound_speed,
             boundary: plugin_record(&scene.solver.boundary),

@@ -10,13 +10,16 @@ use crate::scene::{DensityDiffusion, Integrator, KernelChoice};
 use sphwave_core::units::Dim;
 
 /// The keys of `solver { ... }` this file reads.
-pub const SCHEME_KEYS: [&str; 5] = ["scheme", "kernel", "density_diffusion", "delta", "integrator"];
+pub const SCHEME_KEYS: [&str; 6] =
+    ["scheme", "kernel", "density_diffusion", "delta", "artificial_viscosity", "integrator"];
 
 /// What a scene's step is made of, besides its boundary model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SchemeChoices {
     pub kernel: KernelChoice,
     pub diffusion: DensityDiffusion,
+    /// α of Monaghan's artificial viscosity (0: none).
+    pub artificial_viscosity: f64,
     pub integrator: Integrator,
 }
 
@@ -28,6 +31,7 @@ const PRESETS: [(&str, SchemeChoices); 2] = [
         SchemeChoices {
             kernel: KernelChoice::CubicSpline,
             diffusion: DensityDiffusion::None,
+            artificial_viscosity: 0.0,
             integrator: Integrator::PredictorCorrector,
         },
     ),
@@ -38,6 +42,7 @@ const PRESETS: [(&str, SchemeChoices); 2] = [
         SchemeChoices {
             kernel: KernelChoice::WendlandC2,
             diffusion: DensityDiffusion::Fourtakas { delta: DensityDiffusion::USUAL_DELTA },
+            artificial_viscosity: 0.0,
             integrator: Integrator::Symplectic,
         },
     ),
@@ -96,6 +101,24 @@ pub fn lower_scheme(cx: &mut Cx, f: &Fields) -> Option<SchemeChoices> {
         );
         ok = false;
     }
+    if let Some(v) = f.get("artificial_viscosity") {
+        match lower_alpha(cx, v) {
+            Some(alpha) if alpha > 0.0 && choices.diffusion == DensityDiffusion::None => {
+                cx.fail::<()>(
+                    Diagnostic::error(
+                        DiagnosticKind::InvalidValue,
+                        v.span,
+                        "`artificial_viscosity` is the momentum half of δ-SPH, which this scheme does not have \
+                         (no density diffusion)",
+                    )
+                    .with_hint("add `density_diffusion = fourtakas` (or write `scheme = delta_sph`)"),
+                );
+                ok = false;
+            }
+            Some(alpha) => choices.artificial_viscosity = alpha,
+            None => ok = false,
+        }
+    }
     if choices.integrator == Integrator::Symplectic && choices.diffusion == DensityDiffusion::None {
         warn_undamped(cx, f);
     }
@@ -118,6 +141,23 @@ fn warn_undamped(cx: &mut Cx, f: &Fields) {
         )
         .with_hint("add `density_diffusion = fourtakas`, or use `integrator = predictor_corrector`"),
     );
+}
+
+/// α: a plain number in [0, 1]. δ-SPH codes use 0.01–0.1 (Marrone et al. 2011: 0.01–0.05;
+/// DualSPHysics's dam breaks: 0.01–0.1); past 1 it is a viscosity no water has.
+fn lower_alpha(cx: &mut Cx, v: &Value) -> Option<f64> {
+    let alpha = cx.quantity(v, "artificial_viscosity", Dim::NONE)?;
+    if !(0.0..=1.0).contains(&alpha) {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                v.span,
+                format!("`artificial_viscosity` = {alpha} is not from 0 to 1"),
+            )
+            .with_hint("δ-SPH uses α from 0.01 to 0.1 (write `artificial_viscosity = 0.01`)"),
+        );
+    }
+    Some(alpha)
 }
 
 /// δ: a plain number in (0, 1]. Past 1 the diffusion's own time-step bound (δ h c0 below

@@ -60,6 +60,7 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
         smoothing_length: smoothing_length?,
         kernel: scheme?.kernel,
         diffusion: scheme?.diffusion,
+        artificial_viscosity: scheme?.artificial_viscosity,
         integrator: scheme?.integrator,
         cfl: cfl?,
         end_time: end_time?,
