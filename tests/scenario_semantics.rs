@@ -414,14 +414,18 @@ fn the_kernel_is_a_word_of_two_and_a_misspelt_one_points_at_the_right_one() {
     let typo = BASE.replacen("  spacing = $dp\n", "  spacing = $dp\n  kernel = wendlnd\n", 1);
     let found = findings_with_hints(&typo);
     let (kind, line, _, severity, message, hints) = found.first().expect("an error").clone();
-    assert_eq!((kind, severity, line), (K::InvalidValue, Severity::Error, 60), "{found:?}");
+    assert_eq!((kind, severity, line), (K::InvalidValue, Severity::Error, 62), "{found:?}");
     assert!(message.contains("`wendlnd`") && hints.iter().any(|h| h.contains("`wendland`")), "{found:?}");
 }
 
 #[test]
 fn a_scheme_preset_sets_its_choices_and_a_key_beside_it_changes_one() {
     use sphwave::scene::{DensityDiffusion, Integrator, KernelChoice};
-    let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
+    // The scenario's own `artificial_viscosity = $artificial_viscosity` (the line after `scheme`)
+    // goes, so that a test can write its own.
+    let solver_with = |text: &str| {
+        BASE.replacen("  scheme = $scheme", text, 1).replacen("  artificial_viscosity = $artificial_viscosity\n", "", 1)
+    };
     let scene_of = |text: &str| {
         let checked = check_scenario("case.wave", text.as_bytes(), &options(), &catalog());
         checked.scene.unwrap_or_else(|| panic!("{:?}", checked.diagnostics))
@@ -456,10 +460,12 @@ fn a_scheme_preset_sets_its_choices_and_a_key_beside_it_changes_one() {
 
 #[test]
 fn artificial_viscosity_needs_a_diffusion_and_lies_between_0_and_1() {
-    let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
+    let solver_with = |text: &str| {
+        BASE.replacen("  scheme = $scheme", text, 1).replacen("  artificial_viscosity = $artificial_viscosity\n", "", 1)
+    };
     let first = |text: &str| findings_with_hints(text).into_iter().find(|f| f.3 == Severity::Error).expect("an error");
     let (kind, line, _, _, message, hints) = first(&solver_with("  artificial_viscosity = 0.01"));
-    assert_eq!((kind, line), (K::InvalidValue, 60));
+    assert_eq!((kind, line), (K::InvalidValue, 62));
     assert!(
         message.contains("momentum half of δ-SPH") && hints.iter().any(|h| h.contains("density_diffusion = fourtakas")),
         "{message} {hints:?}"
@@ -477,10 +483,10 @@ fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
     let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
     let first = |text: &str| findings_with_hints(text).into_iter().find(|f| f.3 == Severity::Error).expect("an error");
     let (kind, line, _, _, message, hints) = first(&solver_with("  scheme = delta_sp"));
-    assert_eq!((kind, line), (K::InvalidValue, 60));
+    assert_eq!((kind, line), (K::InvalidValue, 62));
     assert!(message.contains("`delta_sp`") && hints.iter().any(|h| h.contains("`delta_sph`")), "{message} {hints:?}");
     let (kind, line, _, _, message, hints) = first(&solver_with("  delta = 0.1"));
-    assert_eq!((kind, line), (K::InvalidValue, 60));
+    assert_eq!((kind, line), (K::InvalidValue, 62));
     assert!(
         message.contains("`delta`") && hints.iter().any(|h| h.contains("density_diffusion = fourtakas")),
         "{hints:?}"
@@ -492,6 +498,6 @@ fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
     // The one combination that is valid but fails in use: a warning, at the integrator.
     let found = findings_with_hints(&solver_with("  integrator = symplectic"));
     let warning = found.iter().find(|f| f.3 == Severity::Warning && f.4.contains("symplectic")).expect("a warning");
-    assert_eq!(warning.1, 60);
+    assert_eq!(warning.1, 62);
     assert!(warning.5.iter().any(|h| h.contains("density_diffusion = fourtakas")), "{found:?}");
 }

@@ -110,7 +110,7 @@ fn a_plane_off_the_tank_face_or_a_wall_model_as_its_model_is_refused_in_words() 
     assert!(first_error(&upright).contains("stand upright"), "{}", first_error(&upright));
     // `mirror` was a plugin once; it is no wall model now, nor any plugin.
     let as_wall = half.replace("boundary = $boundary", "boundary = mirror");
-    assert!(first_error(&as_wall).contains("available: dynamic, repulsive"), "{}", first_error(&as_wall));
+    assert!(first_error(&as_wall).contains("available: dynamic, mdbc, repulsive"), "{}", first_error(&as_wall));
 }
 
 #[test]
