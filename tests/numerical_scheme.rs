@@ -81,19 +81,7 @@ fn still_water(settings: &str) -> StillWater {
 /// In 2D (the 3D tank at 10 mm passes too, at ten times the cost: 60 s of the test suite).
 #[test]
 fn the_delta_sph_scheme_holds_a_still_tank_in_hydrostatic_balance() {
-    let text = format!(
-        r#"
-dimension 2
-param dp = 10 mm
-param boundary = dynamic
-param viscosity = 0.001 Pa*s
-fluid water {{ density = 1000 kg/m^3  viscosity = $viscosity  sound_speed = 10 x max_speed  eos = tait }}
-plugin dynamic {{ layers = 4 }}
-tank {{ min = (0, 0) m  max = (0.2, 0.25) m  top = closed }}
-water pool {{ min = (0, 0) m  max = (0.2, {DEPTH}) m }}
-solver {{ scheme = delta_sph  spacing = $dp  end_time = 1 s  gravity = (0, -9.81) m/s^2  boundary = $boundary }}
-"#
-    );
+    let text = common::scenes::still_tank_2d(DEPTH, 4, "delta_sph");
     let points = HydrostaticPoints { column: Vector3::new(0.1, 0.0, 0.0), depth: DEPTH };
     hydrostatic_balance(&text, "dynamic", points);
 }

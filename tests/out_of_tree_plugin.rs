@@ -3,20 +3,9 @@
 
 mod common;
 
-use sphwave::plugin::{available, EosPlugin, PluginEnv, PluginErrorKind, PluginSearch, Role};
+use common::plugin_env::env;
+use sphwave::plugin::{available, EosPlugin, PluginErrorKind, PluginSearch, Role};
 use sphwave::scene::{PluginChoice, PluginSetting, PluginValue};
-
-fn env() -> PluginEnv {
-    PluginEnv {
-        density: 1000.0,
-        sound_speed: 24.26,
-        spacing: 0.01,
-        smoothing_length: 0.013,
-        viscosity: 1e-3,
-        dimension: 3,
-        gravity: [0.0, 0.0, -9.81],
-    }
-}
 
 fn stiffened(settings: &[(&str, f64)]) -> PluginChoice {
     PluginChoice {

@@ -3,28 +3,11 @@
 
 mod common;
 
-use sphwave::plugin::{
-    available, BoundaryPlugin, EosPlugin, PluginEnv, PluginError, PluginErrorKind, PluginSearch, Role,
-};
+use sphwave::plugin::{available, BoundaryPlugin, EosPlugin, PluginError, PluginErrorKind, PluginSearch, Role};
 use sphwave::scene::{BoundaryLayout, PluginChoice, PluginSetting, PluginValue};
 use sphwave::solver::GhostSamples;
 
-const RHO0: f64 = 1000.0;
-const CS: f64 = 24.26;
-const DP: f64 = 0.01;
-const H: f64 = 0.013;
-
-fn env() -> PluginEnv {
-    PluginEnv {
-        density: RHO0,
-        sound_speed: CS,
-        spacing: DP,
-        smoothing_length: H,
-        viscosity: 1e-3,
-        dimension: 3,
-        gravity: [0.0, 0.0, -9.81],
-    }
-}
+use common::plugin_env::{env, CS, DP, H, RHO0};
 
 fn choice(name: &str, settings: &[(&str, PluginValue)]) -> PluginChoice {
     PluginChoice {

@@ -15,19 +15,7 @@ use sphwave::scene::BuildOptions;
 const DAM_BREAK: &str = include_str!("../scenarios/dam_break_2d.wave");
 
 fn still_tank_2d(depth: f64) -> String {
-    format!(
-        r#"
-dimension 2
-param dp = 10 mm
-param boundary = dynamic
-param viscosity = 0.001 Pa*s
-fluid water {{ density = 1000 kg/m^3  viscosity = $viscosity  sound_speed = 10 x max_speed  eos = tait }}
-plugin dynamic {{ layers = 3 }}
-tank {{ min = (0, 0) m  max = (0.2, 0.25) m  top = closed }}
-water pool {{ min = (0, 0) m  max = (0.2, {depth}) m }}
-solver {{ spacing = $dp  end_time = 1 s  gravity = (0, -9.81) m/s^2  boundary = $boundary }}
-"#
-    )
+    common::scenes::still_tank_2d(depth, 3, "seed")
 }
 
 #[test]

@@ -97,6 +97,7 @@ pub fn build_c_plugins() -> PathBuf {
 
 pub mod frames;
 pub mod hydrostatic;
+pub mod plugin_env;
 pub mod scenes;
 
 /// Run the `sphwave` binary of this build in the repository root and collect its output.

@@ -64,3 +64,22 @@ solver {{ spacing = $dp  end_time = 1 s  boundary = $boundary }}
 "#
     )
 }
+
+/// A closed 2D tank of still water, `depth` deep, 0.2 m wide, 10 mm spacing, `layers` of dynamic
+/// wall, and `scheme` (`seed`, `delta_sph`) in its solver block; `boundary` and `viscosity` are
+/// parameters.
+pub fn still_tank_2d(depth: f64, layers: usize, scheme: &str) -> String {
+    format!(
+        r#"
+dimension 2
+param dp = 10 mm
+param boundary = dynamic
+param viscosity = 0.001 Pa*s
+fluid water {{ density = 1000 kg/m^3  viscosity = $viscosity  sound_speed = 10 x max_speed  eos = tait }}
+plugin dynamic {{ layers = {layers} }}
+tank {{ min = (0, 0) m  max = (0.2, 0.25) m  top = closed }}
+water pool {{ min = (0, 0) m  max = (0.2, {depth}) m }}
+solver {{ scheme = {scheme}  spacing = $dp  end_time = 1 s  gravity = (0, -9.81) m/s^2  boundary = $boundary }}
+"#
+    )
+}
