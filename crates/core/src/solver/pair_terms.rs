@@ -101,7 +101,7 @@ pub trait DiffusionTerm<T>: Copy + Send + Sync {
 /// approaching particles (v_ab·r_ab < 0), 0 for receding ones; ρ̄_ab = (ρ_a + ρ_b) / 2.
 #[derive(Debug, Clone, Copy)]
 pub struct ArtificialViscosity<T> {
-    /// α c0 h; 0 turns the term off.
+    /// 2 α c0 h (the 2 of 1/ρ̄ = 2/(ρ_a + ρ_b)); 0 turns the term off.
     coefficient: T,
     /// η² = 0.01 h².
     eta2: T,
@@ -109,7 +109,7 @@ pub struct ArtificialViscosity<T> {
 
 impl<T: PairScalar> ArtificialViscosity<T> {
     pub fn new(ph: &Physics) -> Self {
-        ArtificialViscosity { coefficient: T::of(ph.artificial_viscosity), eta2: T::of(ph.eta2) }
+        ArtificialViscosity { coefficient: T::of(2.0 * ph.artificial_viscosity), eta2: T::of(ph.eta2) }
     }
 
     /// `pi` plus the pair's artificial viscosity.
@@ -117,7 +117,7 @@ impl<T: PairScalar> ArtificialViscosity<T> {
     pub fn add(&self, pi: T, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
         let zero = T::of(0.0);
         if self.coefficient > zero && v_dot_r < zero {
-            pi - self.coefficient * v_dot_r * T::of(2.0) / ((rho_a + rho_b) * (r2 + self.eta2))
+            pi - self.coefficient * v_dot_r / ((rho_a + rho_b) * (r2 + self.eta2))
         } else {
             pi
         }
@@ -278,13 +278,13 @@ mod tests {
 
     #[test]
     fn artificial_viscosity_damps_approaching_pairs_only() {
-        // α c h = 0.01 × 20 m/s × 0.02 m; v·r = −1e-3 m²/s at r² = 1e-4 m², ρ = 1000 kg/m³.
-        let a = alpha(0.01 * 20.0 * 0.02);
+        // 2 α c h with α c h = 0.01 × 20 m/s × 0.02 m; v·r = −1e-3 m²/s at r² = 1e-4 m², ρ = 1000 kg/m³.
+        let a = alpha(2.0 * 0.01 * 20.0 * 0.02);
         let pi = a.add(0.0, -1e-3, 1000.0, 1000.0, 1e-4);
         let expected = 0.004 * 1e-3 / (1000.0 * (1e-4 + 1e-6));
         assert!((pi - expected).abs() < 1e-15 * expected.abs().max(1.0) && pi > 0.0, "{pi} against {expected}");
         // Receding pairs and a zero coefficient leave the laminar Π exactly as it was.
-        for (coefficient, v_dot_r) in [(0.004, 1e-3), (0.004, 0.0), (0.0, -1e-3)] {
+        for (coefficient, v_dot_r) in [(0.008, 1e-3), (0.008, 0.0), (0.0, -1e-3)] {
             let laminar = -0.0_f64;
             let out = alpha(coefficient).add(laminar, v_dot_r, 1000.0, 1000.0, 1e-4);
             assert_eq!(out.to_bits(), laminar.to_bits(), "α c h = {coefficient}, v·r = {v_dot_r}");

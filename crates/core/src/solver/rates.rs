@@ -12,7 +12,7 @@
 
 use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
-use super::pair_terms::{DiffusionTerm, PairTerms, SceneDiffusion};
+use super::pair_terms::{ArtificialViscosity, PairTerms};
 use super::physics::Physics;
 use super::state::{is_own, BoundaryState, FluidState};
 use crate::kernel::{Kernel, SmoothingKernel};
@@ -175,8 +175,8 @@ fn chunk_wall_rates<K: SmoothingKernel>(
     let radius2 = radius * radius;
     let m = ph.mass;
     let terms = PairTerms::<Real>::new(ph);
-    // Without density diffusion (the seed's scheme) it adds nothing and `pi` is untouched.
-    let dissipation = SceneDiffusion::<Real>::new(ph);
+    // Zero without density diffusion (the seed's scheme): `pi` is then untouched.
+    let artificial = ArtificialViscosity::<Real>::new(ph);
     let b = inputs.boundary;
     let traits = inputs.wall_traits;
     let wall_reach = traits.force_range * kernel.h();
@@ -213,7 +213,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
                 let vak = va - widen(&b.velocity(k));
                 let v_dot_r = vak.dot(&rak);
                 let rho_k = b.density(k);
-                let pi = dissipation.viscosity(terms.viscosity(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);
+                let pi = artificial.add(terms.viscosity(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);
                 let mut coef = pi;
                 if traits.joins_sums {
                     let term = terms.continuity(v_dot_r, g);
