@@ -41,6 +41,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
         diffusion: Default::default(),
         artificial_viscosity: 0.0,
         integrator: Default::default(),
+        viscous_term: Default::default(),
         cfl: 0.3,
         end_time: 1.0,
         gravity: Vec3::new(0.0, 0.0, -9.81),

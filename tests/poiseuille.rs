@@ -11,8 +11,18 @@
 //! against u_max = 12.5 mm/s: the largest profile error is 18 % and 13 % at 5 mm (15 % and 9.5 %
 //! at 2.5 mm). The calibration does not converge to 1 with resolution: on a lattice at these
 //! h/Δp the sums fall short of the continuum integrals the ξ = d + 2 argument takes (Cleary's
-//! 2D calibration, ξ = 4.963 rather than 4, is the same effect, measured for his kernel). So
-//! issue 17's "within 2 %" is not met with ξ = d + 2; these tests pin what the term does.
+//! 2D calibration, ξ = 4.963 rather than 4, is the same effect, measured for his kernel). The
+//! lattice sums say as much: on a square lattice Σ x² z² W'/r³ is 0.870 (cubic, 1.3 Δp) and
+//! 0.959 (Wendland, 2 Δp) of its continuum integral. So ξ = d + 2 cannot meet issue 17's
+//! "within 2 %"; these tests pin what the seed's term does.
+//!
+//! Morris et al.'s form (`viscous_term = morris`) sums Σ W' z²/r instead, 1.011 and 0.999 of
+//! its integral on the same lattices, and with their no-slip wall (the wall particles' velocity
+//! extrapolated to zero at the surface, `rates.rs`) the profile is within 2 %. Measured:
+//!   cubic spline: ν_eff/ν = 0.997 (5 mm), 0.999 (2.5 mm); worst row 1.07 %, 0.68 % of u_max
+//!   Wendland C2:  ν_eff/ν = 0.981 (5 mm), 0.984 (2.5 mm); worst row 0.97 %, 1.43 % of u_max
+//! Without the no-slip wall (β = 1) the same form slips by 0.88 / 1.14 mm/s at 5 mm (worst
+//! 8.4 % / 11.5 %), and with Morris's cap of β at 1.5 by 0.26 / 0.40 mm/s (2.5 % / 4.6 %).
 
 mod common;
 
@@ -137,4 +147,20 @@ fn a_periodic_tank_is_refused_where_its_walls_could_not_repeat() {
     assert!(errors(&repulsive).iter().any(|m| m.contains("join the sums")), "{:?}", errors(&repulsive));
     let obstacle = channel("") + "obstacle pile { min = (0.02, 0.0) m  max = (0.03, 0.02) m }\n";
     assert!(errors(&obstacle).iter().any(|m| m.contains("no obstacle")), "{:?}", errors(&obstacle));
+}
+
+#[test]
+fn poiseuille_flow_with_morris_term_and_the_cubic_spline_is_within_two_percent() {
+    let p = steady_profile("kernel = cubic_spline  viscous_term = morris");
+    assert!((0.985..1.015).contains(&p.viscosity), "ν_eff / ν = {}", p.viscosity);
+    assert!(p.slip.abs() < 0.02, "slip {}", p.slip);
+    assert!(p.worst < 0.02, "{}", p.worst);
+}
+
+#[test]
+fn poiseuille_flow_with_morris_term_and_the_wendland_kernel_is_within_two_percent() {
+    let p = steady_profile("kernel = wendland  viscous_term = morris");
+    assert!((0.97..1.01).contains(&p.viscosity), "ν_eff / ν = {}", p.viscosity);
+    assert!(p.slip.abs() < 0.02, "slip {}", p.slip);
+    assert!(p.worst < 0.02, "{}", p.worst);
 }

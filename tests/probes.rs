@@ -59,6 +59,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             diffusion: Default::default(),
             artificial_viscosity: 0.0,
             integrator: Default::default(),
+            viscous_term: Default::default(),
             cfl: 0.3,
             end_time: 1.0,
             gravity: Vec3::new(0.0, 0.0, -G),

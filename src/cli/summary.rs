@@ -62,9 +62,10 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
         diffusion += &format!(", artificial viscosity alpha = {}", s.artificial_viscosity);
     }
     println!(
-        "scheme    kernel {}, density diffusion {diffusion}, integrator {}, boundary {}",
+        "scheme    kernel {}, density diffusion {diffusion}, integrator {}, viscous term {}, boundary {}",
         s.kernel.word(),
         s.integrator.word(),
+        s.viscous_term.word(),
         plugin(&s.boundary)
     );
     for (id, g) in scene.gates() {

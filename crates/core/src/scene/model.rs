@@ -211,6 +211,8 @@ pub struct SolverSettings {
     pub artificial_viscosity: Real,
     /// The time integrator (`integrator`; the seed's predictor–corrector unless written).
     pub integrator: Integrator,
+    /// The form of the laminar viscous term (`viscous_term`; the seed's eq. (6) unless written).
+    pub viscous_term: ViscousTerm,
     /// Courant factor of the time step.
     pub cfl: Real,
     pub end_time: Real,
@@ -307,6 +309,31 @@ impl Integrator {
         match self {
             Integrator::PredictorCorrector => "predictor_corrector",
             Integrator::Symplectic => "symplectic",
+        }
+    }
+}
+
+/// The SPH form of the laminar viscous term μ∇²v.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ViscousTerm {
+    /// The seed's eq. (6) (Cleary 1998): Π_ab ∝ ξ (v_ab·r_ab), a force along r_ab, with
+    /// ξ = d + 2. On a lattice its sums fall short of the continuum integral behind ξ: plane
+    /// Poiseuille flow measures ν_eff/ν = 0.886 with the cubic spline at h = 1.3 Δp and 0.949
+    /// with Wendland C2 at h = 2 Δp (`tests/poiseuille.rs`).
+    #[default]
+    Cleary,
+    /// Morris et al. (1997): (μ_a + μ_b)/(ρ_a ρ_b) (r_ab·∇W)/(r² + η²) v_ab, a force along
+    /// v_ab (the laminar term of DualSPHysics, as Lo & Shao 2002 write it). Its lattice sum
+    /// is within 1 % of the continuum one for both kernels at their usual h.
+    Morris,
+}
+
+impl ViscousTerm {
+    /// The word a scenario writes for it.
+    pub fn word(self) -> &'static str {
+        match self {
+            ViscousTerm::Cleary => "cleary",
+            ViscousTerm::Morris => "morris",
         }
     }
 }

@@ -12,7 +12,7 @@
 //! reservoir is 13 cells long). The order of the additions is fixed by the blocks, not by the
 //! threads: the sums do not depend on the thread count.
 
-use super::pair_terms::{with_diffusion, DiffusionTerm, DiffusionVisitor, PairTerms};
+use super::pair_terms::{with_pair_models, DiffusionTerm, LaminarTerm, PairModelVisitor, PairTerms};
 use super::physics::Physics;
 use crate::kernel::{CubicSpline, Kernel, WendlandC2};
 use crate::math::{widen, Stored, StoredVec3};
@@ -62,15 +62,15 @@ impl Sums {
 pub fn fluid_pair_sums(input: &PairInputs, acc: &mut [StoredVec3], drho: &mut [Stored]) -> u64 {
     match input.physics.kernel {
         Kernel::CubicSpline(k) => {
-            with_diffusion(input.physics, PairPass { kernel: StoredCubic::new(&k), input, acc, drho })
+            with_pair_models(input.physics, PairPass { kernel: StoredCubic::new(&k), input, acc, drho })
         }
         Kernel::WendlandC2(k) => {
-            with_diffusion(input.physics, PairPass { kernel: StoredWendland::new(&k), input, acc, drho })
+            with_pair_models(input.physics, PairPass { kernel: StoredWendland::new(&k), input, acc, drho })
         }
     }
 }
 
-/// The pass with its kernel chosen, waiting for its diffusion model.
+/// The pass with its kernel chosen, waiting for its diffusion model and laminar form.
 struct PairPass<'a, 'b, K> {
     kernel: K,
     input: &'a PairInputs<'b>,
@@ -78,15 +78,16 @@ struct PairPass<'a, 'b, K> {
     drho: &'a mut [Stored],
 }
 
-impl<K: StoredKernel> DiffusionVisitor<Stored, u64> for PairPass<'_, '_, K> {
-    fn visit<D: DiffusionTerm<Stored>>(self, diffusion: D) -> u64 {
-        pair_sums_with(self.kernel, diffusion, self.input, self.acc, self.drho)
+impl<K: StoredKernel> PairModelVisitor<Stored, u64> for PairPass<'_, '_, K> {
+    fn visit<D: DiffusionTerm<Stored>, L: LaminarTerm<Stored>>(self, diffusion: D, laminar: L) -> u64 {
+        pair_sums_with(self.kernel, diffusion, laminar, self.input, self.acc, self.drho)
     }
 }
 
-fn pair_sums_with<K: StoredKernel, D: DiffusionTerm<Stored>>(
+fn pair_sums_with<K: StoredKernel, D: DiffusionTerm<Stored>, L: LaminarTerm<Stored>>(
     kernel: K,
     diffusion: D,
+    laminar: L,
     input: &PairInputs,
     acc: &mut [StoredVec3],
     drho: &mut [Stored],
@@ -113,7 +114,7 @@ fn pair_sums_with<K: StoredKernel, D: DiffusionTerm<Stored>>(
             .map(|_| {
                 let mut pairs = 0;
                 while let Some(block) = blocks.get(next.fetch_add(1, Ordering::Relaxed)) {
-                    pairs += block_pairs(kernel, diffusion, input, block.clone(), &sums);
+                    pairs += block_pairs(kernel, diffusion, laminar, input, block.clone(), &sums);
                 }
                 pairs
             })
@@ -189,9 +190,10 @@ impl StoredKernel for StoredWendland {
 /// All forward pairs of the particles in one block (a sorted range). Arithmetic in `Stored`: the
 /// operands are stored so, and a pair's terms need no more than its inputs carry (the pair test
 /// checks the sums against an f64 evaluation).
-fn block_pairs<K: StoredKernel, D: DiffusionTerm<Stored>>(
+fn block_pairs<K: StoredKernel, D: DiffusionTerm<Stored>, L: LaminarTerm<Stored>>(
     kernel: K,
     diffusion: D,
+    laminar: L,
     input: &PairInputs,
     block: Range<usize>,
     sums: &Sums,
@@ -225,12 +227,16 @@ fn block_pairs<K: StoredKernel, D: DiffusionTerm<Stored>>(
             let rab = ra - pos[j];
             let r2 = rab.norm_squared();
             let g = kernel.grad_over_r(r2.sqrt());
-            let v_dot_r = (va - vel[j]).dot(&rab);
+            let vab = va - vel[j];
+            let v_dot_r = vab.dot(&rab);
             let dd = terms.continuity(v_dot_r, g);
             let (mut dd_a, mut dd_b) = (dd, dd);
             diffusion.add(rho_a, rho[j], &rab, g, &mut dd_a, &mut dd_b);
-            let pi = diffusion.viscosity(terms.viscosity(v_dot_r, rho_a, rho[j], r2), v_dot_r, rho_a, rho[j], r2);
-            let fa = rab * terms.momentum(pterm_a + pterm[j] + pi, g);
+            let pi = diffusion.viscosity(laminar.along_r(v_dot_r, rho_a, rho[j], r2), v_dot_r, rho_a, rho[j], r2);
+            let mut fa = rab * terms.momentum(pterm_a + pterm[j] + pi, g);
+            if let Some(along_v) = laminar.along_v(&vab, rho_a, rho[j], r2, g) {
+                fa += along_v;
+            }
             f -= fa;
             d += dd_a;
             sums.add(j, fa, dd_b);
@@ -245,7 +251,7 @@ fn block_pairs<K: StoredKernel, D: DiffusionTerm<Stored>>(
 mod tests {
     use super::*;
     use crate::math::{narrow, Aabb, Real, Vec3};
-    use crate::scene::DensityDiffusion;
+    use crate::scene::{DensityDiffusion, ViscousTerm};
 
     /// A jittered lattice of 20 × 12 × 10 particles with random velocities and densities (and
     /// one far outside the grid's domain, clamped into a border cell), sorted into its grid.
@@ -298,6 +304,7 @@ mod tests {
             kernel: Kernel::CubicSpline(CubicSpline::new(h, 3)),
             diffusion: DensityDiffusion::None,
             gravity: Vec3::zeros(),
+            viscous_term: ViscousTerm::Cleary,
             viscous_coefficient: 5.0 * 2.0 * 0.01,
             eta2: 0.01 * h * h,
             artificial_viscosity: 0.0,
@@ -337,6 +344,18 @@ mod tests {
         assert_pair_sums_are_the_brute_sums(&c);
     }
 
+    #[test]
+    fn with_morris_viscous_term_the_pair_sums_take_it_along_the_relative_velocity() {
+        let mut c = cloud();
+        c.physics.viscous_term = ViscousTerm::Morris;
+        // A viscosity large enough for the term to matter beside the pressure: μ = 10 Pa s.
+        c.physics.viscous_coefficient = 2.0 * 10.0;
+        assert_pair_sums_are_the_brute_sums(&c);
+        c.physics.diffusion = DensityDiffusion::Molteni { delta: 0.1 };
+        c.physics.artificial_viscosity = 0.05 * c.physics.sound_speed * c.physics.kernel.h();
+        assert_pair_sums_are_the_brute_sums(&c);
+    }
+
     /// Eqs. (3) and (5) per pair over every neighbour, with the diffusion of `brute_diffusion`
     /// and Monaghan's artificial viscosity where the cloud's physics has them.
     fn assert_pair_sums_are_the_brute_sums(c: &Cloud) {
@@ -361,13 +380,22 @@ mod tests {
                 let r2 = rab.norm_squared();
                 brute_pairs += 1;
                 let g = ph.kernel.grad_over_r(r2.sqrt());
-                let v_dot_r = (vel[a] - vel[b]).dot(&rab);
+                let vab = vel[a] - vel[b];
+                let v_dot_r = vab.dot(&rab);
                 d += m * v_dot_r * g;
-                let mut pi = -ph.viscous_coefficient * v_dot_r / (rho[a] * rho[b] * (r2 + ph.eta2));
+                let (mut pi, mut along_v) = match ph.viscous_term {
+                    ViscousTerm::Cleary => {
+                        (-ph.viscous_coefficient * v_dot_r / (rho[a] * rho[b] * (r2 + ph.eta2)), Vec3::zeros())
+                    }
+                    // Morris et al.: a gains m (μa + μb)/(ρa ρb) (r·∇W)/(r² + η²) v_ab.
+                    ViscousTerm::Morris => {
+                        (0.0, vab * (m * ph.viscous_coefficient * r2 * g / (rho[a] * rho[b] * (r2 + ph.eta2))))
+                    }
+                };
                 if v_dot_r < 0.0 {
                     pi -= ph.artificial_viscosity * v_dot_r / ((rho[a] + rho[b]) / 2.0 * (r2 + ph.eta2));
                 }
-                let term = rab * (m * (pterm[a] + pterm[b] + pi) * g);
+                let term = rab * (m * (pterm[a] + pterm[b] + pi) * g) - along_v;
                 f -= term;
                 f_scale = Real::max(f_scale, term.norm());
                 d_scale = Real::max(d_scale, (m * v_dot_r * g).abs());

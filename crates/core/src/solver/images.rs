@@ -9,7 +9,7 @@
 //! Work items are fixed chunks of the particles near a plane, reduced in chunk order: the sums do
 //! not depend on the number of threads.
 
-use super::pair_terms::{DiffusionTerm, PairTerms, SceneDiffusion};
+use super::pair_terms::{DiffusionTerm, LaminarTerm, PairTerms, SceneDiffusion, SceneLaminar};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
@@ -107,6 +107,7 @@ fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Phys
     let radius = kernel.radius();
     let terms = PairTerms::<Real>::new(ph);
     let diffusion = SceneDiffusion::<Real>::new(ph);
+    let laminar = SceneLaminar::<Real>::new(ph);
     let centres: Vec<Vec3> = chunk.iter().map(|&a| widen(&f.pos_pred[a])).collect();
     let pairs = image_neighbours(&centres, &f.pos_pred, grid, radius, plane);
     let bs: Vec<Vec3> = pairs.iter().map(|&(_, b)| widen(&f.pos_pred[b])).collect();
@@ -118,11 +119,15 @@ fn fluid_chunk_terms(chunk: &[usize], f: &FluidState, grid: &CellGrid, ph: &Phys
         let rab = centres[local] - image_pos[n];
         let r2 = rab.norm_squared();
         let g = kernel.grad_over_r(r2.sqrt());
-        let v_dot_r = (widen(&f.vel_pred[a]) - image_vel[n]).dot(&rab);
+        let vab = widen(&f.vel_pred[a]) - image_vel[n];
+        let v_dot_r = vab.dot(&rab);
         let (rho_a, rho_b) = (f.rho_pred[a] as Real, f.rho_pred[b] as Real);
-        let pi = diffusion.viscosity(terms.viscosity(v_dot_r, rho_a, rho_b, r2), v_dot_r, rho_a, rho_b, r2);
+        let pi = diffusion.viscosity(laminar.along_r(v_dot_r, rho_a, rho_b, r2), v_dot_r, rho_a, rho_b, r2);
         let coef = f.pressure_term[a] as Real + f.pressure_term[b] as Real + pi;
         adds[local].1 -= rab * terms.momentum(coef, g);
+        if let Some(along_v) = laminar.along_v(&vab, rho_a, rho_b, r2, g) {
+            adds[local].1 -= along_v;
+        }
         // One-sided: the image's own share (`_to_image`) belongs to no particle here.
         let (mut d, mut _to_image) = (terms.continuity(v_dot_r, g), 0.0);
         diffusion.add(rho_a, rho_b, &rab, g, &mut d, &mut _to_image);

@@ -1,6 +1,7 @@
 //! The terms of one particle pair, the one place the pair formulas are written: the seed's
-//! artificial viscosity Π_ab (eq. 6), continuity term (eq. 3) and momentum factor (eq. 5), and
-//! the density diffusion of δ-SPH (`DiffusionTerm`: none, Molteni–Colagrossi, Fourtakas). The fluid pass (`fluid_pairs.rs`, in `Stored`), the wall pass (`rates.rs`) and the
+//! continuity term (eq. 3) and momentum factor (eq. 5), the laminar viscous term
+//! (`LaminarTerm`: the seed's Π_ab of eq. 6, or Morris et al.'s form), and the density diffusion
+//! of δ-SPH (`DiffusionTerm`: none, Molteni–Colagrossi, Fourtakas). The fluid pass (`fluid_pairs.rs`, in `Stored`), the wall pass (`rates.rs`) and the
 //! image passes (`images.rs`, in `Real`) all call these, generic over the precision, so a scheme
 //! changes them here once; each call is inlined, so nothing inside a pair loop asks "which
 //! precision" or "which option" at run time.
@@ -11,7 +12,7 @@ use nalgebra::{Scalar, Vector3};
 
 use super::physics::Physics;
 use crate::math::Real;
-use crate::scene::DensityDiffusion;
+use crate::scene::{DensityDiffusion, ViscousTerm};
 
 /// The float types the pair terms are taken in.
 pub trait PairScalar:
@@ -74,6 +75,112 @@ impl<T: PairScalar> PairTerms<T> {
     #[inline(always)]
     pub fn momentum(&self, coefficient: T, g: T) -> T {
         self.mass * coefficient * g
+    }
+}
+
+/// The laminar viscous term of one pair, in the scene's form (`ViscousTerm`), compiled into the
+/// pair loop per form.
+pub trait LaminarTerm<T>: Copy + Send + Sync {
+    /// Its part along r_ab, a Π_ab added to the pressure terms (0 for a form along v_ab).
+    fn along_r(&self, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T;
+
+    /// Its part along v_ab = v_a − v_b: what particle a loses (b gains it); `None` for a form
+    /// along r_ab alone, so the seed's loop is left as it was. `g` = ∇W/r of the pair.
+    fn along_v(&self, vab: &Vector3<T>, rho_a: T, rho_b: T, r2: T, g: T) -> Option<Vector3<T>>;
+}
+
+/// The seed's eq. (6): Π_ab = −ξ 2μ (v_ab·r_ab) / (ρ_a ρ_b (r² + η²)).
+#[derive(Debug, Clone, Copy)]
+pub struct ClearyViscosity<T>(PairTerms<T>);
+
+impl<T: PairScalar> ClearyViscosity<T> {
+    pub fn new(ph: &Physics) -> Self {
+        ClearyViscosity(PairTerms::new(ph))
+    }
+}
+
+impl<T: PairScalar + Send + Sync> LaminarTerm<T> for ClearyViscosity<T> {
+    #[inline(always)]
+    fn along_r(&self, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
+        self.0.viscosity(v_dot_r, rho_a, rho_b, r2)
+    }
+
+    #[inline(always)]
+    fn along_v(&self, _: &Vector3<T>, _: T, _: T, _: T, _: T) -> Option<Vector3<T>> {
+        None
+    }
+}
+
+/// Morris et al. (1997): dv_a/dt gains Σ_b m (μ_a + μ_b)/(ρ_a ρ_b) (r_ab·∇W)/(r² + η²) v_ab,
+/// the SPH Laplacian of the velocity (a finite-difference second derivative along r_ab, summed
+/// over the support). r_ab·∇W = r² ∇W/r < 0: a particle faster than its neighbour slows down.
+/// The pair's forces are equal and opposite (momentum is kept) but not central (angular
+/// momentum is not, to the order of the term).
+#[derive(Debug, Clone, Copy)]
+pub struct MorrisViscosity<T> {
+    /// m (μ_a + μ_b) = 2 m μ.
+    coefficient: T,
+    eta2: T,
+}
+
+impl<T: PairScalar> MorrisViscosity<T> {
+    pub fn new(ph: &Physics) -> Self {
+        MorrisViscosity { coefficient: T::of(ph.mass * ph.viscous_coefficient), eta2: T::of(ph.eta2) }
+    }
+}
+
+impl<T: PairScalar + Send + Sync> LaminarTerm<T> for MorrisViscosity<T> {
+    #[inline(always)]
+    fn along_r(&self, _: T, _: T, _: T, _: T) -> T {
+        T::of(0.0)
+    }
+
+    #[inline(always)]
+    fn along_v(&self, vab: &Vector3<T>, rho_a: T, rho_b: T, r2: T, g: T) -> Option<Vector3<T>> {
+        let k = -self.coefficient * r2 * g / (rho_a * rho_b * (r2 + self.eta2));
+        Some(Vector3::new(vab[0] * k, vab[1] * k, vab[2] * k))
+    }
+}
+
+/// The scene's laminar form chosen per pair, for the passes where a branch per pair costs
+/// nothing that matters (the wall pass, the images).
+#[derive(Debug, Clone, Copy)]
+pub enum SceneLaminar<T> {
+    Cleary(ClearyViscosity<T>),
+    Morris(MorrisViscosity<T>),
+}
+
+impl<T: PairScalar> SceneLaminar<T> {
+    pub fn new(ph: &Physics) -> Self {
+        match ph.viscous_term {
+            ViscousTerm::Cleary => SceneLaminar::Cleary(ClearyViscosity::new(ph)),
+            ViscousTerm::Morris => SceneLaminar::Morris(MorrisViscosity::new(ph)),
+        }
+    }
+}
+
+impl<T> SceneLaminar<T> {
+    /// Whether the term acts along v_ab (Morris's), whose wall pairs take a no-slip factor.
+    pub fn is_along_v(&self) -> bool {
+        matches!(self, SceneLaminar::Morris(_))
+    }
+}
+
+impl<T: PairScalar + Send + Sync> LaminarTerm<T> for SceneLaminar<T> {
+    #[inline(always)]
+    fn along_r(&self, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {
+        match self {
+            SceneLaminar::Cleary(c) => c.along_r(v_dot_r, rho_a, rho_b, r2),
+            SceneLaminar::Morris(m) => m.along_r(v_dot_r, rho_a, rho_b, r2),
+        }
+    }
+
+    #[inline(always)]
+    fn along_v(&self, vab: &Vector3<T>, rho_a: T, rho_b: T, r2: T, g: T) -> Option<Vector3<T>> {
+        match self {
+            SceneLaminar::Cleary(c) => c.along_v(vab, rho_a, rho_b, r2, g),
+            SceneLaminar::Morris(m) => m.along_v(vab, rho_a, rho_b, r2, g),
+        }
     }
 }
 
@@ -214,19 +321,31 @@ impl<T: PairScalar + Send + Sync> DiffusionTerm<T> for FourtakasDiffusion<T> {
     }
 }
 
-/// Run `body` with the scene's diffusion model as a type: the one branch on the model, taken
-/// once per pass.
-pub fn with_diffusion<T: PairScalar + Send + Sync, R>(ph: &Physics, body: impl DiffusionVisitor<T, R>) -> R {
-    match ph.diffusion {
-        DensityDiffusion::None => body.visit(NoDiffusion),
-        DensityDiffusion::Molteni { delta } => body.visit(MolteniDiffusion::<T>::new(ph, delta)),
-        DensityDiffusion::Fourtakas { delta } => body.visit(FourtakasDiffusion::<T>::new(ph, delta)),
+/// Run `body` with the scene's diffusion model and laminar form as types: the one branch on
+/// each, taken once per pass.
+pub fn with_pair_models<T: PairScalar + Send + Sync, R>(ph: &Physics, body: impl PairModelVisitor<T, R>) -> R {
+    match ph.viscous_term {
+        ViscousTerm::Cleary => with_diffusion(ph, ClearyViscosity::<T>::new(ph), body),
+        ViscousTerm::Morris => with_diffusion(ph, MorrisViscosity::<T>::new(ph), body),
     }
 }
 
-/// A pass generic over the diffusion model (closures cannot be generic, so a trait).
-pub trait DiffusionVisitor<T, R> {
-    fn visit<D: DiffusionTerm<T>>(self, diffusion: D) -> R;
+fn with_diffusion<T: PairScalar + Send + Sync, L: LaminarTerm<T>, R>(
+    ph: &Physics,
+    laminar: L,
+    body: impl PairModelVisitor<T, R>,
+) -> R {
+    match ph.diffusion {
+        DensityDiffusion::None => body.visit(NoDiffusion, laminar),
+        DensityDiffusion::Molteni { delta } => body.visit(MolteniDiffusion::<T>::new(ph, delta), laminar),
+        DensityDiffusion::Fourtakas { delta } => body.visit(FourtakasDiffusion::<T>::new(ph, delta), laminar),
+    }
+}
+
+/// A pass generic over the diffusion model and the laminar form (closures cannot be generic,
+/// so a trait).
+pub trait PairModelVisitor<T, R> {
+    fn visit<D: DiffusionTerm<T>, L: LaminarTerm<T>>(self, diffusion: D, laminar: L) -> R;
 }
 
 /// The scene's diffusion model chosen per call, for passes where a branch per pair costs

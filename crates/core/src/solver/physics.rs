@@ -3,7 +3,7 @@
 use crate::kernel::{CubicSpline, Kernel, WendlandC2};
 use crate::math::{Real, Vec3};
 use crate::scene::Scene;
-use crate::scene::{DensityDiffusion, KernelChoice};
+use crate::scene::{DensityDiffusion, KernelChoice, ViscousTerm};
 
 #[derive(Debug, Clone, Copy)]
 pub struct Physics {
@@ -16,7 +16,9 @@ pub struct Physics {
     /// Density diffusion in the continuity equation (none in the seed's scheme).
     pub diffusion: DensityDiffusion,
     pub gravity: Vec3,
-    /// ξ · 4 μa μb / (μa + μb) of eq. (6); one fluid, so 2 ξ μ.
+    /// The form of the laminar viscous term.
+    pub viscous_term: ViscousTerm,
+    /// ξ · 4 μa μb / (μa + μb) of eq. (6), one fluid, so 2 ξ μ; Morris's μ_a + μ_b = 2 μ.
     pub viscous_coefficient: Real,
     /// η² of eq. (6): 0.01 h², removing the singularity at r = 0.
     pub eta2: Real,
@@ -48,7 +50,11 @@ impl Physics {
             },
             diffusion: scene.solver.diffusion,
             gravity: scene.solver.gravity,
-            viscous_coefficient: xi(dimension) * 2.0 * mu,
+            viscous_term: scene.solver.viscous_term,
+            viscous_coefficient: match scene.solver.viscous_term {
+                ViscousTerm::Cleary => xi(dimension) * 2.0 * mu,
+                ViscousTerm::Morris => 2.0 * mu,
+            },
             eta2: 0.01 * h * h,
             artificial_viscosity: scene.solver.artificial_viscosity * scene.fluid.sound_speed * h,
             viscosity: mu,

@@ -12,7 +12,7 @@
 
 use super::fluid_pairs::{fluid_pair_sums, PairInputs};
 use super::models::{WallModel, WallTraits};
-use super::pair_terms::{ArtificialViscosity, PairTerms};
+use super::pair_terms::{ArtificialViscosity, LaminarTerm, PairTerms, SceneLaminar};
 use super::physics::Physics;
 use super::state::{is_own, BoundaryState, FluidState};
 use crate::kernel::{Kernel, SmoothingKernel};
@@ -175,6 +175,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
     let radius2 = radius * radius;
     let m = ph.mass;
     let terms = PairTerms::<Real>::new(ph);
+    let laminar = SceneLaminar::<Real>::new(ph);
     // Zero without density diffusion (the seed's scheme): `pi` is then untouched.
     let artificial = ArtificialViscosity::<Real>::new(ph);
     let b = inputs.boundary;
@@ -213,7 +214,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
                 let vak = va - widen(&b.velocity(k));
                 let v_dot_r = vak.dot(&rak);
                 let rho_k = b.density(k);
-                let pi = artificial.add(terms.viscosity(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);
+                let pi = artificial.add(laminar.along_r(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);
                 let mut coef = pi;
                 if traits.joins_sums {
                     let term = terms.continuity(v_dot_r, g);
@@ -224,7 +225,13 @@ fn chunk_wall_rates<K: SmoothingKernel>(
                     }
                     coef += pterm_a + b.pressure_of(k) / (rho_k * rho_k);
                 }
-                let fa = rak * -terms.momentum(coef, g);
+                let mut fa = rak * -terms.momentum(coef, g);
+                if laminar.is_along_v() {
+                    let no_slip = vak * no_slip_factor(&widen(&b.ghost_offset[k]), &rak, ph.spacing);
+                    if let Some(along_v) = laminar.along_v(&no_slip, rho_a, rho_k, r2, g) {
+                        fa -= along_v;
+                    }
+                }
                 f += fa;
                 if owned {
                     out.body_forces[b.body[k] as usize] -= fa * m;
@@ -282,5 +289,46 @@ pub fn boundary_continuity(boundary: &mut BoundaryState, wall_continuity: &[Wall
     }
     for (drho, sum) in boundary.drho.iter_mut().zip(sums) {
         *drho = sum as Stored;
+    }
+}
+
+/// Morris et al.'s (1997) no-slip wall for their viscous term: the wall particle k, d_k behind
+/// the surface, takes the velocity that extrapolates fluid particle a's linearly to zero at the
+/// surface, v_k = −(d_k/d_a) v_a (relative to the wall), so the pair's relative velocity is
+/// β (v_a − v_wall) with β = 1 + d_k/d_a, capped at 1.5 as they do (a particle at the
+/// surface, d_a → 0, would otherwise take an unbounded one). d_k is half the ghost offset
+/// x_g − x_k; d_a = (x_a − x_k)·n − d_k. With the wall particles' own velocity (β = 1) the
+/// no-slip plane lies about a third of a spacing behind the surface: plane Poiseuille flow
+/// slips by 0.88 mm/s of 12.5 at 5 mm (`tests/poiseuille.rs`).
+fn no_slip_factor(ghost_offset: &Vec3, rak: &Vec3, spacing: Real) -> Real {
+    let depth = 0.5 * ghost_offset.norm();
+    if depth == 0.0 {
+        return 1.0;
+    }
+    let fluid_depth = rak.dot(ghost_offset) / (2.0 * depth) - depth;
+    1.0 + depth / fluid_depth.max(0.5 * spacing)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_no_slip_factor_extrapolates_the_fluid_velocity_to_zero_at_the_wall_surface() {
+        // A floor at z = 0: a wall particle 1.5 Δp under it (ghost 3 Δp up), a fluid particle
+        // 0.5 Δp over it, 2 Δp over the wall particle.
+        let dp = 0.01;
+        let offset = Vec3::new(0.0, 0.0, 3.0 * dp);
+        let (za, zk) = (0.5 * dp, -1.5 * dp);
+        let beta = no_slip_factor(&offset, &Vec3::new(0.3 * dp, 0.0, za - zk), dp);
+        // v_k = −(d_k/d_a) v_a: the line through (z_a, v_a) and (z_k, v_k) crosses zero at z = 0.
+        let v_k = 1.0 - beta;
+        assert!((beta - 4.0).abs() < 1e-12, "{beta}");
+        assert!((za * v_k - zk * 1.0).abs() / (za - zk) < 1e-12, "the line's zero is at the surface");
+        // Nearer than half a spacing the fluid particle is taken at half a spacing.
+        let near = no_slip_factor(&offset, &Vec3::new(0.0, 0.0, 0.1 * dp - zk), dp);
+        assert!((near - 4.0).abs() < 1e-12, "{near}");
+        // A wall particle on the surface (no depth) keeps its own velocity.
+        assert_eq!(no_slip_factor(&Vec3::zeros(), &Vec3::new(0.0, 0.0, dp), dp), 1.0);
     }
 }

@@ -7,7 +7,7 @@ use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
 use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
-use crate::scene::{BodyId, BodyKind, Scene};
+use crate::scene::{BodyId, BodyKind, Scene, ViscousTerm};
 
 /// The hydrostatic pressure ρ0 |g| (H − z) at `p`, H the top of the tallest water volume whose
 /// footprint covers p (0 where no water stands above).
@@ -126,7 +126,9 @@ pub fn initial_boundary(
         pressure: vec![0.0; rho.len()],
         drho: vec![0.0; rho.len()],
         rho,
-        ghost_offset: match traits.ghost_state {
+        // Morris's viscous term takes a wall particle's depth behind the surface from its ghost
+        // offset (its no-slip extrapolation, `rates.rs`).
+        ghost_offset: match traits.ghost_state || ph.viscous_term == ViscousTerm::Morris {
             true => ghost_offsets(scene, b, traits.first_layer_depth, ph.spacing),
             false => Vec::new(),
         },

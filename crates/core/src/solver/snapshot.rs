@@ -45,8 +45,9 @@ impl Simulation {
         e.u64(self.interactions);
         e.f64(self.max_acceleration);
         e.reals(&self.gates.iter().flat_map(|g| [g.lift, g.speed]).collect::<Vec<_>>());
-        // Last, and only for a wall-state model, so that every other checkpoint is as before.
-        if self.wall_traits.ghost_state {
+        // Last, and only where kept (a wall-state model, Morris's viscous term), so that every
+        // other checkpoint is as before.
+        if !self.boundary.ghost_offset.is_empty() {
             e.stored_vec3s(&self.boundary.ghost_offset);
         }
     }
@@ -113,7 +114,7 @@ impl Simulation {
         for (g, pair) in self.gates.iter_mut().zip(lifts.chunks_exact(2)) {
             (g.lift, g.speed) = (pair[0], pair[1]);
         }
-        if self.wall_traits.ghost_state {
+        if !self.boundary.ghost_offset.is_empty() {
             self.boundary.ghost_offset = d.stored_vec3s()?;
             same("ghost offsets", self.boundary.ghost_offset.len(), boundary_count)?;
         }

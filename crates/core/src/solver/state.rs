@@ -127,7 +127,7 @@ pub struct BoundaryState {
     pub pressure: Vec<Stored>,
     pub drho: Vec<Stored>,
     /// From each particle to its ghost node, x_g − x_k (see `solver/ghost_nodes.rs`): only for a
-    /// wall-state model (mDBC), else empty.
+    /// wall-state model (mDBC) or Morris's viscous term, else empty.
     pub ghost_offset: Vec<StoredVec3>,
     /// ρ0, the density of every boundary particle whose density is not evolved.
     pub rest_density: Real,

@@ -36,6 +36,9 @@ pub struct Manifest {
     /// The integrator (`predictor_corrector`, `symplectic`); the seed's before the choice existed.
     #[serde(default = "seed_integrator")]
     pub integrator: String,
+    /// The laminar viscous term (`cleary`, `morris`); the seed's before the choice existed.
+    #[serde(default = "seed_viscous_term")]
+    pub viscous_term: String,
     pub sound_speed_m_per_s: Real,
     pub boundary: PluginRecord,
     pub eos: PluginRecord,
@@ -170,6 +173,7 @@ impl Manifest {
             diffusion_delta: scene.solver.diffusion.delta(),
             artificial_viscosity: Some(scene.solver.artificial_viscosity).filter(|&alpha| alpha > 0.0),
             integrator: scene.solver.integrator.word().to_string(),
+            viscous_term: scene.solver.viscous_term.word().to_string(),
             sound_speed_m_per_s: scene.fluid.sound_speed,
             boundary: plugin_record(&scene.solver.boundary),
             eos: plugin_record(&scene.fluid.eos),
@@ -242,6 +246,11 @@ fn seed_kernel() -> String {
 /// The density diffusion of a run whose manifest does not name one.
 fn no_diffusion() -> String {
     "none".to_string()
+}
+
+/// The viscous term of a run whose manifest does not name one.
+fn seed_viscous_term() -> String {
+    "cleary".to_string()
 }
 
 /// The integrator of a run whose manifest does not name one.

@@ -1,17 +1,18 @@
 //! The numerical scheme of `solver { ... }`: a preset (`scheme = seed | delta_sph`) and the
-//! choices it stands for (the kernel, density diffusion and its δ, the integrator), each of which
+//! choices it stands for (the kernel, density diffusion and its δ, the integrator, the form of the
+//! laminar viscous term), each of which
 //! may also be written on its own to change that one choice of the preset.
 
 use crate::scenario::syntax::Value;
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::{DensityDiffusion, Integrator, KernelChoice};
+use crate::scene::{DensityDiffusion, Integrator, KernelChoice, ViscousTerm};
 use sphwave_core::units::Dim;
 
 /// The keys of `solver { ... }` this file reads.
-pub const SCHEME_KEYS: [&str; 6] =
-    ["scheme", "kernel", "density_diffusion", "delta", "artificial_viscosity", "integrator"];
+pub const SCHEME_KEYS: [&str; 7] =
+    ["scheme", "kernel", "density_diffusion", "delta", "artificial_viscosity", "integrator", "viscous_term"];
 
 /// What a scene's step is made of, besides its boundary model.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +22,7 @@ pub struct SchemeChoices {
     /// α of Monaghan's artificial viscosity (0: none).
     pub artificial_viscosity: f64,
     pub integrator: Integrator,
+    pub viscous_term: ViscousTerm,
 }
 
 /// The presets `scheme = ...` names.
@@ -33,6 +35,7 @@ const PRESETS: [(&str, SchemeChoices); 2] = [
             diffusion: DensityDiffusion::None,
             artificial_viscosity: 0.0,
             integrator: Integrator::PredictorCorrector,
+            viscous_term: ViscousTerm::Cleary,
         },
     ),
     // The combination of today's WCSPH codes: Wendland C2, Fourtakas et al.'s density diffusion
@@ -44,6 +47,9 @@ const PRESETS: [(&str, SchemeChoices); 2] = [
             diffusion: DensityDiffusion::Fourtakas { delta: DensityDiffusion::USUAL_DELTA },
             artificial_viscosity: 0.0,
             integrator: Integrator::Symplectic,
+            // Not yet Morris's (better calibrated: `tests/poiseuille.rs`): the committed
+            // delta_sph reports were run with the seed's term.
+            viscous_term: ViscousTerm::Cleary,
         },
     ),
 ];
@@ -73,6 +79,13 @@ pub fn lower_scheme(cx: &mut Cx, f: &Fields) -> Option<SchemeChoices> {
         match cx.choice(v, "integrator", &words) {
             Some(w) if w == Integrator::Symplectic.word() => choices.integrator = Integrator::Symplectic,
             Some(_) => choices.integrator = Integrator::PredictorCorrector,
+            None => ok = false,
+        }
+    }
+    if let Some(v) = f.get("viscous_term") {
+        match cx.choice(v, "viscous_term", &[ViscousTerm::Cleary.word(), ViscousTerm::Morris.word()]) {
+            Some(w) if w == ViscousTerm::Morris.word() => choices.viscous_term = ViscousTerm::Morris,
+            Some(_) => choices.viscous_term = ViscousTerm::Cleary,
             None => ok = false,
         }
     }

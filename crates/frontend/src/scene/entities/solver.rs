@@ -62,6 +62,7 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
         diffusion: scheme?.diffusion,
         artificial_viscosity: scheme?.artificial_viscosity,
         integrator: scheme?.integrator,
+        viscous_term: scheme?.viscous_term,
         cfl: cfl?,
         end_time: end_time?,
         gravity: gravity?,
