@@ -361,6 +361,8 @@ fn mdbc_settings_move_the_clamp_and_the_determinant_limit() {
         ("minimum_density", -0.5, "0 disables the clamp"),
         ("minimum_density", 1.5, "from 0 to 1"),
         ("hydrostatic", 0.5, "whole number from 0 to 1"),
+        ("approach_mirror", 1.5, "from 0 (the wall's own velocity) to 1"),
+        ("approach_mirror", -0.1, "from 0 (the wall's own velocity) to 1"),
         ("layer", 2.0, "unknown setting `layer`"),
     ] {
         let err = boundary("mdbc", &[(key, n(value))]).unwrap_err();
@@ -369,6 +371,9 @@ fn mdbc_settings_move_the_clamp_and_the_determinant_limit() {
         assert!(err.message.contains("allowed keys: layers, determinant_limit, minimum_density"), "{err}");
     }
     assert_eq!(boundary("mdbc", &[("layers", n(4.0))]).unwrap().layout().layers, 4);
+    // The approach mirror reaches the solver's traits through the layout (0 unless written).
+    assert_eq!(boundary("mdbc", &[]).unwrap().traits().approach_mirror, 0.0);
+    assert_eq!(boundary("mdbc", &[("approach_mirror", n(1.0))]).unwrap().traits().approach_mirror, 1.0);
 }
 
 // ---- discovery errors ----

@@ -213,6 +213,16 @@ typedef struct BoundaryLayoutC {
    * `joins_sums = 1`. 0 (evolve by continuity) when absent.
    */
   uint32_t ghost_state;
+  /**
+   * With `ghost_state`: the share, 0 to 1, of the fluid's approach to the wall the boundary
+   * particles take, mirrored, in the fluid's pairs with them. Where the fluid at a particle's
+   * ghost node moves towards the wall (u = v_g − v_wall, u·n < 0), the particle moves at
+   * v_wall − s (u·n) n instead of v_wall: a fluid particle then closes in on the wall as
+   * on its own mirror image, and its density (so its pressure) rises twice as fast. 0 (the
+   * wall's own velocity) when absent. An f64 so that it lies past the padding after
+   * `ghost_state`, which the size of a struct written before it already counts.
+   */
+  double approach_mirror;
 } BoundaryLayoutC;
 
 /**

@@ -112,6 +112,14 @@ pub struct BoundaryLayoutC {
     /// model's `wall_density` (the mDBC family) instead of evolving it by continuity; needs
     /// `joins_sums = 1`. 0 (evolve by continuity) when absent.
     pub ghost_state: u32,
+    /// With `ghost_state`: the share, 0 to 1, of the fluid's approach to the wall the boundary
+    /// particles take, mirrored, in the fluid's pairs with them. Where the fluid at a particle's
+    /// ghost node moves towards the wall (u = v_g − v_wall, u·n < 0), the particle moves at
+    /// v_wall − s (u·n) n instead of v_wall: a fluid particle then closes in on the wall as
+    /// on its own mirror image, and its density (so its pressure) rises twice as fast. 0 (the
+    /// wall's own velocity) when absent. An f64 so that it lies past the padding after
+    /// `ghost_state`, which the size of a struct written before it already counts.
+    pub approach_mirror: f64,
 }
 crate::append_only!(BoundaryLayoutC {
     size,
@@ -120,7 +128,8 @@ crate::append_only!(BoundaryLayoutC {
     joins_sums,
     pair_forces,
     force_range,
-    ghost_state
+    ghost_state,
+    approach_mirror
 });
 
 impl BoundaryLayoutC {
@@ -134,6 +143,7 @@ impl BoundaryLayoutC {
         pair_forces: 0,
         force_range: 0.0,
         ghost_state: 0,
+        approach_mirror: 0.0,
     };
 }
 

@@ -31,8 +31,9 @@ mod version_2 {
         size: 0, dimension: 4, density: 8, sound_speed: 16, spacing: 24, smoothing_length: 32, viscosity: 40,
         gravity: 48,
     });
-    pin!(BoundaryLayoutC, size 40, {
+    pin!(BoundaryLayoutC, size 48, {
         size: 0, layers: 4, first_layer_depth: 8, joins_sums: 16, pair_forces: 20, force_range: 24, ghost_state: 32,
+        approach_mirror: 40,
     });
     pin!(PairBatch, size 32, { size: 0, n: 8, perpendicular: 16, tangential: 24 });
     pin!(GhostBatch, size 88, {

@@ -26,7 +26,19 @@
 //! support of a fluid particle at the wall, 2h for the Wendland kernel at h/Δp ≈ 1.3),
 //! `determinant_limit` (default 1e-3, DualSPHysics's default: below it |det A| is too small for
 //! A⁻¹ to be trusted), `minimum_density` (default 1, as a fraction of ρ0; 0 disables) and
-//! `hydrostatic` (default 1; 0 drops the gravity term of the fallback).
+//! `hydrostatic` (default 1; 0 drops the gravity term of the fallback) and `approach_mirror`
+//! (default 0, a share from 0 to 1; see below).
+//!
+//! `approach_mirror`: in its pairs with the fluid a boundary particle moves at its wall's
+//! velocity, so a wall holds the fluid back only through the fluid's own compression. mDBC's
+//! wall pressure is the fluid's (extrapolated), so a fluid particle driven into the wall at
+//! impact meets no pressure above its neighbours' and can pass the first layer, after which
+//! the wall pushes it on as much as back (measured: Test 1 at 16 mm leaked through the column's
+//! vertical edges at 0.483 s). With `approach_mirror = s` the host gives each boundary particle,
+//! where the fluid at its ghost node approaches the wall, the normal velocity of that approach
+//! reversed (times s) in its fluid pairs: the fluid closes in on the wall as on its own mirror
+//! image, as with Adami et al.'s (2012) or Marrone et al.'s (2011) mirrored velocities, which
+//! this takes for the normal part only.
 //!
 //! Why clamp at ρ0 by default: a wall density below ρ0 gives a negative wall pressure, which
 //! pulls fluid particles onto the wall (the "sticking" of near-dry and separating flows). A
@@ -53,6 +65,9 @@ pub struct Mdbc {
     /// g / c² [1/m]: the relative density increase per metre along gravity that continues the
     /// pressure hydrostatically in the Shepard fallback; zero without `hydrostatic`.
     pub hydrostatic_slope: [f64; 3],
+    /// The share of the fluid's approach the boundary particles take, mirrored (the layout's
+    /// `approach_mirror`).
+    pub approach_mirror: f64,
 }
 
 impl Mdbc {
@@ -107,7 +122,21 @@ impl BoundaryModel for Mdbc {
         } else {
             [0.0; 3]
         };
-        Ok(Mdbc { layers, density: env.density, determinant_limit, minimum_density, hydrostatic_slope })
+        let approach_mirror = settings.number("approach_mirror", 0.0)?;
+        if !(0.0..=1.0).contains(&approach_mirror) {
+            return Err(settings.error(format!(
+                "`approach_mirror` must be from 0 (the wall's own velocity) to 1 (the approach mirrored), got \
+                 {approach_mirror}"
+            )));
+        }
+        Ok(Mdbc {
+            layers,
+            density: env.density,
+            determinant_limit,
+            minimum_density,
+            hydrostatic_slope,
+            approach_mirror,
+        })
     }
 
     fn layout(&self) -> BoundaryLayoutC {
@@ -118,6 +147,7 @@ impl BoundaryModel for Mdbc {
             pair_forces: 0,
             force_range: 0.0,
             ghost_state: 1,
+            approach_mirror: self.approach_mirror,
             ..BoundaryLayoutC::EMPTY
         }
     }
@@ -133,7 +163,7 @@ impl BoundaryModel for Mdbc {
 sphwave_plugin_api::boundary_plugin!(
     Mdbc,
     name = "mdbc",
-    keys = ["layers", "determinant_limit", "minimum_density", "hydrostatic"],
+    keys = ["layers", "determinant_limit", "minimum_density", "hydrostatic", "approach_mirror"],
     description = "Modified dynamic boundary (English et al. 2022): wall densities extrapolated from ghost nodes",
 );
 
@@ -144,7 +174,14 @@ mod tests {
     const RHO0: f64 = 1000.0;
 
     fn model(minimum_density: f64) -> Mdbc {
-        Mdbc { layers: 3, density: RHO0, determinant_limit: 1e-3, minimum_density, hydrostatic_slope: [0.0; 3] }
+        Mdbc {
+            layers: 3,
+            density: RHO0,
+            determinant_limit: 1e-3,
+            minimum_density,
+            hydrostatic_slope: [0.0; 3],
+            approach_mirror: 0.0,
+        }
     }
 
     /// With gravity 9.81 m/s² down z and c = 20 m/s.
@@ -259,5 +296,7 @@ mod tests {
         let l = model(1.0).layout();
         assert_eq!((l.layers, l.first_layer_depth, l.joins_sums, l.pair_forces, l.ghost_state), (3, 0.5, 1, 0, 1));
         assert!(DESCRIPTOR.wall_density.is_some() && DESCRIPTOR.wall_acceleration.is_none());
+        assert_eq!(l.approach_mirror, 0.0);
+        assert_eq!(Mdbc { approach_mirror: 1.0, ..model(1.0) }.layout().approach_mirror, 1.0);
     }
 }

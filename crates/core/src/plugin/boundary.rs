@@ -26,6 +26,9 @@ pub struct BoundaryTraits {
     /// [`BoundaryPlugin::wall_density`] instead of evolving it (the mDBC family). Implies
     /// `joins_sums`.
     pub ghost_state: bool,
+    /// With `ghost_state`, the share of the fluid's approach the boundary particles take,
+    /// mirrored, in their pairs with the fluid (`BoundaryLayoutC::approach_mirror`); 0 without.
+    pub approach_mirror: f64,
 }
 
 /// A loaded and created boundary model. Callable from many threads at once on disjoint chunks.
@@ -87,6 +90,12 @@ impl BoundaryPlugin {
         if ghost_state && !has_wall_density {
             return Err(missing("ghost state is declared but the descriptor has no `wall_density` function"));
         }
+        if !(0.0..=1.0).contains(&c.approach_mirror) {
+            return Err(bad(format!("approach mirror {} is not a share from 0 to 1", c.approach_mirror)));
+        }
+        if c.approach_mirror > 0.0 && !ghost_state {
+            return Err(bad("an approach mirror without ghost state: no ghost node measures the approach".into()));
+        }
         Ok(BoundaryPlugin {
             instance,
             layout: BoundaryLayout {
@@ -99,6 +108,7 @@ impl BoundaryPlugin {
                 pair_forces,
                 force_range: if pair_forces { c.force_range } else { 0.0 },
                 ghost_state,
+                approach_mirror: c.approach_mirror,
             },
         })
     }

@@ -85,6 +85,7 @@ impl WallModel for BoundaryPlugin {
             force_range: t.force_range,
             first_layer_depth: self.layout().first_layer_depth,
             ghost_state: t.ghost_state,
+            approach_mirror: t.approach_mirror,
         }
     }
 

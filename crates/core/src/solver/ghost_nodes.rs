@@ -20,7 +20,7 @@ use super::models::{GhostSamples, WallModel};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::kernel::{Kernel, SmoothingKernel};
-use crate::math::{widen, Aabb, Real, Stored, StoredVec3, Vec3};
+use crate::math::{narrow, widen, Aabb, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::BoundarySet;
 use crate::scene::{BodyKind, Scene};
@@ -61,10 +61,13 @@ pub struct GhostInputs<'a> {
     pub physics: &'a Physics,
     pub planes: &'a [ImagePlane],
     pub wall: &'a dyn WallModel,
+    /// `WallTraits::approach_mirror`: with it above 0 the pass also sets each boundary
+    /// particle's velocity in its pairs with the fluid.
+    pub approach_mirror: Real,
 }
 
 /// Sets `boundary.rho_pred` of every boundary particle from its ghost node through the wall
-/// model, at the predicted fluid state.
+/// model, at the predicted fluid state, and with an approach mirror `boundary.pair_velocity`.
 pub fn set_wall_densities(boundary: &mut BoundaryState, inputs: &GhostInputs) -> Result<(), String> {
     match inputs.physics.kernel {
         Kernel::CubicSpline(k) => set_with(k, boundary, inputs),
@@ -74,7 +77,7 @@ pub fn set_wall_densities(boundary: &mut BoundaryState, inputs: &GhostInputs) ->
 
 fn set_with<K: SmoothingKernel>(kernel: K, boundary: &mut BoundaryState, inputs: &GhostInputs) -> Result<(), String> {
     let b = &*boundary;
-    let densities: Vec<Result<Vec<Real>, String>> = (0..b.len())
+    let densities: Vec<Result<(Vec<Real>, Vec<Vec3>), String>> = (0..b.len())
         .into_par_iter()
         .step_by(CHUNK)
         .map(|start| {
@@ -82,13 +85,20 @@ fn set_with<K: SmoothingKernel>(kernel: K, boundary: &mut BoundaryState, inputs:
             let samples = ChunkSamples::gather(&kernel, b, start..end, inputs);
             let mut density = vec![0.0; end - start];
             inputs.wall.wall_density(&samples.view(), &mut density)?;
-            Ok(density)
+            Ok((density, samples.pair_velocity))
         })
         .collect();
+    if inputs.approach_mirror > 0.0 {
+        boundary.pair_velocity.resize(b.len(), StoredVec3::zeros());
+    }
     for (chunk, density) in densities.into_iter().enumerate() {
         let start = chunk * CHUNK;
-        for (k, rho) in density?.into_iter().enumerate() {
+        let (density, velocity) = density?;
+        for (k, rho) in density.into_iter().enumerate() {
             boundary.rho_pred[start + k] = rho as Stored;
+        }
+        for (k, v) in velocity.into_iter().enumerate() {
+            boundary.pair_velocity[start + k] = narrow(&v);
         }
     }
     Ok(())
@@ -106,6 +116,27 @@ struct ChunkSamples {
     ghost_position: Vec<[Real; 3]>,
     normal: Vec<[Real; 3]>,
     wall_velocity: Vec<[Real; 3]>,
+    /// The boundary particles' velocities in their fluid pairs (with an approach mirror only).
+    pair_velocity: Vec<Vec3>,
+}
+
+/// The velocity boundary particle k takes in its fluid pairs: its wall's, v_w, less the share
+/// `mirror` of the fluid's approach at the ghost node, (u·n) n with u·n < 0, u = v_g − v_w the
+/// Shepard velocity there relative to the wall and n the unit vector to the ghost. A fluid
+/// particle closing in on the wall then sees the wall particles close in on it at the same
+/// speed (a mirror image's), so the continuity term compresses it twice as fast as a wall at
+/// rest would and its pressure stops it sooner. Receding fluid and the tangential motion see
+/// the wall's own velocity, as with the dynamic boundary.
+fn mirrored_approach(moments: &Moments, kernel_sum: Real, b: &BoundaryState, k: usize, mirror: Real) -> Vec3 {
+    let wall = widen(&b.velocity(k));
+    let offset = widen(&b.ghost_offset[k]);
+    let depth = offset.norm();
+    if kernel_sum <= 0.0 || depth == 0.0 {
+        return wall;
+    }
+    let n = offset / depth;
+    let approach = (moments.velocity / kernel_sum - wall).dot(&n).min(0.0);
+    wall - n * (mirror * approach)
 }
 
 impl ChunkSamples {
@@ -128,6 +159,9 @@ impl ChunkSamples {
                 false => Moments::dry(),
             };
             let (shepard, kernel_sum) = moments.shepard(inputs.physics.rho0);
+            if inputs.approach_mirror > 0.0 {
+                s.pair_velocity.push(mirrored_approach(&moments, kernel_sum, b, k, inputs.approach_mirror));
+            }
             let (corrected, gradient, determinant) = moments.corrected(shepard, inputs.physics.dimension);
             s.shepard_density.push(shepard);
             s.corrected_density.push(corrected);
@@ -164,6 +198,8 @@ impl ChunkSamples {
 struct Moments {
     a: Matrix4<Real>,
     b: Vector4<Real>,
+    /// Σ_j V_j W v_j, the numerator of the Shepard velocity at the ghost.
+    velocity: Vec3,
 }
 
 /// Whether a fluid particle lies within `radius` of `x`, as the wall pass decides it (the same
@@ -183,7 +219,7 @@ fn seen_by_fluid(radius: Real, x: &Vec3, inputs: &GhostInputs) -> bool {
 impl Moments {
     /// No fluid: a zero kernel sum, which every model reads as a dry ghost.
     fn dry() -> Self {
-        Moments { a: Matrix4::zeros(), b: Vector4::zeros() }
+        Moments { a: Matrix4::zeros(), b: Vector4::zeros(), velocity: Vec3::zeros() }
     }
 
     /// Sums over the fluid near `ghost`, and over the images of the fluid across each symmetry
@@ -226,6 +262,8 @@ impl Moments {
                 let weights = Vector4::new(w, grad.x, grad.y, grad.z);
                 self.a += weights * row.transpose() * volume;
                 self.b += weights * mass;
+                let v = widen(&fluid.vel_pred[j]);
+                self.velocity += mirror.map_or(v, |plane| plane.reflect_vector(&v)) * (w * volume);
             }
         });
     }
@@ -273,6 +311,29 @@ pub fn ghost_offsets(scene: &Scene, b: &BoundarySet, first_layer_depth: Real, sp
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_approaching_fluid_meets_its_normal_velocity_reversed_and_a_receding_one_the_wall() {
+        // A floor particle whose ghost lies 3 cm above it; the fluid there moves at 1 m/s
+        // downwards and 0.3 m/s along x; the wall is at rest.
+        let b = BoundaryState {
+            body_vel: vec![StoredVec3::zeros()],
+            body: vec![0],
+            ghost_offset: vec![StoredVec3::new(0.0, 0.0, 0.03)],
+            ..Default::default()
+        };
+        let kernel_sum = 0.8;
+        let moments = |v: Vec3| Moments { velocity: v * kernel_sum, ..Moments::dry() };
+        let v = mirrored_approach(&moments(Vec3::new(0.3, 0.0, -1.0)), kernel_sum, &b, 0, 1.0);
+        // The normal part reversed, the tangential the wall's: relative to it the fluid closes
+        // in at 2 m/s, as on its mirror image.
+        assert!((v - Vec3::new(0.0, 0.0, 1.0)).norm() < 1e-12, "{v}");
+        let half = mirrored_approach(&moments(Vec3::new(0.3, 0.0, -1.0)), kernel_sum, &b, 0, 0.5);
+        assert!((half - Vec3::new(0.0, 0.0, 0.5)).norm() < 1e-12, "{half}");
+        // Receding fluid, and a dry ghost, see the wall's own velocity.
+        assert_eq!(mirrored_approach(&moments(Vec3::new(0.3, 0.0, 1.0)), kernel_sum, &b, 0, 1.0), Vec3::zeros());
+        assert_eq!(mirrored_approach(&Moments::dry(), 0.0, &b, 0, 1.0), Vec3::zeros());
+    }
 
     #[test]
     fn a_face_particle_mirrors_across_its_face() {

@@ -29,6 +29,11 @@ pub struct WallTraits {
     /// node ([`WallModel::wall_density`], the mDBC family) instead of evolving it by continuity.
     /// Implies `joins_sums`.
     pub ghost_state: bool,
+    /// With `ghost_state`: the share s of the fluid's approach to the wall that the boundary
+    /// particles take, mirrored, in their pairs with the fluid (0: the wall's own velocity).
+    /// Where u = v_g − v_wall at the ghost node has u·n < 0, a boundary particle moves at
+    /// v_wall − s (u·n) n in those pairs (`solver/ghost_nodes.rs`).
+    pub approach_mirror: Real,
 }
 
 /// What the host sampled at the ghost node of each of `len()` boundary particles, structure of

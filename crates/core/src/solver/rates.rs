@@ -211,7 +211,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
                 }
                 count += 1;
                 let g = kernel.grad_over_r(r2.sqrt());
-                let vak = va - widen(&b.velocity(k));
+                let vak = va - widen(&b.pair_velocity(k));
                 let v_dot_r = vak.dot(&rak);
                 let rho_k = b.density(k);
                 let pi = artificial.add(laminar.along_r(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);

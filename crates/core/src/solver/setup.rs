@@ -133,6 +133,7 @@ pub fn initial_boundary(
             false => Vec::new(),
         },
         rest_density: scene.fluid.density,
+        pair_velocity: Vec::new(),
     })
 }
 

@@ -243,6 +243,7 @@ impl Simulation {
                 physics: &self.physics,
                 planes: &self.planes,
                 wall: self.wall.as_ref(),
+                approach_mirror: self.wall_traits.approach_mirror,
             };
             let set = set_wall_densities(&mut self.boundary, &inputs);
             set.map_err(|m| self.error(m, None))?;

@@ -131,6 +131,10 @@ pub struct BoundaryState {
     pub ghost_offset: Vec<StoredVec3>,
     /// ρ0, the density of every boundary particle whose density is not evolved.
     pub rest_density: Real,
+    /// The velocity each particle has in its pairs with the fluid, where that is not its body's
+    /// (an mDBC wall with an approach mirror, set every evaluation by `solver/ghost_nodes.rs`);
+    /// else empty.
+    pub pair_velocity: Vec<StoredVec3>,
 }
 
 impl BoundaryState {
@@ -162,6 +166,13 @@ impl BoundaryState {
     #[inline(always)]
     pub fn velocity(&self, k: usize) -> StoredVec3 {
         self.body_vel[self.body[k] as usize]
+    }
+
+    /// The velocity of particle k in its pairs with fluid particles: `pair_velocity`'s where the
+    /// model sets one, else its body's.
+    #[inline(always)]
+    pub fn pair_velocity(&self, k: usize) -> StoredVec3 {
+        self.pair_velocity.get(k).copied().unwrap_or_else(|| self.velocity(k))
     }
 
     /// The predicted density of particle k.
@@ -196,6 +207,7 @@ impl BoundaryState {
         permute(&mut self.pressure, order);
         permute(&mut self.drho, order);
         permute(&mut self.ghost_offset, order);
+        permute(&mut self.pair_velocity, order);
     }
 }
 
