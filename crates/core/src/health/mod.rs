@@ -4,6 +4,7 @@
 //! scene's limits (`solver { health { ... } }`). It reads the solver's state and never changes
 //! it; what to do about a warning or a failure is the caller's (`cli::run`).
 
+mod bulk_density;
 mod census;
 mod hydrostatic;
 mod monitor;

@@ -6,6 +6,7 @@
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};
 
+use super::bulk_density::bulk_density_error;
 use super::census::{self, Bounds, Census};
 use super::hydrostatic::WaterColumns;
 use super::verdict::{Failure, Monitor, NamedParticle, StepRecord, Warning};
@@ -40,6 +41,11 @@ pub struct HealthMonitor {
     pub(super) work_in: Real,
     pub(super) history: VecDeque<StepRecord>,
     pub(super) warned: Vec<Monitor>,
+    /// The bulk density error of the last step checked (`bulk_density.rs`); measured only when
+    /// the scene logs its health, which is the one place that reads it.
+    bulk_density_error: Option<Real>,
+    /// Scratch space of that measure, kept so a step allocates nothing.
+    errors: Vec<Real>,
     spent: Duration,
 }
 
@@ -65,6 +71,8 @@ impl HealthMonitor {
             work_in: 0.0,
             history: VecDeque::with_capacity(HISTORY + 1),
             warned: Vec::new(),
+            bulk_density_error: None,
+            errors: Vec::new(),
             spent: Duration::ZERO,
         };
         let c = monitor.census(sim);
@@ -80,6 +88,12 @@ impl HealthMonitor {
         self.history.back()
     }
 
+    /// The 99.9th percentile of |ρ/ρ_h − 1| over the fluid at the last step checked
+    /// (`bulk_density.rs`); `None` unless the scene logs its health (`health { log = true }`).
+    pub fn bulk_density_error(&self) -> Option<Real> {
+        self.bulk_density_error
+    }
+
     /// Time spent checking so far.
     pub fn time_spent(&self) -> Duration {
         self.spent
@@ -88,15 +102,24 @@ impl HealthMonitor {
     /// The census of `sim`'s end-of-step state as this monitor takes it (its own particles: a
     /// subdomain's census, combined with the others' by `Census::combine`).
     pub fn census(&self, sim: &Simulation) -> Census {
-        // The density at rest at each depth serves the density warning only, which is given
-        // once: after it the free surface is no longer read.
-        let watch_departure = !self.warned.contains(&Monitor::Density);
-        let surface = if watch_departure { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
+        let surface = if self.watches_departure() { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
+        self.census_on(sim, &surface)
+    }
+
+    /// The density at rest at each depth serves the density warning, which is given once: after
+    /// it the free surface is read only for the bulk density error of a health log.
+    fn watches_departure(&self) -> bool {
+        !self.warned.contains(&Monitor::Density)
+    }
+
+    /// The census with the columns' free surface already read (empty: the departure from rest
+    /// is not watched).
+    fn census_on(&self, sim: &Simulation, surface: &[Real]) -> Census {
         let bounds = Bounds {
             rho0: self.rho0,
             density_limit: self.limits.density_limit,
             columns: &self.columns,
-            surface: &surface,
+            surface,
             departure_floor: self.limits.density_warning,
             gravity: self.gravity,
             domain: &self.domain,
@@ -118,7 +141,13 @@ impl HealthMonitor {
     }
 
     fn judge(&mut self, sim: &Simulation) -> Result<Vec<Warning>, Box<Failure>> {
-        let c = self.census(sim);
+        let (watching, logging) = (self.watches_departure(), self.limits.log);
+        let surface = if watching || logging { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
+        let c = self.census_on(sim, if watching { &surface } else { &[] });
+        if logging {
+            self.bulk_density_error =
+                Some(bulk_density_error(&sim.fluid, &self.columns, &surface, self.rho0, &mut self.errors));
+        }
         // Power the moving bodies put into the fluid: −(force of the fluid on the body) · v.
         let power: Real =
             sim.gate_lifts().iter().map(|&(b, _)| -sim.body_forces[b].dot(&widen(&sim.boundary.body_vel[b]))).sum();

@@ -240,7 +240,9 @@ pub(crate) fn health_log(scene: &Scene, root: &Path, resume_at: Option<u64>) -> 
         return Ok(None);
     }
     let path = root.join("health.csv");
-    let header = ["t", "step", "dt", "density_error", "energy_drift", "crossed", "outside"];
+    // density_error: the largest |ρ/ρ0 − 1|; density_error_p999: the 99.9th percentile of
+    // |ρ/ρ_h − 1| (ρ_h the density at rest at the particle's depth), the bulk of the fluid.
+    let header = ["t", "step", "dt", "density_error", "density_error_p999", "energy_drift", "crossed", "outside"];
     match resume_at {
         Some(len) if len != u64::MAX => CsvWriter::resume(&path, header.len(), len).map(Some),
         _ => CsvWriter::create(&path, &header).map(Some),

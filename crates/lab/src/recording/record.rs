@@ -183,8 +183,17 @@ impl RunHooks for Recorder<'_> {
         let run = &mut *self.run;
         run.probes.sample(&run.sim.view()).map_err(|e| format!("writing probes: {e}"))?;
         if let (Some(log), Some(r)) = (run.health_log.as_mut(), run.health.last_record()) {
-            let row =
-                [r.time_s, r.step as f64, r.dt_s, r.density_error, r.energy_drift, r.crossed as f64, r.outside as f64];
+            let bulk = run.health.bulk_density_error().unwrap_or(f64::NAN);
+            let row = [
+                r.time_s,
+                r.step as f64,
+                r.dt_s,
+                r.density_error,
+                bulk,
+                r.energy_drift,
+                r.crossed as f64,
+                r.outside as f64,
+            ];
             log.row(&row).map_err(|e| format!("writing health.csv: {e}"))?;
         }
         Ok(())
