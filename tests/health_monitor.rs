@@ -287,6 +287,45 @@ fn still_water_compressed_by_its_own_weight_draws_no_density_warning() {
 }
 
 #[test]
+fn the_bulk_density_error_leaves_one_compressed_particle_out_and_reads_still_water_as_at_rest() {
+    // Issue 17: the 99.9th percentile of |ρ/ρ_h − 1|. A still 0.2 m column (4000 particles),
+    // filled in hydrostatic balance, is at its density at rest: the percentile is near 0 although
+    // the bottom is 0.5 % denser than ρ0. One particle 30 % heavy (an impact's) sets the largest
+    // error, not the percentile; five in a thousand 10 % heavy do.
+    let text =
+        common::scenes::still_tank(0.2).replace("boundary = $boundary", "boundary = $boundary  health { log = true }");
+    let (scene, layout, mut sim) = started(&text);
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    assert_eq!(monitor.bulk_density_error(), None, "nothing measured before a check");
+    sim.step().unwrap();
+    monitor.check(&sim).expect("still water is stable");
+    let still = monitor.bulk_density_error().expect("measured with a health log");
+    let compression = sim.fluid.rho.iter().map(|r| r / 1000.0 - 1.0).fold(0.0, f64::max);
+    assert!(still < 0.001 && compression > 0.004, "bulk {still}, largest compression {compression}");
+    sim.fluid.rho[7] = 1300.0;
+    let census = monitor.census(&sim);
+    monitor.check(&sim).expect("one particle does not stop the run");
+    assert!(census.density_error.0 > 0.29, "the largest error is the compressed particle's: {census:?}");
+    assert!(monitor.bulk_density_error().unwrap() < 0.001, "{:?}", monitor.bulk_density_error());
+    let n = sim.fluid.len();
+    for rho in sim.fluid.rho.iter_mut().take(5 * n / 1000) {
+        *rho = 1100.0;
+    }
+    monitor.check(&sim).expect("five in a thousand do not stop the run");
+    let bulk = monitor.bulk_density_error().unwrap();
+    assert!(bulk > 0.09 && bulk < 0.1, "the percentile is theirs: {bulk}");
+}
+
+#[test]
+fn without_a_health_log_the_bulk_density_error_is_not_measured() {
+    let (scene, layout, mut sim) = started(&common::scenes::still_tank(0.1));
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    sim.step().unwrap();
+    monitor.check(&sim).expect("still water is stable");
+    assert_eq!(monitor.bulk_density_error(), None);
+}
+
+#[test]
 fn a_flow_that_compresses_the_water_is_still_warned_of() {
     // The same measure on a dam break at a low sound speed (5 √(2 g H)): the collapsing column
     // compresses its foot by several per cent beyond the hydrostatic state.

@@ -1,9 +1,15 @@
 //! What a stability sweep found: each run classed by how it ended (stable, stable with the
-//! density error past 1 %, warned of particles through walls or out of the domain, warned of
-//! energy growth, stopped by a health monitor, or broken otherwise), its largest density error
-//! and energy drift from its `health.csv`; maps of the classes over the last two swept settings,
-//! one map per value of the others; the first failing value along each map's rows; the settings
-//! whose density error passed 1 %. Written as `stability.md` and `stability.json`.
+//! bulk density error past 1 %, warned of particles through walls or out of the domain, warned
+//! of energy growth, stopped by a health monitor, or broken otherwise), its bulk and largest
+//! density errors and energy drift from its `health.csv`; maps of the classes over the last two
+//! swept settings, one map per value of the others; the first failing value along each map's
+//! rows; the settings whose bulk density error passed 1 %. Written as `stability.md` and
+//! `stability.json`; a report kept in the docs holds a part written by hand under its title.
+//!
+//! The bulk density error is the 99.9th percentile of |ρ/ρ_h − 1| over the fluid (health.csv's
+//! `density_error_p999`, `core/health/bulk_density.rs`), at its largest over the run: an impact
+//! compresses the few particles it hits by about v/c, which is weakly compressible physics
+//! working, so the largest single particle's error is no test of the scheme; the bulk's is.
 
 use std::path::Path;
 
@@ -20,7 +26,7 @@ use crate::runs::plan::PlannedRun;
 #[serde(rename_all = "snake_case")]
 pub enum Class {
     Stable,
-    /// Stable, but some particle's density error passed 1 % (the seed's assumption).
+    /// Stable, but the bulk density error passed 1 % (the seed's assumption) at some step.
     Compressed,
     /// Warned of energy growth.
     EnergyWarned,
@@ -49,7 +55,7 @@ impl Class {
     fn word(&self) -> String {
         match self {
             Class::Stable => "stable".into(),
-            Class::Compressed => "stable, density error > 1 %".into(),
+            Class::Compressed => "stable, p99.9 density error > 1 %".into(),
             Class::EnergyWarned => "energy growth warned".into(),
             Class::Leaked => "leaked (warned)".into(),
             Class::Failed(m) => format!("failed: {m}"),
@@ -61,12 +67,15 @@ impl Class {
 
 const LEGEND: [(RGBColor, &str); 6] = [
     (RGBColor(60, 160, 80), "stable"),
-    (RGBColor(170, 215, 120), "stable, density error > 1 %"),
+    (RGBColor(170, 215, 120), "stable, p99.9 density error > 1 %"),
     (RGBColor(240, 210, 80), "energy growth warned"),
     (RGBColor(245, 150, 50), "particles through walls / out (warned)"),
     (RGBColor(210, 60, 50), "stopped by the monitor"),
     (RGBColor(120, 120, 120), "broken"),
 ];
+
+/// The bulk density error a run may reach and still be weakly compressible: the seed's 1 %.
+const BULK_LIMIT: f64 = 0.01;
 
 /// One run as its folder holds it.
 #[derive(Debug, Clone, Serialize)]
@@ -79,8 +88,10 @@ pub struct StabilityRun {
     pub simulated_s: f64,
     pub steps: u64,
     pub wall_time_s: f64,
-    /// Largest over the run, from `health.csv` (NaN without it).
+    /// Largest over the run, from `health.csv` (NaN without it): the largest |ρ/ρ0 − 1| of a
+    /// particle, and the 99.9th percentile of |ρ/ρ_h − 1| (the bulk's).
     pub max_density_error: f64,
+    pub max_bulk_density_error: f64,
     pub max_energy_drift: f64,
     pub max_crossed: f64,
     pub warnings: Vec<String>,
@@ -108,6 +119,7 @@ impl StabilityRun {
             steps: 0,
             wall_time_s: 0.0,
             max_density_error: largest("density_error"),
+            max_bulk_density_error: largest("density_error_p999"),
             max_energy_drift: largest("energy_drift"),
             max_crossed: largest("crossed"),
             warnings: Vec::new(),
@@ -118,6 +130,12 @@ impl StabilityRun {
         run.wall_time_s = m.run.wall_time_s;
         run.warnings = m.run.warnings.clone();
         let warned = |word: &str| m.run.warnings.iter().any(|w| w.contains(word));
+        // A log from before the bulk figure existed: its single-particle warning stands in.
+        let compressed = if run.max_bulk_density_error.is_nan() {
+            warned("density error")
+        } else {
+            run.max_bulk_density_error > BULK_LIMIT
+        };
         run.class = match (&m.run.status, &failure) {
             (RunStatus::Failed(_), Some(f)) => {
                 run.failed_at_s = f["time_s"].as_f64();
@@ -126,7 +144,7 @@ impl StabilityRun {
             (RunStatus::Failed(why), None) => Class::Broken(why.chars().take(60).collect()),
             (RunStatus::Completed, _) if warned("wall crossing") || warned("out of the domain") => Class::Leaked,
             (RunStatus::Completed, _) if warned("energy growth") => Class::EnergyWarned,
-            (RunStatus::Completed, _) if warned("density error") => Class::Compressed,
+            (RunStatus::Completed, _) if compressed => Class::Compressed,
             (RunStatus::Completed, _) => Class::Stable,
             (status, _) => Class::Broken(String::from(status.clone())),
         };
@@ -137,12 +155,14 @@ impl StabilityRun {
         self.grid.iter().find(|(n, _)| n == axis).map(|(_, v)| v.as_str())
     }
 
-    /// The text in a map's cell: the largest density error, and what stopped it.
+    /// The text in a map's cell: the bulk and the largest density error, or what stopped it.
     fn cell_text(&self) -> String {
-        let density = if self.max_density_error.is_finite() {
-            format!("{:.1} %", 100.0 * self.max_density_error)
-        } else {
-            "-".into()
+        let density = match (self.max_bulk_density_error.is_finite(), self.max_density_error.is_finite()) {
+            (true, true) => {
+                format!("{:.1} / {:.0} %", 100.0 * self.max_bulk_density_error, 100.0 * self.max_density_error)
+            }
+            (false, true) => format!("{:.1} %", 100.0 * self.max_density_error),
+            _ => "-".into(),
         };
         match &self.class {
             Class::Failed(m) => format!("{} {:.2}s", short(m), self.failed_at_s.unwrap_or(f64::NAN)),
@@ -172,8 +192,14 @@ pub struct Sweep {
     pub runs: Vec<StabilityRun>,
 }
 
+/// Where the part of a kept report written by hand ends (it starts at the study's
+/// `HAND_WRITTEN` marker): the findings read from the maps come first, the maps after them.
+pub const HAND_WRITTEN_END: &str =
+    "<!-- End of the part written by hand: `sphwave stability` writes the sweeps below. -->";
+
 /// Write `stability.md`, `stability.json` and the maps into `out`, and the same report to
-/// `report` (figures beside it) keeping what was written by hand below the marker.
+/// `report` (figures beside it) keeping what was written by hand between the markers, under
+/// the title (a report of the older layout, hand-written at its end, gives its end).
 pub fn write_report(out: &Path, scenario: &Path, sweeps: &[Sweep], report: Option<&Path>) -> Result<String, String> {
     let all: Vec<&StabilityRun> = sweeps.iter().flat_map(|s| &s.runs).collect();
     let json = serde_json::to_string_pretty(&all).map_err(|e| e.to_string())?;
@@ -184,22 +210,45 @@ pub fn write_report(out: &Path, scenario: &Path, sweeps: &[Sweep], report: Optio
         let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
         crate::output::csv::create_dir(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let stem = path.file_stem().map_or("stability".into(), |s| s.to_string_lossy().into_owned());
-        let mut text = report_text(dir, &format!("{stem}."), scenario, sweeps)?;
-        let marker = crate::study::report::HAND_WRITTEN;
-        let kept = std::fs::read_to_string(path).ok().and_then(|old| old.find(marker).map(|at| old[at..].to_string()));
-        text.push('\n');
-        text.push_str(&kept.unwrap_or_else(|| format!("{marker}\n")));
+        let generated = report_text(dir, &format!("{stem}."), scenario, sweeps)?;
+        let kept = std::fs::read_to_string(path).ok().and_then(|old| hand_written(&old));
+        let text = with_hand_written(&generated, kept.as_deref());
         write_atomically(path, text.as_bytes()).map_err(|e| e.to_string())?;
     }
     Ok(md)
+}
+
+/// The part of `old` written by hand, markers included; `None` if it has none.
+fn hand_written(old: &str) -> Option<String> {
+    let start = old.find(crate::study::report::HAND_WRITTEN)?;
+    let end = old[start..].find(HAND_WRITTEN_END).map_or(old.len(), |at| start + at + HAND_WRITTEN_END.len());
+    let mut part = old[start..end].trim_end().to_string();
+    if !part.ends_with(HAND_WRITTEN_END) {
+        part.push_str(&format!("\n\n{HAND_WRITTEN_END}"));
+    }
+    Some(part)
+}
+
+/// `generated` with the hand-written part (or empty markers) after its first paragraph block,
+/// the title and the legend, before the first sweep.
+fn with_hand_written(generated: &str, kept: Option<&str>) -> String {
+    let empty = format!("{}\n\n{HAND_WRITTEN_END}", crate::study::report::HAND_WRITTEN);
+    let part = kept.unwrap_or(&empty);
+    let at = generated.find("\n## ").map_or(generated.len(), |i| i + 1);
+    format!("{}{part}\n\n{}", &generated[..at], &generated[at..])
 }
 
 fn report_text(dir: &Path, prefix: &str, scenario: &Path, sweeps: &[Sweep]) -> Result<String, String> {
     let mut md = format!(
         "# Stability of `{}`\n\nWritten by `sphwave stability`. Each run is classed by how it ended: stopped by a \
          health monitor (red, with the monitor and the time), warned of particles through walls or out of the \
-         domain (orange), warned of energy growth (yellow), stable with some particle's density error past 1 % \
-         (light green), stable (green). A cell shows the run's largest density error |ρ/ρ0 − 1|.\n",
+         domain (orange), warned of energy growth (yellow), stable with the bulk density error past 1 % at some \
+         step (light green), stable (green). The bulk density error is the 99.9th percentile over the fluid of \
+         |ρ/ρ_h − 1|, ρ_h the density at rest at the particle's depth below its column's free surface (health.csv's \
+         `density_error_p999`): the impact compresses the few particles it hits by about v/c, which is weakly \
+         compressible physics, so the largest single particle's |ρ/ρ0 − 1| is kept beside it but classes nothing. \
+         A cell shows the run's largest bulk and largest single-particle density error over the run, in per cent \
+         (`bulk / largest %`).\n",
         scenario.display()
     );
     for (k, sweep) in sweeps.iter().enumerate() {
@@ -317,12 +366,12 @@ fn first_failures(sweep: &Sweep) -> String {
     md
 }
 
-/// For each map and row: the column values at which the largest density error passed 1 %.
+/// For each map and row: the column values at which the bulk density error passed 1 %.
 fn compressed(sweep: &Sweep) -> String {
     let n = sweep.axes.len();
     let (row_axis, column_axis) = (&sweep.axes[n - 2], &sweep.axes[n - 1]);
     let mut md = format!(
-        "Where the largest density error passed 1 % (runs that finished or were stopped), `{}` values, for each `{}`:\n\n",
+        "Where the bulk (99.9th percentile) density error passed 1 % (runs that finished or were stopped), `{}` values, for each `{}`:\n\n",
         column_axis.0, row_axis.0
     );
     let mut columns = vec![("map", Align::Left)];
@@ -339,7 +388,7 @@ fn compressed(sweep: &Sweep) -> String {
                         in_map(sweep, key).any(|r| {
                             r.value(&row_axis.0) == Some(value)
                                 && r.value(&column_axis.0) == Some(column.as_str())
-                                && r.max_density_error > 0.01
+                                && r.max_bulk_density_error > BULK_LIMIT
                         })
                     })
                     .map(String::as_str)
@@ -365,6 +414,7 @@ fn run_table(sweep: &Sweep) -> String {
         ("simulated [s]", Align::Right),
         ("steps", Align::Right),
         ("wall [s]", Align::Right),
+        ("max p99.9 density error", Align::Right),
         ("max density error", Align::Right),
         ("max energy drift", Align::Right),
         ("max through walls", Align::Right),
@@ -380,6 +430,7 @@ fn run_table(sweep: &Sweep) -> String {
                 format!("{:.3}", r.simulated_s),
                 r.steps.to_string(),
                 format!("{:.1}", r.wall_time_s),
+                percent(r.max_bulk_density_error).trim_start_matches('+').to_string(),
                 percent(r.max_density_error).trim_start_matches('+').to_string(),
                 percent(r.max_energy_drift),
                 if r.max_crossed.is_finite() { format!("{:.0}", r.max_crossed) } else { "-".into() },
@@ -387,4 +438,37 @@ fn run_table(sweep: &Sweep) -> String {
         })
         .collect();
     table(&columns, &rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::report::HAND_WRITTEN;
+
+    const GENERATED: &str = "# Stability\n\nLegend.\n\n## Sweep 1: cfl\n\nmaps\n";
+
+    #[test]
+    fn the_hand_written_part_stands_under_the_title_before_the_sweeps() {
+        let old = format!("# Old\n\n{HAND_WRITTEN}\n\nFindings.\n\n{HAND_WRITTEN_END}\n\n## Sweep 1: old maps\n");
+        let text = with_hand_written(GENERATED, hand_written(&old).as_deref());
+        assert_eq!(
+            text,
+            format!("# Stability\n\nLegend.\n\n{HAND_WRITTEN}\n\nFindings.\n\n{HAND_WRITTEN_END}\n\n## Sweep 1: cfl\n\nmaps\n")
+        );
+        // Written again from itself: the same.
+        assert_eq!(with_hand_written(GENERATED, hand_written(&text).as_deref()), text);
+    }
+
+    #[test]
+    fn a_report_of_the_older_layout_gives_its_end_as_the_hand_written_part() {
+        let old = format!("# Old\n\n## Sweep 1\n\n{HAND_WRITTEN}\n\n## What the maps say\n\nFindings.\n");
+        let text = with_hand_written(GENERATED, hand_written(&old).as_deref());
+        assert!(
+            text.starts_with(&format!("# Stability\n\nLegend.\n\n{HAND_WRITTEN}\n\n## What the maps say")),
+            "{text}"
+        );
+        assert!(text.contains(&format!("Findings.\n\n{HAND_WRITTEN_END}\n\n## Sweep 1: cfl")), "{text}");
+        let fresh = with_hand_written(GENERATED, hand_written("no markers").as_deref());
+        assert!(fresh.contains(&format!("{HAND_WRITTEN}\n\n{HAND_WRITTEN_END}\n\n## Sweep 1")), "{fresh}");
+    }
 }
