@@ -289,11 +289,15 @@ fn in_map<'a>(sweep: &'a Sweep, key: &'a [(String, String)]) -> impl Iterator<It
     sweep.runs.iter().filter(move |r| key.iter().all(|(n, v)| r.value(n) == Some(v)))
 }
 
-fn key_title(key: &[(String, String)]) -> String {
-    if key.is_empty() {
+/// A map's name: the values of the axes that differ between the sweep's maps (those swept at one
+/// value are the same for all, named in the sweep's heading).
+fn key_title(sweep: &Sweep, key: &[(String, String)]) -> String {
+    let varied = |name: &str| sweep.axes.iter().any(|(n, values)| n == name && values.len() > 1);
+    let parts: Vec<String> = key.iter().filter(|(n, _)| varied(n)).map(|(n, v)| format!("{n} = {v}")).collect();
+    if parts.is_empty() {
         "all runs".into()
     } else {
-        key.iter().map(|(n, v)| format!("{n} = {v}")).collect::<Vec<_>>().join(", ")
+        parts.join(", ")
     }
 }
 
@@ -322,7 +326,7 @@ fn maps(sweep: &Sweep) -> Vec<ClassMap> {
                 })
                 .collect();
             ClassMap {
-                title: key_title(key),
+                title: key_title(sweep, key),
                 row_label: row_axis.0.clone(),
                 column_label: column_axis.0.clone(),
                 rows: row_axis.1.clone(),
@@ -343,7 +347,7 @@ fn first_failures(sweep: &Sweep) -> String {
     let rows: Vec<Vec<String>> = map_keys(sweep)
         .iter()
         .map(|key| {
-            let mut row = vec![key_title(key)];
+            let mut row = vec![key_title(sweep, key)];
             row.extend(column_axis.1.iter().map(|column| {
                 row_axis
                     .1
@@ -379,7 +383,7 @@ fn compressed(sweep: &Sweep) -> String {
     let rows: Vec<Vec<String>> = map_keys(sweep)
         .iter()
         .map(|key| {
-            let mut row = vec![key_title(key)];
+            let mut row = vec![key_title(sweep, key)];
             row.extend(row_axis.1.iter().map(|value| {
                 let over: Vec<&str> = column_axis
                     .1
