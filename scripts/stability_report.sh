@@ -10,9 +10,8 @@
 #   sweep 3: delta_sph on dynamic walls, integrator x CFL factor up to 1.6 at sound factor 10:
 #            each integrator's CFL ceiling (its symplectic runs are sweep 2's, run once);
 #   sweep 4: the seed's scheme, boundary x viscosity x spacing, at CFL 0.3 and sound speed 10x;
-#   sweep 5: the same for delta_sph, at 40 and 30 mm only (20 mm did not fit the time the
-#            report was made in).
-# About 35 minutes on 2 cores. The sweep resumes: finished runs are kept.
+#   sweep 5: the same for delta_sph.
+# About 30 minutes on 2 cores. The sweep resumes: finished runs are kept.
 # SPHWAVE=PATH runs that executable (its plugins beside it) instead of building one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,6 +24,6 @@ cfl="cfl=0.1,0.2,0.3,0.5,0.8,1.2"
   --sweep "$modern integrator=symplectic boundary=repulsive,dynamic,mdbc $cfl sound_factor=3,5,7,10,20" \
   --sweep "$modern integrator=predictor_corrector,symplectic boundary=dynamic $cfl,1.6 sound_factor=10" \
   --sweep "boundary=repulsive,dynamic viscosity=0Pa*s,0.001Pa*s,0.01Pa*s dp=40mm,30mm,20mm" \
-  --sweep "$modern integrator=symplectic boundary=repulsive,dynamic,mdbc viscosity=0Pa*s,0.001Pa*s,0.01Pa*s dp=40mm,30mm" \
+  --sweep "$modern integrator=symplectic boundary=repulsive,dynamic,mdbc viscosity=0Pa*s,0.001Pa*s,0.01Pa*s dp=40mm,30mm,20mm" \
   --out "${STABILITY_OUT:-runs/stability}" \
   --report docs/validation/stability.md "$@"
