@@ -43,6 +43,13 @@ fn a_sweep_classes_each_run_by_how_it_ended_and_maps_them() {
         let seed = class(&format!("boundary={boundary},cfl=0.3,sound_factor=10"));
         assert!(seed.as_object().is_none_or(|o| !o.contains_key("failed")), "{boundary} at CFL 0.3: {seed}");
     }
+    // Classed by the bulk density error, the largest p99.9 of health.csv's `density_error_p999`.
+    let runs = json.as_array().unwrap();
+    let seed = runs.iter().find(|r| r["name"] == "boundary=dynamic,cfl=0.3,sound_factor=10").unwrap();
+    let bulk = seed["max_bulk_density_error"].as_f64().expect("the bulk density error is read");
+    assert!(bulk > 0.0 && bulk < 0.25, "{seed}");
+    let csv = std::fs::read_to_string(out.join("boundary=dynamic,cfl=0.3,sound_factor=10/health.csv")).unwrap();
+    assert!(csv.starts_with("t,step,dt,density_error,density_error_p999,energy_drift,"), "{}", &csv[..80]);
     let text = std::fs::read_to_string(&report).unwrap();
     assert!(text.contains("](stability.sweep-1.png)") && out.join("docs/stability.sweep-1.png").is_file(), "{text}");
     assert!(text.contains("| boundary = repulsive | 3 (density) |"), "the first failing CFL: {text}");
