@@ -383,7 +383,7 @@ mod tests {
                 let vab = vel[a] - vel[b];
                 let v_dot_r = vab.dot(&rab);
                 d += m * v_dot_r * g;
-                let (mut pi, mut along_v) = match ph.viscous_term {
+                let (mut pi, along_v) = match ph.viscous_term {
                     ViscousTerm::Cleary => {
                         (-ph.viscous_coefficient * v_dot_r / (rho[a] * rho[b] * (r2 + ph.eta2)), Vec3::zeros())
                     }

@@ -75,9 +75,15 @@ pub fn set_wall_densities(boundary: &mut BoundaryState, inputs: &GhostInputs) ->
     }
 }
 
+/// What one chunk of the pass sets: the densities, and with an approach mirror the pair velocities.
+struct ChunkState {
+    density: Vec<Real>,
+    pair_velocity: Vec<Vec3>,
+}
+
 fn set_with<K: SmoothingKernel>(kernel: K, boundary: &mut BoundaryState, inputs: &GhostInputs) -> Result<(), String> {
     let b = &*boundary;
-    let densities: Vec<Result<(Vec<Real>, Vec<Vec3>), String>> = (0..b.len())
+    let chunks: Vec<Result<ChunkState, String>> = (0..b.len())
         .into_par_iter()
         .step_by(CHUNK)
         .map(|start| {
@@ -85,19 +91,19 @@ fn set_with<K: SmoothingKernel>(kernel: K, boundary: &mut BoundaryState, inputs:
             let samples = ChunkSamples::gather(&kernel, b, start..end, inputs);
             let mut density = vec![0.0; end - start];
             inputs.wall.wall_density(&samples.view(), &mut density)?;
-            Ok((density, samples.pair_velocity))
+            Ok(ChunkState { density, pair_velocity: samples.pair_velocity })
         })
         .collect();
     if inputs.approach_mirror > 0.0 {
         boundary.pair_velocity.resize(b.len(), StoredVec3::zeros());
     }
-    for (chunk, density) in densities.into_iter().enumerate() {
+    for (chunk, state) in chunks.into_iter().enumerate() {
         let start = chunk * CHUNK;
-        let (density, velocity) = density?;
-        for (k, rho) in density.into_iter().enumerate() {
+        let state = state?;
+        for (k, rho) in state.density.into_iter().enumerate() {
             boundary.rho_pred[start + k] = rho as Stored;
         }
-        for (k, v) in velocity.into_iter().enumerate() {
+        for (k, v) in state.pair_velocity.into_iter().enumerate() {
             boundary.pair_velocity[start + k] = narrow(&v);
         }
     }
