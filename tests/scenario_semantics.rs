@@ -43,6 +43,11 @@ fn position_of(text: &str, marker: &str) -> (usize, usize) {
     sphwave::scenario::SourceFile::new("x", text).line_col(at)
 }
 
+/// The line of the base scenario's `scheme = $scheme`, where the scheme tests write their keys.
+fn scheme_line() -> usize {
+    position_of(BASE, "  scheme = $scheme").0
+}
+
 /// Replace `from` by `to` in the base scenario; expect an error of `kind` at `marker`.
 fn assert_edit(from: &str, to: &str, kind: K, marker: &str) {
     assert!(BASE.contains(from), "`{from}` is not in the base scenario");
@@ -273,7 +278,7 @@ fn every_plugin_block_is_checked_against_its_plugin_used_or_not() {
             "dynamc",
             "`dynamic`",
         ),
-        ("plugin dynamic { layers = $wall_layers }", "plugin mirror { layers = 2 }", K::UnknownPlugin, "mirror", ""),
+        ("plugin dynamic { layers = $wall_layers }", "plugin mirror { layers = 2 }", K::UnknownPlugin, "mirror {", ""),
         ("plugin tait { gamma = 7 }", "plugin linear { gamma = 7 }", K::UnknownKey, "gamma", ""),
         ("plugin repulsive { s = 8  b = 1 }", "plugin repulsive { s = 8  bb = 1 }", K::UnknownKey, "bb", "`b`"),
     ] {
@@ -414,7 +419,11 @@ fn the_kernel_is_a_word_of_two_and_a_misspelt_one_points_at_the_right_one() {
     let typo = BASE.replacen("  spacing = $dp\n", "  spacing = $dp\n  kernel = wendlnd\n", 1);
     let found = findings_with_hints(&typo);
     let (kind, line, _, severity, message, hints) = found.first().expect("an error").clone();
-    assert_eq!((kind, severity, line), (K::InvalidValue, Severity::Error, 62), "{found:?}");
+    assert_eq!(
+        (kind, severity, line),
+        (K::InvalidValue, Severity::Error, position_of(&typo, "kernel = wendlnd").0),
+        "{found:?}"
+    );
     assert!(message.contains("`wendlnd`") && hints.iter().any(|h| h.contains("`wendland`")), "{found:?}");
 }
 
@@ -465,7 +474,7 @@ fn artificial_viscosity_needs_a_diffusion_and_lies_between_0_and_1() {
     };
     let first = |text: &str| findings_with_hints(text).into_iter().find(|f| f.3 == Severity::Error).expect("an error");
     let (kind, line, _, _, message, hints) = first(&solver_with("  artificial_viscosity = 0.01"));
-    assert_eq!((kind, line), (K::InvalidValue, 62));
+    assert_eq!((kind, line), (K::InvalidValue, scheme_line()));
     assert!(
         message.contains("momentum half of δ-SPH") && hints.iter().any(|h| h.contains("density_diffusion = fourtakas")),
         "{message} {hints:?}"
@@ -483,10 +492,10 @@ fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
     let solver_with = |text: &str| BASE.replacen("  scheme = $scheme", text, 1);
     let first = |text: &str| findings_with_hints(text).into_iter().find(|f| f.3 == Severity::Error).expect("an error");
     let (kind, line, _, _, message, hints) = first(&solver_with("  scheme = delta_sp"));
-    assert_eq!((kind, line), (K::InvalidValue, 62));
+    assert_eq!((kind, line), (K::InvalidValue, scheme_line()));
     assert!(message.contains("`delta_sp`") && hints.iter().any(|h| h.contains("`delta_sph`")), "{message} {hints:?}");
     let (kind, line, _, _, message, hints) = first(&solver_with("  delta = 0.1"));
-    assert_eq!((kind, line), (K::InvalidValue, 62));
+    assert_eq!((kind, line), (K::InvalidValue, scheme_line()));
     assert!(
         message.contains("`delta`") && hints.iter().any(|h| h.contains("density_diffusion = fourtakas")),
         "{hints:?}"
@@ -498,6 +507,6 @@ fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
     // The one combination that is valid but fails in use: a warning, at the integrator.
     let found = findings_with_hints(&solver_with("  integrator = symplectic"));
     let warning = found.iter().find(|f| f.3 == Severity::Warning && f.4.contains("symplectic")).expect("a warning");
-    assert_eq!(warning.1, 62);
+    assert_eq!(warning.1, scheme_line());
     assert!(warning.5.iter().any(|h| h.contains("density_diffusion = fourtakas")), "{found:?}");
 }

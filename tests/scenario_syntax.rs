@@ -38,8 +38,8 @@ fn canonical_scenario_parses_without_diagnostics() {
     let source = canonical();
     let (document, diagnostics) = parse(&source);
     assert!(diagnostics.is_empty(), "{diagnostics:#?}");
-    // 1 title, 8 params, 14 entities, 8 variants.
-    assert_eq!(document.items.len(), 1 + 8 + 14 + 8);
+    // 1 title, 9 params, 14 entities, 8 variants.
+    assert_eq!(document.items.len(), 1 + 9 + 14 + 8);
     assert!(matches!(&document.items[0], Item::Title { text, .. } if text.starts_with("SPHERIC Test 1")));
 }
 
