@@ -90,3 +90,16 @@ fn without_the_hydrostatic_fallback_the_row_sinks_into_the_floor() {
     let bed = still_bed("mdbc", "scheme = delta_sph", "hydrostatic = 0", 0.3);
     assert!(bed.lowest < -0.5, "{bed:?}");
 }
+
+/// The approach mirror (mDBC's `approach_mirror`, which keeps Test 1's impacts from leaking
+/// through the walls) lifts the still one-row bed: it mirrors the fluid's approach only, so the
+/// row's small motions are rectified into a push up. Measured: the bed up to 0.335 Δp off its
+/// rest height within 1 s (issue 17 asks 0.1), lowest particle −0.012 Δp, column force at most
+/// 0.086 N. Pinned so that a change of the mirror shows here; why the mirror is not the default.
+#[test]
+fn the_approach_mirror_lifts_a_still_one_row_bed() {
+    let bed = still_bed("mdbc", "scheme = delta_sph", "approach_mirror = 1", 1.0);
+    assert!((0.2..0.5).contains(&bed.largest_rise), "{bed:?}");
+    assert!(bed.largest_force < 0.5, "{bed:?}");
+    assert!(bed.lowest > -0.25, "fluid inside the floor, {bed:?}");
+}
