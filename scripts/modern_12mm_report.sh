@@ -38,7 +38,7 @@ for case in "${cases[@]}"; do
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$sets" "$(cat "$dir.done")" "${noise:-}" \
     "$(echo "$aligned" | tr -d '\n')" "$(echo "$simulated" | tr -d '\n')" >> "$rows"
 done
-python3 - "$rows" docs/validation/modern-12mm.md <<'PY'
+python3 - "$rows" <<'PY' | python3 scripts/keep_hand_written.py docs/validation/modern-12mm.md scripts/modern_12mm_report.sh
 import json, sys
 rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[1]) if line.strip()]
 def pct(x):
@@ -66,11 +66,6 @@ out += ["", "Noise of the modern combination against the seed's scheme (issue 17
 for seed in ("seed-repulsive", "seed-dynamic"):
     if modern is not None and noise.get(seed):
         out.append(f"- against {seed}: {modern:.2f} / {noise[seed]:.2f} N = {modern / noise[seed]:.2f}")
-marker = "<!-- Written by hand from here on: scripts/modern_12mm_report.sh keeps it. -->"
-try:
-    kept = open(sys.argv[2]).read().split(marker, 1)[1]
-except (FileNotFoundError, IndexError):
-    kept = "\n"
-open(sys.argv[2], "w").write("\n".join(out) + "\n\n" + marker + kept)
+print("\n".join(out))
 PY
 echo "wrote docs/validation/modern-12mm.md"

@@ -40,7 +40,7 @@ for case in ${THIN_BED_CASES:-dynamic:seed:2 dynamic:delta_sph:4 mdbc:delta_sph:
     printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$boundary" "$scheme" "$layers" "$alpha" "$mirror" "$dp" "$arrival" "$(cat "$dir.done")" >> "$rows"
   done
 done
-python3 - "$rows" docs/validation/thin-bed.md <<'PY'
+python3 - "$rows" <<'PY' | python3 scripts/keep_hand_written.py docs/validation/thin-bed.md scripts/thin_bed_report.sh
 import sys, collections
 rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[1]) if line.strip()]
 by_case = collections.OrderedDict()
@@ -60,11 +60,6 @@ for (boundary, scheme, layers, alpha, mirror), runs in by_case.items():
         a = "n/a" if arrival is None else f"{arrival:.4f}"
         d = "" if (arrival is None or ref is None or dp == "10mm") else f"{1e3 * (arrival - ref):+.1f}"
         out.append(f"| {boundary} | {scheme} | {layers} | {alpha} | {mirror} | {dp} | {a} | {d} | {wall} | {status} |")
-marker = "<!-- Written by hand from here on: scripts/thin_bed_report.sh keeps it. -->"
-try:
-    kept = open(sys.argv[2]).read().split(marker, 1)[1]
-except (FileNotFoundError, IndexError):
-    kept = "\n"
-open(sys.argv[2], "w").write("\n".join(out) + "\n\n" + marker + kept)
+print("\n".join(out))
 PY
 echo "wrote docs/validation/thin-bed.md"
