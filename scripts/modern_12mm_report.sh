@@ -4,8 +4,10 @@
 # Fourtakas diffusion, symplectic; mdbc walls of 4 layers with the approach mirror; artificial
 # viscosity 0.01), with one command:  scripts/modern_12mm_report.sh
 # Each case runs the full 2 s; a run already done is kept (delete its folder and its .done file
-# to run it again). About 75 minutes on 2 cores, the modern run most of it. Single runs: the
-# peak of one run is a sample of a chaotic flow, the ensemble of issue 17 is not here.
+# to run it again). The modern combination also runs with the viscosity 0.1 % lower and higher,
+# issue 17's ensemble of three (the peak of one run is a sample of a chaotic flow). About 2.5
+# hours on 2 cores, the modern runs most of it. MODERN_NO_RUN=1 runs nothing and reports the
+# runs that are done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe="${SPHWAVE:-${CARGO_TARGET_DIR:-target}/release/sphwave}"
@@ -19,11 +21,16 @@ cases=(
   "seed-repulsive|--set scheme=seed --set boundary=repulsive"
   "seed-dynamic|--set scheme=seed --set boundary=dynamic --set wall_layers=2"
   "delta_sph-mdbc-mirror|--set scheme=delta_sph --set boundary=mdbc --set wall_layers=4 --set artificial_viscosity=0.01 --set approach_mirror=1"
+  "delta_sph-mdbc-mirror-nu-0.999|--set scheme=delta_sph --set boundary=mdbc --set wall_layers=4 --set artificial_viscosity=0.01 --set approach_mirror=1 --set viscosity=0.000999Pa*s"
+  "delta_sph-mdbc-mirror-nu-1.001|--set scheme=delta_sph --set boundary=mdbc --set wall_layers=4 --set artificial_viscosity=0.01 --set approach_mirror=1 --set viscosity=0.001001Pa*s"
 )
 for case in "${cases[@]}"; do
   name="${case%%|*}"
   sets="${case#*|}"
   dir="$out/$name"
+  if [ ! -f "$dir.done" ] && [ -n "${MODERN_NO_RUN:-}" ]; then
+    continue
+  fi
   if [ ! -f "$dir.done" ]; then
     start=$(date +%s)
     status=completed
@@ -61,6 +68,18 @@ for name, sets, wall, status, rms, aligned, simulated in rows:
                f"{num(a.get('nrmse'), '{:.3f}')} | {num(noise[name], '{:.2f}')} |")
 out += ["", "Settings of each case (`--set`, besides `dp=12mm`):", ""]
 out += [f"- {name}: `{sets}`" for name, sets, *_ in rows]
+members = [(json.loads(r[5]), r[0]) for r in rows if r[0].startswith("delta_sph-mdbc-mirror")]
+if len(members) > 1:
+    out += ["", f"Ensemble of the modern combination ({len(members)} runs, viscosity × (1 − 10⁻³, 1, 1 + 10⁻³) as done), arrivals lined up:", "",
+            "| figure | mean | spread (max − min) / mean |", "|---|---:|---:|"]
+    for key, label in [("peak_N", "peak [N]"), ("plateau_N", "plateau [N]"), ("impulse_1.2_Ns", "impulse 1.2 s [N s]"),
+                       ("impulse_2.0_Ns", "impulse 2.0 s [N s]")]:
+        values = [a["sim"][key] for a, _ in members if a["sim"].get(key) is not None]
+        if values:
+            mean = sum(values) / len(values)
+            exp = members[0][0]["exp"][key]
+            out.append(f"| {label} | {mean:.3f} ({100 * (mean / exp - 1):+.1f} % of the experiment) | "
+                       f"{100 * (max(values) - min(values)) / mean:.1f} % |")
 modern = noise.get("delta_sph-mdbc-mirror")
 out += ["", "Noise of the modern combination against the seed's scheme (issue 17 asks at most half):", ""]
 for seed in ("seed-repulsive", "seed-dynamic"):
