@@ -295,11 +295,13 @@ pub fn boundary_continuity(boundary: &mut BoundaryState, wall_continuity: &[Wall
 /// Morris et al.'s (1997) no-slip wall for their viscous term: the wall particle k, d_k behind
 /// the surface, takes the velocity that extrapolates fluid particle a's linearly to zero at the
 /// surface, v_k = −(d_k/d_a) v_a (relative to the wall), so the pair's relative velocity is
-/// β (v_a − v_wall) with β = 1 + d_k/d_a, capped at 1.5 as they do (a particle at the
-/// surface, d_a → 0, would otherwise take an unbounded one). d_k is half the ghost offset
-/// x_g − x_k; d_a = (x_a − x_k)·n − d_k. With the wall particles' own velocity (β = 1) the
-/// no-slip plane lies about a third of a spacing behind the surface: plane Poiseuille flow
-/// slips by 0.88 mm/s of 12.5 at 5 mm (`tests/poiseuille.rs`).
+/// β (v_a − v_wall) with β = 1 + d_k/d_a. d_k is half the ghost offset x_g − x_k;
+/// d_a = (x_a − x_k)·n − d_k, taken at least Δp/2, where the first row stands (a particle at the
+/// surface, d_a → 0, would otherwise take an unbounded β). Morris et al. cap β at 1.5 instead,
+/// which for a first row at Δp/2 already cuts the extrapolation of every layer: plane
+/// Poiseuille flow then slips by 0.26 / 0.40 mm/s of 12.5 at 5 mm (cubic / Wendland), with the
+/// floor by −0.11 / −0.14, and with the wall particles' own velocity (β = 1) by 0.88 / 1.14
+/// (`tests/poiseuille.rs`).
 fn no_slip_factor(ghost_offset: &Vec3, rak: &Vec3, spacing: Real) -> Real {
     let depth = 0.5 * ghost_offset.norm();
     if depth == 0.0 {

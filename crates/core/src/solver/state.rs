@@ -160,6 +160,7 @@ impl BoundaryState {
             + bytes_of(&self.pressure)
             + bytes_of(&self.drho)
             + bytes_of(&self.ghost_offset)
+            + bytes_of(&self.pair_velocity)
     }
 
     /// The velocity of particle k: its body's.
