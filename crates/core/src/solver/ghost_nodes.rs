@@ -204,7 +204,8 @@ impl ChunkSamples {
 struct Moments {
     a: Matrix4<Real>,
     b: Vector4<Real>,
-    /// Σ_j V_j W v_j, the numerator of the Shepard velocity at the ghost.
+    /// Σ_j V_j W v_j, the numerator of the Shepard velocity at the ghost (zero without an
+    /// approach mirror, which alone reads it).
     velocity: Vec3,
 }
 
@@ -253,6 +254,9 @@ impl Moments {
         let (radius, mass) = (kernel.radius(), inputs.physics.mass);
         let radius2 = radius * radius;
         let fluid = inputs.fluid;
+        // The Shepard velocity is read by the approach mirror alone: without one its sum is
+        // not taken (the mDBC scenes that do not ask for it pay nothing for it).
+        let with_velocity = inputs.approach_mirror > 0.0;
         inputs.fluid_grid.neighbour_ranges(centre, radius, |range| {
             for j in range {
                 let d = widen(&fluid.pos_pred[j]) - centre;
@@ -268,8 +272,10 @@ impl Moments {
                 let weights = Vector4::new(w, grad.x, grad.y, grad.z);
                 self.a += weights * row.transpose() * volume;
                 self.b += weights * mass;
-                let v = widen(&fluid.vel_pred[j]);
-                self.velocity += mirror.map_or(v, |plane| plane.reflect_vector(&v)) * (w * volume);
+                if with_velocity {
+                    let v = widen(&fluid.vel_pred[j]);
+                    self.velocity += mirror.map_or(v, |plane| plane.reflect_vector(&v)) * (w * volume);
+                }
             }
         });
     }
