@@ -152,6 +152,30 @@ fn a_grid_runs_every_point_charts_its_cost_and_another_study_takes_its_runs_over
 }
 
 #[test]
+fn a_case_runs_at_every_spacing_and_three_spacings_are_extrapolated() {
+    let out = scratch("study-case");
+    let args = ["study", "scenarios/spheric_test1.wave", "--case", "walls: boundary=repulsive viscosity=0.002Pa*s"];
+    let study = sphwave(&args, &out, &["--grid", "dp=60mm,50mm,40mm"]);
+    let stderr = String::from_utf8_lossy(&study.stderr);
+    assert!(study.status.success(), "{stderr}");
+    for point in ["case=walls,dp=60mm", "case=walls,dp=50mm", "case=walls,dp=40mm"] {
+        let manifest = std::fs::read_to_string(out.join(point).join("manifest.json")).expect(point);
+        assert!(manifest.contains("0.002"), "{point} ran without the case's viscosity");
+    }
+    let report = std::fs::read_to_string(out.join("study.md")).expect("study.md");
+    let section = &report[report.find("## Convergence under refinement").expect("a convergence section")..];
+    assert!(section.contains("### case=walls") && section.contains("Spacings 40 / 50 / 60 mm"), "{section}");
+    for figure in ["impulse 1.2 s [N s]", "impulse 2.0 s [N s]", "plateau [N]", "peak [N]"] {
+        assert_eq!(section.lines().filter(|l| l.starts_with(&format!("| {figure} "))).count(), 1, "{section}");
+    }
+    // A case that sets what the grid sweeps is refused before anything runs.
+    let clash =
+        sphwave(&["study", "scenarios/spheric_test1.wave", "--case", "c: dp=30mm"], &out, &["--grid", "dp=60mm"]);
+    assert_eq!(clash.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&clash.stderr).contains("swept (`--grid`)"));
+}
+
+#[test]
 fn a_bad_grid_stops_the_study_before_anything_runs() {
     let out = scratch("study-bad-grid");
     let no_values = sphwave(&["study", "scenarios/spheric_test1.wave", "--grid", "dp"], &out, &[]);

@@ -180,6 +180,11 @@ pub struct StudyArgs {
     /// Repeatable, one parameter each.
     #[arg(long, value_name = "NAME=V1,V2,...")]
     pub grid: Vec<String>,
+    /// A named set of parameter values run at every grid point (or alone), for values that go
+    /// together: `--case "modern: scheme=delta_sph boundary=mdbc wall_layers=4"`. Its runs are
+    /// named `case=NAME,...`. Repeatable; the cases vary slowest.
+    #[arg(long = "case", value_name = "\"NAME: A=V1 B=V2\"")]
+    pub cases: Vec<String>,
     /// Scores of another code to set beside the runs in the speed–accuracy table and chart: a
     /// CSV `label,wall_s,peak,plateau,impulse_0_6,impulse_1_2,impulse_2_0,nrmse` (relative
     /// errors with arrivals aligned; `#` lines are comments).

@@ -150,6 +150,7 @@ pub fn study(args: &StudyArgs) -> Exit {
         runs,
         only: args.only.clone(),
         grid: args.grid.clone(),
+        cases: args.cases.clone(),
         reference: args.reference.clone(),
         reuse: args.reuse.clone(),
         no_run: args.no_run,

@@ -1,7 +1,9 @@
 //! Which runs a study makes: the scenario's declared variants (the seed's cases), or with
 //! `--grid NAME=V1,V2,...` every combination of the listed parameter values (a resolution ×
-//! boundary × sound speed sweep for the speed–accuracy chart). Each planned run has a name that
-//! is also its folder's, and the `--set` changes it is run with.
+//! boundary × sound speed sweep for the speed–accuracy chart), each at every `--case` (a named
+//! set of values that belong together, such as a scheme with the boundary it needs, which a
+//! cross product of single parameters cannot express). Each planned run has a name that is also
+//! its folder's, and the `--set` changes it is run with.
 
 /// One run of a study.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,6 +51,73 @@ pub fn variant_runs(chosen: &[String], sets: &[String]) -> Vec<PlannedRun> {
         .iter()
         .map(|v| PlannedRun { name: v.clone(), variant: Some(v.clone()), sets: sets.to_vec(), grid: Vec::new() })
         .collect()
+}
+
+/// One `--case "NAME: A=V1 B=V2"`: values of several parameters run together, under one name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    pub name: String,
+    /// `A=V1`, `B=V2`, in the order written.
+    pub sets: Vec<String>,
+}
+
+impl Case {
+    pub fn parse(text: &str) -> Result<Case, String> {
+        let hint = "write `--case \"NAME: A=V1 B=V2\"`, e.g. `--case \"modern: scheme=delta_sph boundary=mdbc\"`";
+        let Some((name, sets)) = text.split_once(':') else {
+            return Err(format!("`--case {text}` has no name: {hint}"));
+        };
+        let name = name.trim();
+        if name.is_empty() || name.contains([',', '=', '/']) || name.chars().any(char::is_whitespace) {
+            return Err(format!("`--case {text}`: the name `{name}` must be one word without `,`, `=` or `/`: {hint}"));
+        }
+        let sets: Vec<String> = sets.split_whitespace().map(str::to_string).collect();
+        if sets.is_empty() {
+            return Err(format!("`--case {text}` sets no parameter: {hint}"));
+        }
+        if let Some(bad) = sets.iter().find(|s| s.split_once('=').is_none_or(|(n, v)| n.is_empty() || v.is_empty())) {
+            return Err(format!("`--case {text}`: `{bad}` is not `NAME=VALUE`: {hint}"));
+        }
+        Ok(Case { name: name.to_string(), sets })
+    }
+
+    fn names(&self) -> impl Iterator<Item = &str> {
+        self.sets.iter().filter_map(|s| s.split_once('=').map(|(n, _)| n))
+    }
+}
+
+/// The grid's runs at each case in turn (the cases varying slowest), named `case=NAME,...`;
+/// without cases, the grid's runs.
+pub fn case_runs(cases: &[Case], axes: &[GridAxis], sets: &[String]) -> Result<Vec<PlannedRun>, String> {
+    let grid = grid_runs(axes, sets)?;
+    if cases.is_empty() {
+        return Ok(grid);
+    }
+    if let Some(twice) = cases.iter().enumerate().find(|(i, c)| cases[..*i].iter().any(|d| d.name == c.name)) {
+        return Err(format!("`--case {}` is given twice", twice.1.name));
+    }
+    for case in cases {
+        if let Some(name) = case.names().find(|n| axes.iter().any(|a| a.name == *n)) {
+            return Err(format!("`{name}` is both in `--case {}` and swept (`--grid`): keep one", case.name));
+        }
+        if let Some(name) = case.names().find(|n| sets.iter().any(|s| s.split('=').next().map(str::trim) == Some(n))) {
+            return Err(format!("`{name}` is both in `--case {}` and set (`--set`): keep one", case.name));
+        }
+    }
+    Ok(cases
+        .iter()
+        .flat_map(|case| {
+            grid.iter().map(move |run| {
+                let mut point = vec![("case".to_string(), case.name.clone())];
+                point.extend(run.grid.iter().cloned());
+                let name = point.iter().map(|(n, v)| format!("{n}={v}")).collect::<Vec<_>>().join(",");
+                // The study's sets, then the case's, then the grid point's.
+                let study = &run.sets[..sets.len()];
+                let sets = study.iter().chain(&case.sets).chain(&run.sets[sets.len()..]).cloned().collect();
+                PlannedRun { name, variant: None, sets, grid: point }
+            })
+        })
+        .collect())
 }
 
 /// Every combination of the axes' values, the last axis varying fastest (so with
@@ -118,6 +187,38 @@ mod tests {
         let dp = GridAxis::parse("dp=20mm,10mm").unwrap();
         assert!(grid_runs(&[dp.clone(), dp.clone()], &[]).unwrap_err().contains("given twice"));
         assert!(grid_runs(&[dp], &["dp=5mm".into()]).unwrap_err().contains("both set"));
+    }
+
+    #[test]
+    fn cases_run_at_every_grid_point_with_their_own_values() {
+        let cases = [
+            Case::parse("seed: boundary=repulsive").unwrap(),
+            Case::parse("modern: scheme=delta_sph boundary=mdbc").unwrap(),
+        ];
+        let dp = GridAxis::parse("dp=20mm,12mm").unwrap();
+        let runs = case_runs(&cases, &[dp], &["sound_factor=10".into()]).unwrap();
+        let names: Vec<&str> = runs.iter().map(|r| r.name.as_str()).collect();
+        assert_eq!(names, ["case=seed,dp=20mm", "case=seed,dp=12mm", "case=modern,dp=20mm", "case=modern,dp=12mm"]);
+        assert_eq!(runs[3].sets, ["sound_factor=10", "scheme=delta_sph", "boundary=mdbc", "dp=12mm"]);
+        assert_eq!(runs[3].grid, [("case".to_string(), "modern".to_string()), ("dp".into(), "12mm".into())]);
+        let alone = case_runs(&cases[..1], &[], &[]).unwrap();
+        assert_eq!(
+            (alone[0].name.as_str(), alone[0].sets.as_slice()),
+            ("case=seed", ["boundary=repulsive".to_string()].as_slice())
+        );
+    }
+
+    #[test]
+    fn bad_cases_are_refused_with_the_reason() {
+        assert!(Case::parse("boundary=mdbc").unwrap_err().contains("no name"));
+        assert!(Case::parse("a,b: dp=1mm").unwrap_err().contains("one word"));
+        assert!(Case::parse("modern:").unwrap_err().contains("sets no parameter"));
+        assert!(Case::parse("modern: delta_sph").unwrap_err().contains("not `NAME=VALUE`"));
+        let case = Case::parse("m: dp=12mm").unwrap();
+        let dp = GridAxis::parse("dp=20mm,10mm").unwrap();
+        assert!(case_runs(&[case.clone(), case.clone()], &[], &[]).unwrap_err().contains("given twice"));
+        assert!(case_runs(std::slice::from_ref(&case), &[dp], &[]).unwrap_err().contains("swept"));
+        assert!(case_runs(&[case], &[], &["dp=5mm".into()]).unwrap_err().contains("set (`--set`)"));
     }
 
     #[test]

@@ -1,17 +1,18 @@
 //! A study: the scenario's variants (the seed's cases), or the points of a
-//! `--grid` (`plan.rs`), each run by a child `sphwave run` into `<out>/<name>/`, up to
+//! `--grid` at each `--case` (`plan.rs`), each run by a child `sphwave run` into `<out>/<name>/`, up to
 //! `--jobs` at a time; a run whose folder holds a completed run of the same scenario bytes and
 //! changes is kept, not run again (so a study interrupted or extended resumes). Then every
 //! completed run is scored against the experiment and its cost set against its accuracy
 //! (`report.rs`).
 
+pub mod convergence;
 pub mod cost_accuracy;
 pub mod report;
 
 use std::path::{Path, PathBuf};
 
 use crate::output::hash::fnv1a64_hex;
-use crate::runs::plan::{grid_runs, variant_runs, GridAxis, PlannedRun};
+use crate::runs::plan::{case_runs, variant_runs, Case, GridAxis, PlannedRun};
 use crate::runs::runner::{load_base, Runner, RunsRequest};
 use crate::study::report::{write_report, ReportRequest, VariantRun};
 use crate::validation::experiment::Experiment;
@@ -26,6 +27,8 @@ pub struct StudyRequest {
     pub only: Vec<String>,
     /// `NAME=V1,V2,...` axes of a grid, instead of the variants.
     pub grid: Vec<String>,
+    /// `NAME: A=V1 B=V2` named sets of values, each run at every grid point.
+    pub cases: Vec<String>,
     /// Scores of other codes to set beside ours (a CSV).
     pub reference: Option<PathBuf>,
     /// Earlier studies whose same runs are taken over instead of made again.
@@ -87,15 +90,18 @@ pub fn study(args: &StudyRequest, log: Log) -> Result<StudyOutcome, LabError> {
     Ok(StudyOutcome { report: text, failed })
 }
 
-/// The declared variants (all, or `--only`), or the `--grid` points.
+/// The declared variants (all, or `--only`), or the `--grid` points at each `--case`.
 fn plan(args: &StudyRequest, loaded: &Loaded) -> Result<Vec<PlannedRun>, String> {
     let file = args.runs.file.display();
-    if !args.grid.is_empty() {
+    if !args.grid.is_empty() || !args.cases.is_empty() {
         if !args.only.is_empty() {
-            return Err("`--only` picks declared variants; a `--grid` study runs its grid points instead".into());
+            return Err(
+                "`--only` picks declared variants; a `--grid` or `--case` study runs its own points instead".into()
+            );
         }
         let axes = args.grid.iter().map(|g| GridAxis::parse(g)).collect::<Result<Vec<_>, _>>()?;
-        return grid_runs(&axes, &args.runs.set);
+        let cases = args.cases.iter().map(|c| Case::parse(c)).collect::<Result<Vec<_>, _>>()?;
+        return case_runs(&cases, &axes, &args.runs.set);
     }
     let declared: Vec<String> = loaded.scene.variants.iter().map(|v| v.name.clone()).collect();
     if declared.is_empty() {

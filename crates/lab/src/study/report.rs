@@ -10,7 +10,7 @@ use crate::markdown::{count, signed_percent, table, Align};
 use crate::output::plots::{Figure, Line, Table, EXPERIMENT, RUNS};
 use crate::output::{write_atomically, Manifest, RecordedValue};
 use crate::runs::plan::PlannedRun;
-use crate::study::cost_accuracy;
+use crate::study::{convergence, cost_accuracy};
 use crate::validation::experiment::Experiment;
 use crate::validation::force_score::FILTER_WIDTH;
 use crate::validation::force_score::{score, ForceScore, Samples, Shift};
@@ -30,6 +30,8 @@ pub struct VariantRun {
     /// (name, value with unit) of every parameter in force.
     pub parameters: Vec<(String, String)>,
     pub particles: usize,
+    /// The run's particle spacing [m] (0 when not run).
+    pub spacing_m: f64,
     pub wall_time_s: f64,
     pub steps: u64,
     #[serde(skip)]
@@ -56,6 +58,7 @@ impl VariantRun {
                 status: "not run".into(),
                 parameters: Vec::new(),
                 particles: 0,
+                spacing_m: 0.0,
                 wall_time_s: 0.0,
                 steps: 0,
                 force: None,
@@ -83,6 +86,7 @@ impl VariantRun {
             status: String::from(m.run.status.clone()),
             parameters,
             particles: m.particles.fluid + m.particles.boundary.iter().map(|b| b.count).sum::<usize>(),
+            spacing_m: m.spacing_m,
             wall_time_s: m.run.wall_time_s,
             steps: m.run.steps,
             force,
@@ -172,6 +176,7 @@ fn report_text(dir: &Path, prefix: &str, runs: &[VariantRun], request: &ReportRe
             }
         }
         md.push_str(&cost_accuracy::section(dir, prefix, runs, request.references)?);
+        md.push_str(&convergence::section(runs));
     }
     Ok(md)
 }
