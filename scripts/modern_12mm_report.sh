@@ -41,9 +41,11 @@ for case in "${cases[@]}"; do
   fi
   aligned=$("$exe" score "$dir" --json)
   simulated=$("$exe" score "$dir" --shift 0 --json)
-  noise=$("$exe" score "$dir" | sed -n 's/^noise .*: \([0-9.]*\) N RMS$/\1/p')
-  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$sets" "$(cat "$dir.done")" "${noise:-}" \
-    "$(echo "$aligned" | tr -d '\n')" "$(echo "$simulated" | tr -d '\n')" >> "$rows"
+  text=$("$exe" score "$dir")
+  noise=$(echo "$text" | sed -n 's/^noise .*: \([0-9.]*\) N RMS$/\1/p')
+  bands=$(echo "$text" | sed -n 's/^bands *//p' | sed 's/ Hz / /g; s/ N//g')
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$sets" "$(cat "$dir.done")" "${noise:-}" \
+    "$(echo "$aligned" | tr -d '\n')" "$(echo "$simulated" | tr -d '\n')" "${bands:-}" >> "$rows"
 done
 python3 - "$rows" <<'PY' | python3 scripts/keep_hand_written.py docs/validation/modern-12mm.md scripts/modern_12mm_report.sh
 import json, sys
@@ -56,16 +58,17 @@ out = ["# Test 1 at 12 mm: the seed's scheme beside the modern combination", "",
        "Written by `scripts/modern_12mm_report.sh`. SPHERIC Test 1 (instant gate, viscosity 0.001 Pa s), 12 mm,",
        "2 s each, scored by `sphwave score` (the independent checker's figures; errors relative to the",
        "experiment, arrivals lined up unless said). Noise: the RMS of the raw column force above 30 Hz,",
-       "0.5-1.5 s (Welch, detrended). Single runs: one run's peak is a sample of a chaotic flow.", "",
-       "| case | run | wall [s] | arrival as simulated [s] | peak | plateau | impulse 1.2 s | impulse 2.0 s | nrmse | noise > 30 Hz [N] |",
-       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+       "0.5-1.5 s (Welch, detrended), and the same split into bands (`sphwave score`'s `bands` line).",
+       "Single runs: one run's peak is a sample of a chaotic flow.", "",
+       "| case | run | wall [s] | arrival as simulated [s] | peak | plateau | impulse 1.2 s | impulse 2.0 s | nrmse | noise > 30 Hz [N] | by band [Hz: N] |",
+       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
 noise = {}
-for name, sets, wall, status, rms, aligned, simulated in rows:
+for name, sets, wall, status, rms, aligned, simulated, bands in rows:
     a, s = json.loads(aligned), json.loads(simulated)
     noise[name] = float(rms) if rms else None
     out.append(f"| {name} | {status} | {wall} | {num(s['sim']['arrival_s'])} | {pct(a.get('err_peak_N'))} | "
                f"{pct(a.get('err_plateau_N'))} | {pct(a.get('err_impulse_1.2_Ns'))} | {pct(a.get('err_impulse_2.0_Ns'))} | "
-               f"{num(a.get('nrmse'), '{:.3f}')} | {num(noise[name], '{:.2f}')} |")
+               f"{num(a.get('nrmse'), '{:.3f}')} | {num(noise[name], '{:.2f}')} | {bands} |")
 out += ["", "Settings of each case (`--set`, besides `dp=12mm`):", ""]
 out += [f"- {name}: `{sets}`" for name, sets, *_ in rows]
 members = [(json.loads(r[5]), r[0]) for r in rows if r[0].startswith("delta_sph-mdbc-mirror")]

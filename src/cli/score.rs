@@ -5,7 +5,7 @@ use super::args::ScoreArgs;
 use super::Exit;
 use crate::validation::checker_format;
 use crate::validation::force_score::Shift;
-use crate::validation::noise::NoiseWindow;
+use crate::validation::noise::{NoiseWindow, TEST1_BANDS_HZ};
 use crate::validation::run_score::{score_run, ScoreRequest};
 
 pub fn score(args: &ScoreArgs) -> Exit {
@@ -41,6 +41,18 @@ pub fn score(args: &ScoreArgs) -> Exit {
                 w.cutoff_hz, w.from, w.to
             ),
             None => println!("noise      not measured: the run does not cover {}-{} s", w.from, w.to),
+        }
+        if let Some(bands) = &scored.noise_bands {
+            let edges = TEST1_BANDS_HZ;
+            let parts: Vec<String> = bands
+                .iter()
+                .enumerate()
+                .map(|(i, rms)| match edges.get(i + 1) {
+                    Some(hi) => format!("{:.0}-{hi:.0} Hz {rms:.2} N", edges[i]),
+                    None => format!("> {:.0} Hz {rms:.2} N", edges[i]),
+                })
+                .collect();
+            println!("bands      {}", parts.join(", "));
         }
     }
     Exit::Success

@@ -37,6 +37,31 @@ impl NoiseWindow {
 /// The RMS of `v(t)` above the window's cut-off, in `v`'s unit; `None` when the history does
 /// not cover the window.
 pub fn rms_above_cutoff(t: &[f64], v: &[f64], window: &NoiseWindow) -> Option<f64> {
+    rms_by_band(t, v, window, &[window.cutoff_hz]).map(|bands| bands[0])
+}
+
+/// The bands `rms_by_band` splits Test 1's noise into [Hz]: the acoustic modes of a water body
+/// of 0.1-0.3 m at a sound speed of 24 m/s (c0 / 4h is 20-60 Hz) fall in the first two; a
+/// particle-scale rattle would sit in the last.
+pub const TEST1_BANDS_HZ: [f64; 4] = [30.0, 60.0, 120.0, 250.0];
+
+/// The RMS of `v(t)` in each band between successive `edges` [Hz], the last band up to the
+/// Nyquist frequency; the bands' squares add up to the RMS above `edges[0]` squared.
+pub fn rms_by_band(t: &[f64], v: &[f64], window: &NoiseWindow, edges: &[f64]) -> Option<Vec<f64>> {
+    let (density, df) = welch_density(t, v, window)?;
+    let band_of = |f: f64| edges.iter().rposition(|&e| f > e);
+    let mut power = vec![0.0; edges.len()];
+    for (k, d) in density.iter().enumerate() {
+        if let Some(band) = band_of(k as f64 * df) {
+            power[band] += d * df;
+        }
+    }
+    Some(power.into_iter().map(f64::sqrt).collect())
+}
+
+/// Welch's one-sided power spectral density of `v(t)` over the window, averaged over its
+/// segments, and its bin width [Hz].
+fn welch_density(t: &[f64], v: &[f64], window: &NoiseWindow) -> Option<(Vec<f64>, f64)> {
     let n = t.len().min(v.len());
     if n < 2 || t[0] > window.from || t[n - 1] < window.to {
         return None;
@@ -69,10 +94,8 @@ pub fn rms_above_cutoff(t: &[f64], v: &[f64], window: &NoiseWindow) -> Option<f6
         segments += 1;
         start += step;
     }
-    let df = 1.0 / (segment as f64 * dt);
-    let power: f64 =
-        density.iter().enumerate().filter(|(k, _)| *k as f64 * df > window.cutoff_hz).map(|(_, d)| d).sum();
-    Some((power / segments as f64 * df).sqrt())
+    density.iter_mut().for_each(|d| *d /= segments as f64);
+    Some((density, 1.0 / (segment as f64 * dt)))
 }
 
 /// `samples` values of the piecewise-linear v(t) from `from`, every `dt`.
@@ -127,5 +150,20 @@ mod tests {
         let rms = rms_above_cutoff(&t, &quiet, &NoiseWindow::TEST1).expect("covered");
         assert!(rms < 0.05, "leakage of the 10 Hz tone and the ramp: {rms}");
         assert_eq!(rms_above_cutoff(&t[..100], &v[..100], &NoiseWindow::TEST1), None);
+    }
+
+    /// 2 N at 50 Hz and 1 N at 180 Hz: each in its own band, none in the others.
+    #[test]
+    fn each_tone_is_found_in_its_band() {
+        let t: Vec<f64> = (0..8000).map(|i| i as f64 * 2.5e-4).collect();
+        let tone = |a: f64, f: f64, x: f64| a * (2.0 * std::f64::consts::PI * f * x).sin();
+        let v: Vec<f64> = t.iter().map(|&x| tone(2.0, 50.0, x) + tone(1.0, 180.0, x)).collect();
+        let bands = rms_by_band(&t, &v, &NoiseWindow::TEST1, &TEST1_BANDS_HZ).expect("covered");
+        let expected = [2.0 / 2f64.sqrt(), 0.0, 1.0 / 2f64.sqrt(), 0.0];
+        for (band, (got, want)) in bands.iter().zip(expected).enumerate() {
+            assert!((got - want).abs() < 0.03, "band {band}: {got} against {want}");
+        }
+        let total = rms_above_cutoff(&t, &v, &NoiseWindow::TEST1).unwrap();
+        assert!((bands.iter().map(|b| b * b).sum::<f64>().sqrt() - total).abs() < 1e-12);
     }
 }

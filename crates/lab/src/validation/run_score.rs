@@ -5,7 +5,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use super::force_score::{score, ForceScore, Samples, Shift};
-use super::noise::{rms_above_cutoff, NoiseWindow};
+use super::noise::{rms_above_cutoff, rms_by_band, NoiseWindow, TEST1_BANDS_HZ};
 use crate::output::plots::Table;
 use crate::output::Manifest;
 use crate::validation::experiment::Experiment;
@@ -29,6 +29,8 @@ pub struct RunScore {
     /// RMS of the raw F_x above 30 Hz over 0.5-1.5 s [N] (`NoiseWindow::TEST1`); `None` when
     /// the run does not cover the window.
     pub noise: Option<f64>,
+    /// The same noise split into `noise::TEST1_BANDS_HZ` [N RMS each].
+    pub noise_bands: Option<Vec<f64>>,
 }
 
 /// Why a run folder cannot be scored; each says what to do.
@@ -113,6 +115,7 @@ pub fn score_run(dir: &Path, request: &ScoreRequest, shift: Shift) -> Result<Run
         return Err(ScoreError::Csv { path: csv, why: format!("{} samples; at least 10 are needed", t.len()) });
     }
     let noise = rms_above_cutoff(t, fx, &NoiseWindow::TEST1);
+    let noise_bands = rms_by_band(t, fx, &NoiseWindow::TEST1, &TEST1_BANDS_HZ);
     let score = score(Samples { t, v: fx }, Samples { t: &measured.t, v: &measured.v }, shift);
-    Ok(RunScore { probe, csv, experiment: experiment_dir, score, noise })
+    Ok(RunScore { probe, csv, experiment: experiment_dir, score, noise, noise_bands })
 }
