@@ -54,13 +54,15 @@ fn first_row_gap(sim: &Simulation) -> f64 {
 
 fn settle(boundary: &str, settings: &str, plugin_settings: &str) -> Settled {
     let (scene, mut sim) = simulation(&tank_2d(boundary, settings, plugin_settings), &[]);
-    let gauge = SurfaceGauge { x: 0.1, y: 0.0, spacing: DP, floor: 0.0 };
+    // The observed surface as the top of the highest particle (the measure these figures were
+    // first taken with).
+    let gauge = SurfaceGauge::in_scene(&scene, 0.1, 0.0);
     let weight = scene.fluid.density * scene.solver.gravity.norm();
     let (mut mid, mut near, mut gap, mut samples) = (0.0, 0.0, 0.0, 0);
     while sim.time < 1.5 {
         sim.step().unwrap_or_else(|e| panic!("{boundary} {settings}: {e:?}"));
         if sim.time > 1.0 && sim.steps % 10 == 0 {
-            let level = gauge.height(&sim.view());
+            let level = gauge.highest_particle(&sim.view());
             let at = |z: f64| pressure_at(&sim, Vector3::new(0.1, 0.0, z)) / (weight * (level - z)) - 1.0;
             mid += at(level / 2.0);
             near += at(DP);

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use sphwave::kernel::{CubicSpline, Kernel};
 use sphwave::math::{narrow, Aabb, Real, Stored, StoredVec3, Vec3};
 use sphwave::neighbors::{permute, CellGrid};
-use sphwave::probes::ProbeSet;
+use sphwave::probes::{stretch_at, ProbeSet, SurfaceGauge};
 use sphwave::scene::*;
 use sphwave::signal::{filter, impulse};
 use sphwave::solver::StepView;
@@ -112,6 +112,19 @@ impl Lattice {
         }
     }
 
+    /// One more particle (a droplet) at `at`, at rest, the grid sorted again.
+    fn add(&mut self, at: Vec3) {
+        self.positions.push(narrow(&at));
+        self.velocities.push(narrow(&Vec3::zeros()));
+        self.densities.push(RHO as Stored);
+        self.pressures.push(0.0);
+        let order = self.grid.sort(&self.positions).to_vec();
+        permute(&mut self.positions, &order);
+        permute(&mut self.velocities, &order);
+        permute(&mut self.densities, &order);
+        permute(&mut self.pressures, &order);
+    }
+
     fn view(&self, time: Real, step: u64, dt: Real) -> StepView<'_> {
         StepView {
             time,
@@ -189,16 +202,76 @@ fn a_dry_point_reads_zero_with_a_zero_kernel_sum() {
     assert_eq!(set.samples("level_dry").unwrap().rows().next().unwrap(), &[0.0, 0.0]);
 }
 
+/// The gauge's level for `scene` on `lattice`.
+fn level(scene: &Scene, lattice: &Lattice, at: (Real, Real)) -> Real {
+    SurfaceGauge::in_scene(scene, at.0, at.1).height(&lattice.view(0.0, 0, 1e-4))
+}
+
 #[test]
 fn the_surface_gauge_finds_the_top_of_the_lattice() {
     let lattice = Lattice::new();
     let mut set = ProbeSet::new(&scene(point_probes(), false), Path::new("/nonexistent")).unwrap();
     set.sample(&lattice.view(0.0, 0, 1e-4)).unwrap();
     let height = set.samples("level").unwrap().rows().next().unwrap()[1];
-    // Top row centres at H − Δp/2, plus half a spacing; positions are stored to `Stored`
-    // precision (f32: about 0.02 µm at 0.2 m).
+    // The water's top is H (top row centres at H − Δp/2): the fluid fraction falls through one
+    // half within a quarter of a spacing of it.
+    assert!((height - H).abs() < 0.25 * DP, "height {height}, water top {H}");
+    // The particles' top, the gauge before issue 18, is exactly H.
+    let highest =
+        SurfaceGauge::in_scene(&scene(vec![], false), 0.1512, 0.0987).highest_particle(&lattice.view(0.0, 0, 1e-4));
     let tolerance = if std::mem::size_of::<Stored>() == 4 { 1e-7 } else { 1e-12 };
-    assert!((height - H).abs() < tolerance, "height {height}");
+    assert!((highest - H).abs() < tolerance, "highest particle {highest}");
+    println!("lattice top {H} m: interpolated level {height:.5} m ({:+.3} dp)", (height - H) / DP);
+}
+
+/// Issue 18: a droplet over the water is not the water level.
+#[test]
+fn a_droplet_above_the_water_is_not_read_as_the_level() {
+    let mut lattice = Lattice::new();
+    let scene = scene(vec![], false);
+    let at = (0.1512, 0.0987);
+    let still = level(&scene, &lattice, at);
+    lattice.add(Vec3::new(at.0, at.1, H + 5.0 * DP));
+    let with_droplet = level(&scene, &lattice, at);
+    assert!((with_droplet - still).abs() < 1e-9, "level {still} without, {with_droplet} with a droplet");
+    let highest = SurfaceGauge::in_scene(&scene, at.0, at.1).highest_particle(&lattice.view(0.0, 0, 1e-4));
+    assert!(highest > H + 5.0 * DP, "the droplet is there: highest particle {highest}");
+}
+
+/// Issue 18: over a submerged solid the gauge measures from the solid's top, under a deck up
+/// to its underside; where a solid rises out of the water the gauge is dry and reads its top.
+#[test]
+fn solids_under_and_over_the_gauge_bound_what_it_measures() {
+    let lattice = Lattice::new();
+    let at = (0.05, 0.05);
+    let with = |solids: &[(Real, Real)]| {
+        let mut s = scene(vec![], false);
+        s.water.push(WaterVolume {
+            name: "water".into(),
+            region: Aabb::new(Vec3::zeros(), Vec3::new(0.3, 0.2, H)),
+            is_bed: false,
+        });
+        for (k, &(bottom, top)) in solids.iter().enumerate() {
+            let shape = Aabb::new(Vec3::new(0.02, 0.02, bottom), Vec3::new(0.08, 0.08, top));
+            s.bodies.push(Body { name: format!("solid{k}"), kind: BodyKind::Obstacle { shape } });
+        }
+        s
+    };
+    let open = level(&with(&[]), &lattice, at);
+    // A submerged step from the floor to 0.1 m: the same surface, measured from the step.
+    let step = with(&[(0.0, 0.1)]);
+    assert_eq!(stretch_at(&step, at.0, at.1), Some((0.1, 0.3)));
+    assert!((level(&step, &lattice, at) - open).abs() < 1e-9);
+    // A deck from 0.25 to 0.3 m above the water: the stretch below it, the same surface.
+    let deck = with(&[(0.25, 0.3)]);
+    assert_eq!(stretch_at(&deck, at.0, at.1), Some((0.0, 0.25)));
+    assert!((level(&deck, &lattice, at) - open).abs() < 1e-9);
+    // A deck whose underside is in the water: the stretch on top of it, which is dry.
+    let low_deck = with(&[(0.1, 0.25)]);
+    assert_eq!(stretch_at(&low_deck, at.0, at.1), Some((0.25, 0.3)));
+    assert_eq!(level(&low_deck, &lattice, at), 0.25);
+    // A solid through the whole line: no stretch (the frontend refuses such a gauge).
+    assert_eq!(stretch_at(&with(&[(0.0, 0.3)]), at.0, at.1), None);
 }
 
 #[test]

@@ -117,6 +117,26 @@ fn geometry_outside_the_tank_is_an_error() {
     assert_edit("at = (0.814, 0.305, 0.026) m", "at = (0.95, 0.3, 0.026) m", K::ProbeOutside, "(0.95, 0.3, 0.026) m");
 }
 
+/// Issue 18: a surface gauge measures in the open stretch of its line above the still water, so
+/// one under a hanging deck is a valid gauge; one whose line a solid covers all the way up is
+/// refused, and the message names that solid.
+#[test]
+fn a_surface_gauge_under_a_deck_is_accepted_and_one_in_a_solid_names_it() {
+    let with = |probe: &str| {
+        BASE.replacen("probe velocity upstream_velocity", &format!("{probe}\n\nprobe velocity upstream_velocity"), 1)
+    };
+    let deck = "obstacle deck {\n  min = (1.2, 0, 0.5) m\n  max = (1.4, 0.61, 0.6) m\n}\n\nprobe surface under_deck {\n  at = (1.3, 0.3) m\n  every = 1 ms\n}";
+    let got = findings(&with(deck), &options());
+    assert!(got.iter().all(|f| f.3 == Severity::Warning), "{got:?}");
+    let text = with("probe surface in_column {\n  at = (0.95, 0.3) m\n  every = 1 ms\n}");
+    let (line, col) = position_of(&text, "(0.95, 0.3) m");
+    let got = findings_with_hints(&text);
+    let error = got.iter().find(|f| f.0 == K::ProbeOutside && f.3 == Severity::Error).expect("refused");
+    assert_eq!((error.1, error.2), (line, col), "{error:?}");
+    assert!(error.4.contains("`in_column`") && error.4.contains("`column` covers"), "{error:?}");
+    assert!(error.5.iter().any(|h| h.contains("move `at` off the solid")), "{error:?}");
+}
+
 #[test]
 fn overlapping_solids_are_an_error() {
     let text = BASE.replacen(

@@ -1,6 +1,7 @@
 //! The summary `check` prints: parameters, physics, particles per set, memory, time step.
 
 use crate::particles::{fill, FillReport};
+use crate::probes::SurfaceGauge;
 use crate::scene::{
     BodyKind, BoundaryLayout, Filter, GateMotion, ParamSource, ParamValue, PluginChoice, PluginValue, ProbeKind, Scene,
     SoundSpeedRule,
@@ -107,7 +108,14 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
             ProbeKind::Velocity { at } => format!("velocity at {}", scene.dimension.write_point([at.x, at.y, at.z])),
             ProbeKind::Pressure { at } => format!("pressure at {}", scene.dimension.write_point([at.x, at.y, at.z])),
             ProbeKind::SurfaceHeight { x, y } => {
-                format!("free-surface height at {}", scene.dimension.write_gauge(*x, *y))
+                let gauge = SurfaceGauge::in_scene(scene, *x, *y);
+                let floor = scene.tank.shape.min.z;
+                let stretch = if gauge.from > floor || gauge.to < scene.tank.shape.max.z {
+                    format!(" (measured between z = {:.3} and {:.3} m)", gauge.from, gauge.to)
+                } else {
+                    String::new()
+                };
+                format!("free-surface height at {}{stretch}", scene.dimension.write_gauge(*x, *y))
             }
             ProbeKind::Front => "surge front along +x".to_string(),
         };

@@ -32,7 +32,7 @@ pub fn hydrostatic_balance(text: &str, boundary: &str, at: HydrostaticPoints) {
     let (mut p_sum, mut level_sum, mut samples) = (0.0, 0.0, 0);
     let (low, high) = (Vector3::new(x, y, depth / 4.0), Vector3::new(x, y, 3.0 * depth / 4.0));
     let mut difference_sum = 0.0;
-    let gauge = SurfaceGauge { x, y, spacing: scene.solver.spacing, floor: tank.min.z };
+    let gauge = SurfaceGauge::in_scene(&scene, x, y);
     let rms = |sim: &sphwave::solver::Simulation| {
         (sim.fluid.vel.iter().map(|v| widen(v).norm_squared()).sum::<f64>() / sim.fluid.len() as f64).sqrt()
     };
@@ -55,7 +55,7 @@ pub fn hydrostatic_balance(text: &str, boundary: &str, at: HydrostaticPoints) {
     // Hydrostatics: p = ρ g (η − z), η the free surface the model settles at.
     let level = level_sum / samples as f64;
     // The gradient, ρ g, does not depend on where the surface is: the sharper test. The level
-    // read by the gauge (the highest particle over it) moves by a few mm with the repulsive
+    // read by the gauge (the interpolated free surface over it) moves with the repulsive
     // wall's residual sloshing, so the absolute pressure is held to 10%.
     let gradient = difference_sum / samples as f64 / (high.z - low.z);
     let expected = scene.fluid.density * g * (level - mid.z);

@@ -16,5 +16,5 @@ pub use point::{shepard_at, PointSample};
 pub use probe_set::ProbeSet;
 pub use schedule::SampleClock;
 pub use summary::ProbeSummary;
-pub use surface::SurfaceGauge;
+pub use surface::{solids_over, still_water_level, stretch_at, SurfaceGauge};
 pub use table::SampleTable;

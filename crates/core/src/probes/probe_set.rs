@@ -72,12 +72,7 @@ impl ProbeSet {
                     ProbeKind::Force { body } => Gauge::Force { body, filter: probe.filter },
                     ProbeKind::Velocity { at } => Gauge::Velocity { at },
                     ProbeKind::Pressure { at } => Gauge::Pressure { at },
-                    ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge {
-                        x,
-                        y,
-                        spacing: scene.solver.spacing,
-                        floor: scene.tank.shape.min.z,
-                    }),
+                    ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge::in_scene(scene, x, y)),
                     ProbeKind::Front => Gauge::Front(FrontGauge { spacing: scene.solver.spacing }),
                 };
                 Recorder {

@@ -5,6 +5,7 @@ use super::context::Cx;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::{BodyKind, BoundaryLayout, ProbeKind, Scene};
 use sphwave_core::math::Real;
+use sphwave_core::probes::{solids_over, still_water_level, stretch_at};
 
 /// Spans of the entities, in the scene's order, to point the findings at.
 #[derive(Default)]
@@ -114,34 +115,66 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         }
     }
     for (i, p) in scene.probes.iter().enumerate() {
-        let inside_solid = |x: Real, y: Real, z: Option<Real>| {
-            scene.obstacles().any(|(_, o)| {
-                x > o.min.x && x < o.max.x && y > o.min.y && y < o.max.y && z.is_none_or(|z| z > o.min.z && z < o.max.z)
+        // The obstacle a point lies in (its body index), if any.
+        let solid_at = |at: &sphwave_core::math::Vec3| {
+            scene.obstacles().find(|(_, o)| {
+                at.x > o.min.x && at.x < o.max.x && at.y > o.min.y && at.y < o.max.y && at.z > o.min.z && at.z < o.max.z
             })
         };
-        let problem = match &p.kind {
+        let obstacle_name = |id: usize| scene.bodies[id].name.clone();
+        match &p.kind {
             ProbeKind::Velocity { at } | ProbeKind::Pressure { at } => {
                 if !tank.contains_closed(at, TOL) {
-                    Some("lies outside the tank")
-                } else if inside_solid(at.x, at.y, Some(at.z)) {
-                    Some("lies inside an obstacle")
-                } else {
-                    None
+                    cx.error(
+                        DiagnosticKind::ProbeOutside,
+                        spans.probes[i],
+                        format!("probe `{}` lies outside the tank", p.name),
+                    );
+                } else if let Some((id, _)) = solid_at(at) {
+                    cx.diags.push(
+                        Diagnostic::error(
+                            DiagnosticKind::ProbeOutside,
+                            spans.probes[i],
+                            format!("probe `{}` lies inside obstacle `{}`", p.name, obstacle_name(id.0)),
+                        )
+                        .with_label(spans.bodies[id.0], "the obstacle")
+                        .with_hint("a point probe reads the fluid: move `at` into the water, outside every solid"),
+                    );
                 }
             }
             ProbeKind::SurfaceHeight { x, y } => {
                 if *x < tank.min.x || *x > tank.max.x || *y < tank.min.y || *y > tank.max.y {
-                    Some("lies outside the tank's floor")
-                } else if inside_solid(*x, *y, None) {
-                    Some("lies inside an obstacle")
-                } else {
-                    None
+                    cx.error(
+                        DiagnosticKind::ProbeOutside,
+                        spans.probes[i],
+                        format!("probe `{}` lies outside the tank's floor", p.name),
+                    );
+                } else if stretch_at(scene, *x, *y).is_none() {
+                    let over = solids_over(scene, *x, *y);
+                    let names: Vec<String> = over.iter().map(|(id, _)| format!("`{}`", obstacle_name(*id))).collect();
+                    let mut d = Diagnostic::error(
+                        DiagnosticKind::ProbeOutside,
+                        spans.probes[i],
+                        format!(
+                            "probe `{}` has no water to measure: {} {} its vertical line everywhere above the \
+                             still-water level (z = {:.3} m)",
+                            p.name,
+                            names.join(" and "),
+                            if names.len() == 1 { "covers" } else { "cover" },
+                            still_water_level(scene)
+                        ),
+                    )
+                    .with_hint(
+                        "a surface gauge measures in the open stretch of its line that rises above the still water: \
+                         move `at` off the solid",
+                    );
+                    for (id, _) in &over {
+                        d = d.with_label(spans.bodies[*id], "over the gauge's line");
+                    }
+                    cx.diags.push(d);
                 }
             }
-            ProbeKind::Force { .. } | ProbeKind::Front => None,
-        };
-        if let Some(problem) = problem {
-            cx.error(DiagnosticKind::ProbeOutside, spans.probes[i], format!("probe `{}` {problem}", p.name));
+            ProbeKind::Force { .. } | ProbeKind::Front => {}
         }
     }
     check_gate_speeds(cx, scene, spans);

@@ -6,6 +6,7 @@
 use vtkio::model::{Attribute, Attributes, ByteOrder, DataSet, PolyDataPiece, Version, VertexNumbers, Vtk};
 
 use sphwave_core::math::{Aabb, Vec3};
+use sphwave_core::probes::SurfaceGauge;
 use sphwave_frontend::scene::{BodyKind, Gate, GateMotion, ProbeKind, Scene};
 
 /// Polygons with their corners, and the body each belongs to.
@@ -62,17 +63,19 @@ fn surfaces_data(s: Surfaces) -> Vtk {
 }
 
 /// The points where velocity, pressure and surface probes sample, with a point field `probe`
-/// (the probe's index in the scenario); a surface probe's point is on the tank floor. `None`
+/// (the probe's index in the scenario); a surface probe's point is the foot of the stretch it
+/// measures in (the floor, or the top of the solid under it). `None`
 /// when no probe has a location (force probes are about a body, drawn by `solid_surfaces`).
 pub fn probe_points(scene: &Scene) -> Option<Vtk> {
-    let floor = scene.tank.shape.min.z;
     let located: Vec<(i32, Vec3)> = scene
         .probes
         .iter()
         .enumerate()
         .filter_map(|(i, p)| match p.kind {
             ProbeKind::Velocity { at } | ProbeKind::Pressure { at } => Some((i as i32, at)),
-            ProbeKind::SurfaceHeight { x, y } => Some((i as i32, Vec3::new(x, y, floor))),
+            ProbeKind::SurfaceHeight { x, y } => {
+                Some((i as i32, Vec3::new(x, y, SurfaceGauge::in_scene(scene, x, y).from)))
+            }
             ProbeKind::Force { .. } | ProbeKind::Front => None,
         })
         .collect();
