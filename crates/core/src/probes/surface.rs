@@ -1,9 +1,12 @@
 //! Free-surface height at (x, y), measured from the tank floor: the interpolated free surface,
 //! where the fluid fraction φ(z) = Σ_b V_b W(|r − r_b|) (V_b = m_b / ρ_b; about 1 inside the
 //! water, 0 outside) along the gauge's vertical line first falls below one half, going up from
-//! where the line leaves the floor or the solid under it. A droplet, or spray, above the water
-//! fills at most a fraction of a kernel (a lone particle gives φ ≈ 0.15–0.3) and is not read as
-//! the level; going up from the bottom, the first water met is the water measured.
+//! the water's underside (where φ first reaches one half, within a kernel's reach above the
+//! floor or the solid under the line: wall models hold the first row of particles up to a
+//! spacing or two off the wall). A droplet, or spray, above the water fills at most a fraction
+//! of a kernel (a lone particle gives φ ≈ 0.15–0.3) and is not read as the level; going up from
+//! the bottom, the first water met is the water measured. A layer too thin to fill half a kernel
+//! (one or two rows of particles) reads as dry.
 //!
 //! The line is cut by solids: the gauge measures in one open stretch of it (`stretch_at`), the
 //! lowest that rises above the still-water level, so a gauge over a submerged beach measures
@@ -67,13 +70,21 @@ impl SurfaceGauge {
                 .map(|&(zb, d2, volume)| volume * kernel.w((d2 + (zb - z) * (zb - z)).sqrt()))
                 .sum::<Real>()
         };
-        // Half a spacing above the foot: the first row of particles' height, where a kernel
-        // cut by the floor still holds more than half of its water.
-        let mut z = self.from + 0.5 * self.spacing;
-        let mut below = (z, fraction_at(z));
-        if below.1 < SURFACE_FRACTION {
-            return self.from - self.floor;
+        // The water's underside first: the fluid fraction reaches one half within a kernel's
+        // reach above the foot (a wall model may hold the first row of particles up to a spacing
+        // or two off its surface, where a kernel cut by the wall holds less than half).
+        let mut z = self.from;
+        let bottom_limit = (self.from + reach + self.spacing).min(self.to);
+        let mut phi = fraction_at(z);
+        while phi < SURFACE_FRACTION {
+            if z >= bottom_limit {
+                return self.from - self.floor; // dry
+            }
+            z = (z + step).min(bottom_limit);
+            phi = fraction_at(z);
         }
+        // Then up through the water to where the fraction falls below one half again.
+        let mut below = (z, phi);
         while z < self.to {
             z = (z + step).min(self.to);
             let phi = fraction_at(z);
