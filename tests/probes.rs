@@ -279,7 +279,7 @@ fn csv_headers_are_exactly_what_the_checkers_read() {
     let lattice = Lattice::new();
     let dir = temp_dir("headers");
     let mut probes = point_probes();
-    probes.push(probe("column_force", ProbeKind::Force { body: BodyId(1) }, 1e-4, None));
+    probes.push(probe("column_force", ProbeKind::Force { bodies: vec![BodyId(1)] }, 1e-4, None));
     let mut set = ProbeSet::new(&scene(probes, true), &dir).unwrap();
     set.sample(&lattice.view(0.0, 0, 1e-4)).unwrap();
     set.finish().unwrap();
@@ -304,7 +304,7 @@ fn force_at(t: Real) -> Vec3 {
 fn force_rows_are_the_body_forces_at_each_sample() {
     let mut lattice = Lattice::new();
     let dir = temp_dir("force");
-    let probes = vec![probe("column_force", ProbeKind::Force { body: BodyId(1) }, 1e-4, None)];
+    let probes = vec![probe("column_force", ProbeKind::Force { bodies: vec![BodyId(1)] }, 1e-4, None)];
     let mut set = ProbeSet::new(&scene(probes, true), &dir).unwrap();
     let dt = 0.7e-4;
     let mut expected = Vec::new();
@@ -320,6 +320,36 @@ fn force_rows_are_the_body_forces_at_each_sample() {
     set.flush().unwrap();
     let (_, rows) = read_csv(&dir.join("probes/column_force.csv"));
     assert_eq!(rows, expected, "the file holds exactly the rows sampled, bit for bit");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Issue 18: `body = [a, b]` records the sum of the bodies' forces, which is the sum of their
+/// own probes' rows.
+#[test]
+fn a_force_probe_over_several_bodies_is_the_sum_of_their_probes() {
+    let mut lattice = Lattice::new();
+    let dir = temp_dir("force-sum");
+    let probes = vec![
+        probe("tank_force", ProbeKind::Force { bodies: vec![BodyId(0)] }, 1e-4, None),
+        probe("column_force", ProbeKind::Force { bodies: vec![BodyId(1)] }, 1e-4, None),
+        probe("both", ProbeKind::Force { bodies: vec![BodyId(0), BodyId(1)] }, 1e-4, None),
+    ];
+    let mut set = ProbeSet::new(&scene(probes, true), &dir).unwrap();
+    let dt = 0.7e-4;
+    for step in 0..100u64 {
+        let t = step as Real * dt;
+        lattice.forces = vec![Vec3::new(0.3 * t.sin(), -2.0, 7.0 + t), force_at(t)];
+        set.sample(&lattice.view(t, step, dt)).unwrap();
+    }
+    set.flush().unwrap();
+    let read = |name: &str| read_csv(&dir.join(format!("probes/{name}.csv"))).1;
+    let (tank, column, both) = (read("tank_force"), read("column_force"), read("both"));
+    assert_eq!(both.len(), tank.len());
+    assert!(both.len() > 50);
+    for ((b, a), c) in both.iter().zip(&tank).zip(&column) {
+        let sum: Vec<Real> = (1..4).map(|k| a[k] + c[k]).collect();
+        assert_eq!(&b[1..], sum.as_slice(), "at t = {}", b[0]);
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -358,7 +388,7 @@ fn finish_writes_the_filtered_force_and_its_impulse() {
     let dir = temp_dir("filtered");
     let width = 0.013;
     let filt = Some(Filter::Triangular { width });
-    let probes = vec![probe("column_force", ProbeKind::Force { body: BodyId(1) }, 1e-4, filt)];
+    let probes = vec![probe("column_force", ProbeKind::Force { bodies: vec![BodyId(1)] }, 1e-4, filt)];
     let mut set = ProbeSet::new(&scene(probes, true), &dir).unwrap();
     let dt = 0.8e-4;
     for step in 0..2000u64 {

@@ -7,7 +7,7 @@ use std::path::Path;
 use sphwave::frontend::check_scenario;
 use sphwave::plugin::HostCatalog;
 use sphwave::scenario::{DiagnosticKind as K, Severity};
-use sphwave::scene::{BuildOptions, GateMotion, Override, ParamValue};
+use sphwave::scene::{BodyId, BuildOptions, GateMotion, Override, ParamValue, ProbeKind};
 
 const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
 
@@ -135,6 +135,22 @@ fn a_surface_gauge_under_a_deck_is_accepted_and_one_in_a_solid_names_it() {
     assert_eq!((error.1, error.2), (line, col), "{error:?}");
     assert!(error.4.contains("`in_column`") && error.4.contains("`column` covers"), "{error:?}");
     assert!(error.5.iter().any(|h| h.contains("move `at` off the solid")), "{error:?}");
+}
+
+/// Issue 18: a force probe may sum several bodies; a body listed twice is refused.
+#[test]
+fn a_force_probe_sums_the_bodies_it_lists() {
+    let text = BASE.replacen("body = column", "body = [column, tank]", 1);
+    let checked = check_scenario("case.wave", text.as_bytes(), &options(), &catalog());
+    let scene = checked.scene.expect("valid");
+    let force = scene.probes.iter().find(|p| p.name == "column_force").unwrap();
+    assert_eq!(force.kind, ProbeKind::Force { bodies: vec![BodyId(1), BodyId(0)] });
+    let twice = BASE.replacen("body = column", "body = [column, column]", 1);
+    let got = findings_with_hints(&twice);
+    assert!(got.iter().any(|f| f.0 == K::InvalidValue && f.4.contains("listed twice")), "{got:?}");
+    let unknown = BASE.replacen("body = column", "body = [column, colum]", 1);
+    let got = findings_with_hints(&unknown);
+    assert!(got.iter().any(|f| f.0 == K::UnknownName && f.5.iter().any(|h| h.contains("column"))), "{got:?}");
 }
 
 #[test]

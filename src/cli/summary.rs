@@ -104,7 +104,10 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     println!("          {:.2e} particle-steps in all", steps * (fluid_n + boundary_n) as f64);
     for p in &scene.probes {
         let what = match &p.kind {
-            ProbeKind::Force { body } => format!("force on `{}`", scene.body(*body).name),
+            ProbeKind::Force { bodies } => {
+                let names: Vec<String> = bodies.iter().map(|b| format!("`{}`", scene.body(*b).name)).collect();
+                format!("force on {}", names.join(" + "))
+            }
             ProbeKind::Velocity { at } => format!("velocity at {}", scene.dimension.write_point([at.x, at.y, at.z])),
             ProbeKind::Pressure { at } => format!("pressure at {}", scene.dimension.write_point([at.x, at.y, at.z])),
             ProbeKind::SurfaceHeight { x, y } => {

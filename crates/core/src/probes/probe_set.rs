@@ -26,7 +26,7 @@ pub struct ProbeSet {
 
 /// What one probe measures.
 enum Gauge {
-    Force { body: BodyId, filter: Option<Filter> },
+    Force { bodies: Vec<BodyId>, filter: Option<Filter> },
     Velocity { at: Vec3 },
     Pressure { at: Vec3 },
     Surface(SurfaceGauge),
@@ -68,8 +68,8 @@ impl ProbeSet {
             .probes
             .iter()
             .map(|probe| {
-                let gauge = match probe.kind {
-                    ProbeKind::Force { body } => Gauge::Force { body, filter: probe.filter },
+                let gauge = match probe.kind.clone() {
+                    ProbeKind::Force { bodies } => Gauge::Force { bodies, filter: probe.filter },
                     ProbeKind::Velocity { at } => Gauge::Velocity { at },
                     ProbeKind::Pressure { at } => Gauge::Pressure { at },
                     ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge::in_scene(scene, x, y)),
@@ -221,7 +221,10 @@ impl Gauge {
     /// Append this gauge's values (after the time) to `row`.
     fn measure(&self, view: &StepView, row: &mut Vec<Real>) {
         match self {
-            Gauge::Force { body, .. } => row.extend(view.body_forces[body.0].iter()),
+            Gauge::Force { bodies, .. } => {
+                let total: Vec3 = bodies.iter().map(|b| view.body_forces[b.0]).sum();
+                row.extend(total.iter())
+            }
             Gauge::Velocity { at } => {
                 let s = shepard_at(view, at);
                 row.extend(s.velocity.iter());

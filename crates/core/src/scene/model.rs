@@ -415,9 +415,10 @@ pub struct Probe {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum ProbeKind {
-    /// Net force that the fluid exerts on a body.
+    /// Net force that the fluid exerts on a body, or the sum over several (a structure of
+    /// several parts: piles, a deck and its legs).
     Force {
-        body: BodyId,
+        bodies: Vec<BodyId>,
     },
     Velocity {
         at: Vec3,

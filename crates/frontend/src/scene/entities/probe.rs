@@ -55,7 +55,7 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
     };
     let place = f.require(cx, place_key, &example)?;
     let kind = match kind_id.text.as_str() {
-        "force" => ProbeKind::Force { body: body_named(cx, place, bodies)? },
+        "force" => ProbeKind::Force { bodies: bodies_named(cx, place, bodies)? },
         "velocity" => ProbeKind::Velocity { at: cx.vec3(place, "at", Dim::LENGTH)? },
         "pressure" => ProbeKind::Pressure { at: cx.vec3(place, "at", Dim::LENGTH)? },
         _ if cx.dimension.is_plane() => ProbeKind::SurfaceHeight { x: surface_x(cx, place)?, y: 0.0 },
@@ -81,6 +81,34 @@ fn surface_x(cx: &mut Cx, place: &Value) -> Option<f64> {
         );
     }
     cx.quantity(place, "at", Dim::LENGTH)
+}
+
+/// `body = NAME`, or `body = [A, B, ...]` for the sum of several bodies' forces (each once).
+fn bodies_named(cx: &mut Cx, v: &Value, bodies: &[Body]) -> Option<Vec<BodyId>> {
+    let ValueKind::List(items) = &v.kind else { return body_named(cx, v, bodies).map(|b| vec![b]) };
+    if items.is_empty() {
+        return cx.fail(
+            Diagnostic::error(DiagnosticKind::InvalidValue, v.span, "a force probe needs at least one body")
+                .with_hint(format!("write `body = {}` or `body = [a, b]`", example_body(bodies))),
+        );
+    }
+    let mut ids: Vec<BodyId> = Vec::new();
+    let mut ok = true;
+    for item in items {
+        match body_named(cx, item, bodies) {
+            Some(id) if ids.contains(&id) => {
+                cx.error(
+                    DiagnosticKind::InvalidValue,
+                    item.span,
+                    format!("`{}` is listed twice: its force would count twice", bodies[id.0].name),
+                );
+                ok = false;
+            }
+            Some(id) => ids.push(id),
+            None => ok = false,
+        }
+    }
+    ok.then_some(ids)
 }
 
 fn body_named(cx: &mut Cx, v: &Value, bodies: &[Body]) -> Option<BodyId> {
