@@ -289,6 +289,9 @@ fn change_values(rng: &mut Rng, text: &str) -> String {
         "triangular",
         "x",
         "y",
+        "mdbc",
+        "x_min",
+        "bottom",
     ];
     let mut toks: Vec<String> = tokens(text).into_iter().map(String::from).collect();
     for _ in 0..1 + rng.below(3) {

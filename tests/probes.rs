@@ -162,7 +162,7 @@ fn read_csv(path: &Path) -> (String, Vec<Vec<Real>>) {
 fn point_probes() -> Vec<Probe> {
     vec![
         probe("u_inside", ProbeKind::Velocity { at: Vec3::new(0.1537, 0.1021, 0.0874) }, 1e-3, None),
-        probe("p_inside", ProbeKind::Pressure { at: Vec3::new(0.1537, 0.1021, 0.0874) }, 1e-3, None),
+        probe("p_inside", ProbeKind::Pressure { at: Vec3::new(0.1537, 0.1021, 0.0874), on: None }, 1e-3, None),
         probe("u_dry", ProbeKind::Velocity { at: Vec3::new(0.15, 0.1, 0.28) }, 1e-3, None),
         probe("level", ProbeKind::SurfaceHeight { x: 0.1512, y: 0.0987 }, 1e-3, None),
         probe("level_dry", ProbeKind::SurfaceHeight { x: 0.5, y: 0.1 }, 1e-3, None),

@@ -7,7 +7,7 @@ use std::path::Path;
 use sphwave::frontend::check_scenario;
 use sphwave::plugin::HostCatalog;
 use sphwave::scenario::{DiagnosticKind as K, Severity};
-use sphwave::scene::{BodyId, BuildOptions, GateMotion, Override, ParamValue, ProbeKind};
+use sphwave::scene::{BodyId, BuildOptions, Face, GateMotion, Override, ParamValue, ProbeKind};
 
 const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
 
@@ -151,6 +151,33 @@ fn a_force_probe_sums_the_bodies_it_lists() {
     let unknown = BASE.replacen("body = column", "body = [column, colum]", 1);
     let got = findings_with_hints(&unknown);
     assert!(got.iter().any(|f| f.0 == K::UnknownName && f.5.iter().any(|h| h.contains("column"))), "{got:?}");
+}
+
+/// Issue 18: a pressure probe on a solid's face; a point off the face, or a face without its
+/// solid, is an error that says what to write.
+#[test]
+fn a_pressure_probe_on_a_face_must_lie_on_it() {
+    let with = |probe: &str| {
+        BASE.replacen("probe velocity upstream_velocity", &format!("{probe}\n\nprobe velocity upstream_velocity"), 1)
+    };
+    let on = "probe pressure front_face {\n  at = (0.9, 0.31, 0.05) m\n  on = column  face = x_min\n  every = 1 ms\n}";
+    let checked = check_scenario("case.wave", with(on).as_bytes(), &options(), &catalog());
+    let scene = checked.scene.expect("valid");
+    let probe = scene.probes.iter().find(|p| p.name == "front_face").unwrap();
+    assert!(
+        matches!(&probe.kind, ProbeKind::Pressure { on: Some(f), .. } if f.body == BodyId(1) && f.face == Face::XMin),
+        "{:?}",
+        probe.kind
+    );
+    let off = with(&on.replace("(0.9, 0.31", "(0.89, 0.31"));
+    let got = findings_with_hints(&off);
+    assert!(got.iter().any(|f| f.0 == K::ProbeOutside && f.4.contains("not on the x_min face of `column`")), "{got:?}");
+    let beside = with(&on.replace("0.31, 0.05", "0.45, 0.05"));
+    let got = findings_with_hints(&beside);
+    assert!(got.iter().any(|f| f.0 == K::ProbeOutside && f.4.contains("off the face")), "{got:?}");
+    let alone = with(&on.replace("  on = column  face = x_min\n", "  face = x_min\n"));
+    let got = findings_with_hints(&alone);
+    assert!(got.iter().any(|f| f.0 == K::MissingKey && f.5.iter().any(|h| h.contains("on = "))), "{got:?}");
 }
 
 #[test]

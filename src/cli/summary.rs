@@ -109,7 +109,12 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
                 format!("force on {}", names.join(" + "))
             }
             ProbeKind::Velocity { at } => format!("velocity at {}", scene.dimension.write_point([at.x, at.y, at.z])),
-            ProbeKind::Pressure { at } => format!("pressure at {}", scene.dimension.write_point([at.x, at.y, at.z])),
+            ProbeKind::Pressure { at, on } => {
+                let face = on.map_or(String::new(), |f| {
+                    format!(" on the {} face of `{}`", f.face.word(), scene.body(f.body).name)
+                });
+                format!("pressure at {}{face}", scene.dimension.write_point([at.x, at.y, at.z]))
+            }
             ProbeKind::SurfaceHeight { x, y } => {
                 let gauge = SurfaceGauge::in_scene(scene, *x, *y);
                 let floor = scene.tank.shape.min.z;

@@ -12,7 +12,7 @@ mod surface;
 mod table;
 
 pub use front::FrontGauge;
-pub use point::{shepard_at, PointSample};
+pub use point::{pressure_on_face, shepard_at, PointSample};
 pub use probe_set::ProbeSet;
 pub use schedule::SampleClock;
 pub use summary::ProbeSummary;

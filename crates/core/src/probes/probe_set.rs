@@ -10,7 +10,7 @@ use crate::files::csv::{self, CsvWriter};
 use crate::math::{Real, Vec3};
 use crate::probes::force::{self, RAW_HEADER};
 use crate::probes::point::shepard_at;
-use crate::probes::{FrontGauge, ProbeSummary, SampleClock, SampleTable, SurfaceGauge};
+use crate::probes::{pressure_on_face, FrontGauge, ProbeSummary, SampleClock, SampleTable, SurfaceGauge};
 use crate::scene::{BodyId, Filter, ProbeKind, Scene};
 use crate::solver::StepView;
 
@@ -26,9 +26,19 @@ pub struct ProbeSet {
 
 /// What one probe measures.
 enum Gauge {
-    Force { bodies: Vec<BodyId>, filter: Option<Filter> },
-    Velocity { at: Vec3 },
-    Pressure { at: Vec3 },
+    Force {
+        bodies: Vec<BodyId>,
+        filter: Option<Filter>,
+    },
+    Velocity {
+        at: Vec3,
+    },
+    /// `face`: the point is on a solid's face of this outward normal, read by
+    /// `pressure_on_face` from this far (one spacing) inside the water.
+    Pressure {
+        at: Vec3,
+        face: Option<(Vec3, Real)>,
+    },
     Surface(SurfaceGauge),
     Front(FrontGauge),
 }
@@ -71,7 +81,15 @@ impl ProbeSet {
                 let gauge = match probe.kind.clone() {
                     ProbeKind::Force { bodies } => Gauge::Force { bodies, filter: probe.filter },
                     ProbeKind::Velocity { at } => Gauge::Velocity { at },
-                    ProbeKind::Pressure { at } => Gauge::Pressure { at },
+                    ProbeKind::Pressure { at, on } => Gauge::Pressure {
+                        at,
+                        face: on.map(|f| {
+                            let (axis, upper) = f.face.axis();
+                            let mut n = Vec3::zeros();
+                            n[axis] = if upper { 1.0 } else { -1.0 };
+                            (n, scene.solver.spacing)
+                        }),
+                    },
                     ProbeKind::SurfaceHeight { x, y } => Gauge::Surface(SurfaceGauge::in_scene(scene, x, y)),
                     ProbeKind::Front => Gauge::Front(FrontGauge { spacing: scene.solver.spacing }),
                 };
@@ -230,8 +248,11 @@ impl Gauge {
                 row.extend(s.velocity.iter());
                 row.push(s.kernel_sum);
             }
-            Gauge::Pressure { at } => {
-                let s = shepard_at(view, at);
+            Gauge::Pressure { at, face } => {
+                let s = match face {
+                    Some((normal, reach_in)) => pressure_on_face(view, at, normal, *reach_in),
+                    None => shepard_at(view, at),
+                };
                 row.extend([s.pressure, s.kernel_sum]);
             }
             Gauge::Surface(g) => row.push(g.height(view)),

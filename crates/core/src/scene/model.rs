@@ -425,6 +425,10 @@ pub enum ProbeKind {
     },
     Pressure {
         at: Vec3,
+        /// The face of a solid the point lies on (`on = deck  face = bottom`), if it was
+        /// placed on one: the point is then the face's, and the probe reads the pressure the
+        /// fluid puts on it.
+        on: Option<FaceOf>,
     },
     /// The x of the surge front, the foremost fluid with a neighbour (`probes::FrontGauge`).
     Front,
@@ -433,6 +437,51 @@ pub enum ProbeKind {
         x: Real,
         y: Real,
     },
+}
+
+/// One face of a box solid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FaceOf {
+    pub body: BodyId,
+    pub face: Face,
+}
+
+/// A box's face, by its outward normal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Face {
+    XMin,
+    XMax,
+    YMin,
+    YMax,
+    ZMin,
+    ZMax,
+}
+
+impl Face {
+    pub const ALL: [Face; 6] = [Face::XMin, Face::XMax, Face::YMin, Face::YMax, Face::ZMin, Face::ZMax];
+
+    pub fn word(self) -> &'static str {
+        match self {
+            Face::XMin => "x_min",
+            Face::XMax => "x_max",
+            Face::YMin => "y_min",
+            Face::YMax => "y_max",
+            Face::ZMin => "z_min",
+            Face::ZMax => "z_max",
+        }
+    }
+
+    /// The axis across the face (0, 1, 2) and whether it is the box's upper face on it.
+    pub fn axis(self) -> (usize, bool) {
+        match self {
+            Face::XMin => (0, false),
+            Face::XMax => (0, true),
+            Face::YMin => (1, false),
+            Face::YMax => (1, true),
+            Face::ZMin => (2, false),
+            Face::ZMax => (2, true),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -123,7 +123,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         };
         let obstacle_name = |id: usize| scene.bodies[id].name.clone();
         match &p.kind {
-            ProbeKind::Velocity { at } | ProbeKind::Pressure { at } => {
+            ProbeKind::Velocity { at } | ProbeKind::Pressure { at, .. } => {
                 if !tank.contains_closed(at, TOL) {
                     cx.error(
                         DiagnosticKind::ProbeOutside,

@@ -5,7 +5,7 @@ use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::{Body, BodyId, Filter, Probe, ProbeKind};
+use crate::scene::{Body, BodyId, BodyKind, Face, FaceOf, Filter, Probe, ProbeKind};
 use sphwave_core::units::Dim;
 
 const KINDS: [&str; 5] = ["force", "velocity", "pressure", "surface", "front"];
@@ -38,7 +38,11 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
     }
     let what = format!("probe `{}`", name.text);
     let place_key = if kind_id.text == "force" { "body" } else { "at" };
-    let keys: &[&str] = if kind_id.text == "front" { &["every"] } else { &[place_key, "every", "filter"] };
+    let keys: &[&str] = match kind_id.text.as_str() {
+        "front" => &["every"],
+        "pressure" => &["at", "every", "filter", "on", "face"],
+        _ => &[place_key, "every", "filter"],
+    };
     let f = Fields::new(cx, &e.body, what, name.span, keys);
     let every = f.require(cx, "every", "1 ms").and_then(|v| cx.positive(v, "every", Dim::TIME));
     let filter = match f.get("filter") {
@@ -57,7 +61,11 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
     let kind = match kind_id.text.as_str() {
         "force" => ProbeKind::Force { bodies: bodies_named(cx, place, bodies)? },
         "velocity" => ProbeKind::Velocity { at: cx.vec3(place, "at", Dim::LENGTH)? },
-        "pressure" => ProbeKind::Pressure { at: cx.vec3(place, "at", Dim::LENGTH)? },
+        "pressure" => {
+            let at = cx.vec3(place, "at", Dim::LENGTH)?;
+            let on = on_face(cx, &f, at, place.span, bodies)?;
+            ProbeKind::Pressure { at, on }
+        }
         _ if cx.dimension.is_plane() => ProbeKind::SurfaceHeight { x: surface_x(cx, place)?, y: 0.0 },
         _ => {
             let xy = cx.vector(place, "at", &[Dim::LENGTH, Dim::LENGTH])?;
@@ -65,6 +73,95 @@ pub fn lower_probe(cx: &mut Cx, e: &Entity, bodies: &[Body]) -> Option<(Probe, S
         }
     };
     Some((Probe { name: name.text.clone(), kind, every: every?, filter }, place.span))
+}
+
+/// `on = BODY  face = FACE` of a pressure probe: the obstacle's face its point lies on, checked
+/// to be on that face (in its plane, within its rectangle). `Some(None)` when neither is written.
+fn on_face(
+    cx: &mut Cx,
+    f: &Fields,
+    at: sphwave_core::math::Vec3,
+    at_span: Span,
+    bodies: &[Body],
+) -> Option<Option<FaceOf>> {
+    let example = format!("on = {}  face = x_min", example_body(bodies));
+    let (on, face) = match (f.get("on"), f.get("face")) {
+        (None, None) => return Some(None),
+        (Some(on), Some(face)) => (on, face),
+        (Some(v), None) | (None, Some(v)) => {
+            return cx.fail(
+                Diagnostic::error(
+                    DiagnosticKind::MissingKey,
+                    v.span,
+                    "a pressure probe on a face needs both `on` and `face`",
+                )
+                .with_hint(format!("write `{example}`: the solid, and which of its faces")),
+            )
+        }
+    };
+    let body = body_named(cx, on, bodies)?;
+    let BodyKind::Obstacle { shape } = &bodies[body.0].kind else {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                on.span,
+                format!("`{}` is not an obstacle: `on` places a probe on an obstacle's face", bodies[body.0].name),
+            )
+            .with_hint("on the tank's walls or a gate, give the point with `at` alone"),
+        );
+    };
+    let mut words: Vec<&str> = Face::ALL.iter().map(|f| f.word()).collect();
+    if cx.dimension.is_plane() {
+        words.retain(|w| !w.starts_with('y'));
+    }
+    words.extend(["bottom", "top"]);
+    let word = cx.choice(face, "face", &words)?;
+    let face = match word.as_str() {
+        "bottom" => Face::ZMin,
+        "top" => Face::ZMax,
+        w => *Face::ALL.iter().find(|f| f.word() == w)?,
+    };
+    let (axis, upper) = face.axis();
+    let plane = if upper { shape.max[axis] } else { shape.min[axis] };
+    let names = ["x", "y", "z"];
+    let tolerance = 1e-9 * (1.0 + plane.abs());
+    if (at[axis] - plane).abs() > tolerance {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::ProbeOutside,
+                at_span,
+                format!(
+                    "`at` is not on the {} face of `{}`: its {} is {} m, the face's {} m",
+                    face.word(),
+                    bodies[body.0].name,
+                    names[axis],
+                    at[axis],
+                    plane
+                ),
+            )
+            .with_hint(format!("write {} = {} m in `at`, or name the face the point is on", names[axis], plane)),
+        );
+    }
+    let across: Vec<usize> = (0..3).filter(|&k| k != axis && !(cx.dimension.is_plane() && k == 1)).collect();
+    if let Some(&k) = across.iter().find(|&&k| at[k] < shape.min[k] - tolerance || at[k] > shape.max[k] + tolerance) {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::ProbeOutside,
+                at_span,
+                format!(
+                    "`at` is in the plane of `{}`'s {} face but off the face: its {} is {} m, the face spans {} to {} m",
+                    bodies[body.0].name,
+                    face.word(),
+                    names[k],
+                    at[k],
+                    shape.min[k],
+                    shape.max[k]
+                ),
+            )
+            .with_hint("move the point onto the face"),
+        );
+    }
+    Some(Some(FaceOf { body, face }))
 }
 
 /// A body to name in a hint: the first obstacle or gate of the scene, else the tank.

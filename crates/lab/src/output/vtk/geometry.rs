@@ -72,7 +72,7 @@ pub fn probe_points(scene: &Scene) -> Option<Vtk> {
         .iter()
         .enumerate()
         .filter_map(|(i, p)| match p.kind {
-            ProbeKind::Velocity { at } | ProbeKind::Pressure { at } => Some((i as i32, at)),
+            ProbeKind::Velocity { at } | ProbeKind::Pressure { at, .. } => Some((i as i32, at)),
             ProbeKind::SurfaceHeight { x, y } => {
                 Some((i as i32, Vec3::new(x, y, SurfaceGauge::in_scene(scene, x, y).from)))
             }
