@@ -240,7 +240,10 @@ impl Gauge {
     fn measure(&self, view: &StepView, row: &mut Vec<Real>) {
         match self {
             Gauge::Force { bodies, .. } => {
-                let total: Vec3 = bodies.iter().map(|b| view.body_forces[b.0]).sum();
+                // From the first body's force, not from zero: one body's row stays its force bit
+                // for bit (0 + (−0) would write 0).
+                let total =
+                    bodies[1..].iter().fold(view.body_forces[bodies[0].0], |sum, b| sum + view.body_forces[b.0]);
                 row.extend(total.iter())
             }
             Gauge::Velocity { at } => {
