@@ -47,7 +47,9 @@ for case in "${cases[@]}"; do
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$sets" "$(cat "$dir.done")" "${noise:-}" \
     "$(echo "$aligned" | tr -d '\n')" "$(echo "$simulated" | tr -d '\n')" "${bands:-}" >> "$rows"
 done
-python3 - "$rows" <<'PY' | python3 scripts/keep_hand_written.py docs/validation/modern-12mm.md scripts/modern_12mm_report.sh
+checker="${CHECKER:-../shared/checks/test1_force.py}"
+{
+python3 - "$rows" <<'PY'
 import json, sys
 rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[1]) if line.strip()]
 def pct(x):
@@ -90,4 +92,18 @@ for seed in ("seed-repulsive", "seed-dynamic"):
         out.append(f"- against {seed}: {modern:.2f} / {noise[seed]:.2f} N = {modern / noise[seed]:.2f}")
 print("\n".join(out))
 PY
+# Where each run's nrmse comes from, by the independent checker when it is there.
+if [ -f "$checker" ]; then
+  echo
+  echo "Each run's nrmse split by time window (\`scripts/nrmse_by_window.py\` with the independent checker;"
+  echo "the parts' squares add up to the whole's), and the nrmse over 0.45-2.0 s alone:"
+  echo
+  done_runs=()
+  for case in "${cases[@]}"; do
+    name="${case%%|*}"
+    [ -f "$out/$name.done" ] && done_runs+=("$out/$name")
+  done
+  python3 scripts/nrmse_by_window.py "$checker" "${done_runs[@]}"
+fi
+} | python3 scripts/keep_hand_written.py docs/validation/modern-12mm.md scripts/modern_12mm_report.sh
 echo "wrote docs/validation/modern-12mm.md"
