@@ -180,6 +180,59 @@ fn a_pressure_probe_on_a_face_must_lie_on_it() {
     assert!(got.iter().any(|f| f.0 == K::MissingKey && f.5.iter().any(|h| h.contains("on = "))), "{got:?}");
 }
 
+/// Issue 18: arithmetic in values, with its units checked: `x` and `/` before `+` and `-`, a
+/// vector's unit given to its terms written without one, a sum of unlike quantities refused at
+/// the operator.
+#[test]
+fn arithmetic_in_values_is_evaluated_with_its_units() {
+    let column = "  min = (0.90, 0.25, 0) m\n  max = (1.02, 0.37, 0.75) m";
+    assert!(BASE.contains(column));
+    let with = |text: &str| {
+        BASE.replacen(column, text, 1).replacen(
+            "param dp = 12 mm",
+            "param dp = 12 mm\nparam x0 = 0.9 m\nparam width = 0.12 m",
+            1,
+        )
+    };
+    let shape = |text: &str| {
+        let checked = check_scenario("case.wave", with(text).as_bytes(), &options(), &catalog());
+        let scene = checked.scene.unwrap_or_else(|| panic!("{text}: {:?}", checked.diagnostics));
+        let column = scene.bodies.iter().find(|b| b.name == "column").unwrap();
+        match &column.kind {
+            sphwave::scene::BodyKind::Obstacle { shape } => *shape,
+            other => panic!("{other:?}"),
+        }
+    };
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    // `$x0 + $width`, and a bare number given the vector's unit.
+    let s = shape("  min = ($x0, 0.25, 0) m\n  max = ($x0 + $width, 0.37, 0.75) m");
+    assert!(close(s.min.x, 0.9) && close(s.max.x, 1.02), "{s:?}");
+    let s = shape("  min = ($x0, 0.25, 0) m\n  max = ($x0 + 0.12, 0.37, 0.75) m");
+    assert!(close(s.max.x, 1.02), "{s:?}");
+    // Precedence and units: 10 x 12 mm = 0.12 m; 0.06 m / 0.5 = 0.12 m; 1.14 - 0.12 = 1.02.
+    let s = shape("  min = ($x0, 0.25, 0) m\n  max = ($x0 + 10 x $dp, 0.37, 0.75) m");
+    assert!(close(s.max.x, 1.02), "{s:?}");
+    let s = shape("  min = ($x0, 0.25, 0) m\n  max = (1.14 - $width / 0.5 / 2, 0.37, 0.75) m");
+    assert!(close(s.max.x, 1.02), "{s:?}");
+    // A length plus a plain number outside a vector: refused at the `+`, with the fix.
+    let text = BASE.replacen("  spacing = $dp", "  spacing = $dp + 1", 1);
+    let (line, col) = position_of(&text, "+ 1");
+    let got = findings_with_hints(&text);
+    let error = got.iter().find(|f| f.0 == K::UnitMismatch).unwrap_or_else(|| panic!("{got:?}"));
+    assert_eq!((error.1, error.2), (line, col), "{error:?}");
+    assert!(error.4.contains("cannot add a length and a plain number"), "{error:?}");
+    assert!(error.5.iter().any(|h| h.contains("give the plain number its unit")), "{error:?}");
+    // Units multiply: a length times a length is no spacing.
+    let got = findings_with_hints(&BASE.replacen("  spacing = $dp", "  spacing = $dp x $dp", 1));
+    assert!(got.iter().any(|f| f.0 == K::UnitMismatch && f.4.contains("needs a length")), "{got:?}");
+    // A parameter holds a literal; arithmetic goes where it is used.
+    let got = findings_with_hints(&BASE.replacen("param dp = 12 mm", "param dp = 10 mm + 2 mm", 1));
+    assert!(
+        got.iter().any(|f| f.0 == K::WrongValueType && f.5.iter().any(|h| h.contains("where the parameter is used"))),
+        "{got:?}"
+    );
+}
+
 #[test]
 fn overlapping_solids_are_an_error() {
     let text = BASE.replacen(

@@ -6,7 +6,7 @@ use pest::iterators::Pair;
 
 use super::diagnostic::{Diagnostic, DiagnosticKind, Span};
 use super::grammar::Rule;
-use super::syntax::{Block, Entity, Entry, Ident, Item, ParamDecl, UnitText, Value, ValueKind};
+use super::syntax::{Block, Entity, Entry, Ident, Item, Op, Operator, ParamDecl, UnitText, Value, ValueKind};
 
 /// Lowers the pairs of text that starts at byte `offset` of the file, collecting diagnostics.
 pub(super) struct Lowering<'d> {
@@ -83,6 +83,7 @@ impl Lowering<'_> {
         let span = self.span(&pair);
         let inner = pair.into_inner().next()?;
         let kind = match inner.as_rule() {
+            Rule::arithmetic => self.arithmetic(&inner)?,
             Rule::multiple => self.multiple(&inner)?,
             Rule::quantity => self.quantity(&inner)?,
             Rule::vector => self.vector(&inner)?,
@@ -115,6 +116,37 @@ impl Lowering<'_> {
         Some(ValueKind::Multiple { factor, of })
     }
 
+    fn arithmetic(&mut self, pair: &Pair<Rule>) -> Option<ValueKind> {
+        let mut operands = Vec::new();
+        let mut operators = Vec::new();
+        for part in pair.clone().into_inner() {
+            match part.as_rule() {
+                Rule::operand => {
+                    let span = self.span(&part);
+                    let inner = part.into_inner().next()?;
+                    let kind = match inner.as_rule() {
+                        Rule::quantity => self.quantity(&inner)?,
+                        _ => ValueKind::ParamRef(self.param_ref(&inner)?),
+                    };
+                    operands.push(Value { kind, span });
+                }
+                Rule::operator => {
+                    let op = match part.as_str() {
+                        "+" => Op::Add,
+                        "-" => Op::Subtract,
+                        "x" => Op::Multiply,
+                        _ => Op::Divide,
+                    };
+                    operators.push(Operator { op, span: self.span(&part) });
+                }
+                _ => {}
+            }
+        }
+        let mut operands = operands.into_iter();
+        let first = Box::new(operands.next()?);
+        Some(ValueKind::Arithmetic { first, rest: operators.into_iter().zip(operands).collect() })
+    }
+
     fn quantity(&mut self, pair: &Pair<Rule>) -> Option<ValueKind> {
         let value = self.number(&child(pair, Rule::number)?)?;
         Some(ValueKind::Number { value, unit: self.unit(pair) })
@@ -131,6 +163,7 @@ impl Lowering<'_> {
             let span = self.span(&element);
             let inner = element.into_inner().next()?;
             let kind = match inner.as_rule() {
+                Rule::arithmetic => self.arithmetic(&inner)?,
                 Rule::quantity => self.quantity(&inner)?,
                 _ => ValueKind::ParamRef(self.param_ref(&inner)?),
             };

@@ -76,6 +76,32 @@ pub struct UnitText {
     pub span: Span,
 }
 
+/// An operator of an arithmetic value, with where it was written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Operator {
+    pub op: Op,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    Add,
+    Subtract,
+    Multiply,
+    Divide,
+}
+
+impl Op {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Op::Add => "+",
+            Op::Subtract => "-",
+            Op::Multiply => "x",
+            Op::Divide => "/",
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum ValueKind {
     /// `12 mm`, `0.3`, `-9.81 m/s^2`.
@@ -92,6 +118,9 @@ pub enum ValueKind {
     Text(String),
     /// `[velocity, pressure]` or `[(0 s, 0 m), (0.1 s, 0.3 m)]`.
     List(Vec<Value>),
+    /// `$x0 + 2 x $dp`: operands (numbers with their units, or `$refs`) joined by operators, as
+    /// written, left to right; the scene layer applies the precedence (`x`, `/` before `+`, `-`).
+    Arithmetic { first: Box<Value>, rest: Vec<(Operator, Value)> },
     /// `$dp`: the value of a declared parameter.
     ParamRef(Ident),
     /// `{ ... }` after a key.

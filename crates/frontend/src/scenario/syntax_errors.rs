@@ -45,6 +45,9 @@ pub(super) fn syntax_error(text: &str, start: usize, limit: usize, error: &Error
         let diagnostic = block_not_closed_before(text, start, next_item);
         return SyntaxError { diagnostic, at: next_item, resume_at: Some(next_item) };
     }
+    // `1000 kg / m^3` reads as arithmetic until its second operand: the slip is the unit's
+    // spaces, so the error stands at the operator, where the hint about them applies.
+    let at = unit_operator_before(text, at).unwrap_or(at);
     // `key =` at the end of a line: the value is missing there, not on the next line.
     let before = end_of_last_token(text, at);
     let (span, found) = if expected.contains("a value") && text[before..at].contains('\n') {
@@ -164,6 +167,15 @@ fn hints(text: &str, at: usize, expected: &str) -> Vec<String> {
 }
 
 /// For `kg / m^3` with the error at `/`: the unit as it should be written, `kg/m^3`.
+/// The position of a unit operator (`/`, `*`, `·`, `^`) just before `at` (spaces between) when
+/// what surrounds it is a unit written with spaces.
+fn unit_operator_before(text: &str, at: usize) -> Option<usize> {
+    let before = text[..at].trim_end_matches([' ', '\t']);
+    let op = before.chars().last().filter(|c| matches!(c, '/' | '*' | '·' | '^'))?;
+    let op_at = before.len() - op.len_utf8();
+    spaced_unit(text, op_at).map(|_| op_at)
+}
+
 fn spaced_unit(text: &str, at: usize) -> Option<String> {
     if !text[at..].starts_with(['/', '*', '·', '^']) {
         return None;

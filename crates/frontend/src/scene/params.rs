@@ -168,6 +168,12 @@ fn literal(v: &Value) -> Result<ParamValue, Diagnostic> {
     match &v.kind {
         ValueKind::Number { value, unit } => Ok(ParamValue::Quantity(quantity_of(*value, unit.as_ref())?)),
         ValueKind::Word { word, settings: None } => Ok(ParamValue::Word(word.text.clone())),
+        ValueKind::Arithmetic { .. } => Err(Diagnostic::error(
+            DiagnosticKind::WrongValueType,
+            v.span,
+            "a parameter holds a number with a unit or a word, not arithmetic",
+        )
+        .with_hint("write the arithmetic where the parameter is used, e.g. `max = ($x0 + 0.12 m, 0.37, 0.75) m`")),
         other => Err(Diagnostic::error(
             DiagnosticKind::WrongValueType,
             v.span,

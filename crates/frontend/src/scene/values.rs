@@ -2,7 +2,7 @@
 //! lists. Each resolves `$refs`, converts units to SI and reports a clear error otherwise.
 
 use super::context::Cx;
-use crate::scenario::syntax::{UnitText, Value, ValueKind};
+use crate::scenario::syntax::{Op, Operator, UnitText, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::ParamValue;
 use sphwave_core::math::Vec3;
@@ -36,6 +36,7 @@ pub fn describe(kind: &ValueKind) -> &'static str {
         ValueKind::Number { .. } => "a number",
         ValueKind::Vector { .. } => "a vector",
         ValueKind::Multiple { .. } => "a multiple such as `10 x max_speed`",
+        ValueKind::Arithmetic { .. } => "arithmetic such as `$x0 + 2 x $dp`",
         ValueKind::Word { .. } => "a word",
         ValueKind::Text(_) => "a text in quotes",
         ValueKind::List(_) => "a list",
@@ -76,7 +77,91 @@ impl Cx<'_> {
                     format!("`{key}` needs a number, but `${}` is the word `{w}`", id.text),
                 )),
             },
+            ValueKind::Arithmetic { first, rest } => self.arithmetic(first, rest, key, None),
             other => self.fail(wrong_type(v.span, key, "a number with a unit", describe(other))),
+        }
+    }
+
+    /// The value of `first rest...`: `x` and `/` first, then `+` and `-`, left to right; units
+    /// multiply and divide, and only quantities of one dimension add (else an error at the
+    /// operator). `bare_unit` (a vector's trailing unit) is given to each term of the sum written
+    /// without a unit or a `$ref`, as the vector gives it to such elements.
+    fn arithmetic(
+        &mut self,
+        first: &Value,
+        rest: &[(Operator, Value)],
+        key: &str,
+        bare_unit: Option<Quantity>,
+    ) -> Option<Quantity> {
+        // The terms of the sum: (sign, product of its factors, the span it covers, whether it
+        // holds a `$ref` or a unit).
+        let mut terms: Vec<(Option<Operator>, Quantity, Span, bool)> = Vec::new();
+        let mut term = (None, self.operand(first, key)?, first.span, written_with_unit(first));
+        for (op, operand) in rest {
+            let q = self.operand(operand, key)?;
+            match op.op {
+                Op::Multiply | Op::Divide => {
+                    if op.op == Op::Divide && q.value == 0.0 {
+                        return self.fail(
+                            Diagnostic::error(DiagnosticKind::InvalidValue, operand.span, "division by zero")
+                                .with_hint("a divisor must not be zero"),
+                        );
+                    }
+                    term.1 = match op.op {
+                        Op::Multiply => Quantity::new(term.1.value * q.value, term.1.dim.times(q.dim)),
+                        _ => Quantity::new(term.1.value / q.value, term.1.dim.times(q.dim.pow(-1))),
+                    };
+                    term.2 = Span::new(term.2.start, operand.span.end);
+                    term.3 |= written_with_unit(operand);
+                }
+                Op::Add | Op::Subtract => {
+                    terms.push(term);
+                    term = (Some(*op), q, operand.span, written_with_unit(operand));
+                }
+            }
+        }
+        terms.push(term);
+        let mut total: Option<(Quantity, Span)> = None;
+        for (op, mut q, span, with_unit) in terms {
+            if let (Some(unit), false, true) = (bare_unit, with_unit, q.dim == Dim::NONE) {
+                q = Quantity::new(q.value * unit.value, unit.dim);
+            }
+            total = Some(match (total, op) {
+                (None, _) | (_, None) => (q, span),
+                (Some((sum, sum_span)), Some(op)) => {
+                    if sum.dim != q.dim {
+                        return self.fail(
+                            Diagnostic::error(
+                                DiagnosticKind::UnitMismatch,
+                                op.span,
+                                format!(
+                                    "`{key}`: cannot {} {} and {}",
+                                    if op.op == Op::Add { "add" } else { "subtract" },
+                                    sum.dim.name(),
+                                    q.dim.name()
+                                ),
+                            )
+                            .with_label(sum_span, &sum.dim.name())
+                            .with_label(span, &q.dim.name())
+                            .with_hint(match (sum.dim == Dim::NONE, q.dim == Dim::NONE) {
+                                (true, _) | (_, true) => "give the plain number its unit, e.g. `0.1 m`".to_string(),
+                                _ => "both sides of `+` or `-` must be quantities of one kind".to_string(),
+                            }),
+                        );
+                    }
+                    let value = if op.op == Op::Add { sum.value + q.value } else { sum.value - q.value };
+                    (Quantity::new(value, q.dim), Span::new(sum_span.start, span.end))
+                }
+            });
+        }
+        total.map(|(q, _)| q)
+    }
+
+    /// One operand of arithmetic: a number with its unit, or a `$ref` to a quantity.
+    fn operand(&mut self, v: &Value, key: &str) -> Option<Quantity> {
+        match &v.kind {
+            ValueKind::Number { .. } | ValueKind::ParamRef(_) => self.any_quantity(v, key),
+            other => self.fail(wrong_type(v.span, key, "a number or a `$name`", describe(other))),
         }
     }
 
@@ -176,6 +261,11 @@ impl Cx<'_> {
         };
         let mut out = Vec::with_capacity(dims.len());
         for (e, &dim) in elements.iter().zip(dims) {
+            if let ValueKind::Arithmetic { first, rest } = &e.kind {
+                let q = self.arithmetic(first, rest, key, trailing)?;
+                out.push(self.check_dim(q, e, key, dim)?);
+                continue;
+            }
             let mut q = self.any_quantity(e, key)?;
             // A trailing unit applies to the elements written without one.
             if let (Some(t), true) = (trailing, q.dim == Dim::NONE && !matches!(e.kind, ValueKind::ParamRef(_))) {
@@ -218,6 +308,11 @@ impl Cx<'_> {
     pub fn boolean(&mut self, v: &Value, key: &str) -> Option<bool> {
         self.choice(v, key, &["true", "false"]).map(|w| w == "true")
     }
+}
+
+/// Whether an operand carries its own dimension: a unit written after it, or a `$ref`.
+fn written_with_unit(v: &Value) -> bool {
+    matches!(&v.kind, ValueKind::ParamRef(_) | ValueKind::Number { unit: Some(_), .. })
 }
 
 pub fn wrong_type(span: Span, key: &str, wanted: &str, found: &str) -> Diagnostic {
