@@ -141,8 +141,8 @@ impl Cx<'_> {
                                     q.dim.name()
                                 ),
                             )
-                            .with_label(sum_span, &sum.dim.name())
-                            .with_label(span, &q.dim.name())
+                            .with_label(sum_span, sum.dim.name())
+                            .with_label(span, q.dim.name())
                             .with_hint(match (sum.dim == Dim::NONE, q.dim == Dim::NONE) {
                                 (true, _) | (_, true) => "give the plain number its unit, e.g. `0.1 m`".to_string(),
                                 _ => "both sides of `+` or `-` must be quantities of one kind".to_string(),

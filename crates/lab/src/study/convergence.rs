@@ -70,8 +70,11 @@ pub fn richardson(h: [f64; 3], phi: [f64; 3]) -> Result<Richardson, NoExtrapolat
     })
 }
 
-/// The figures extrapolated: label and how to read it from a run's (aligned) figures.
-const FIGURES: [(&str, fn(&ForceFigures) -> f64); 4] = [
+/// How to read one figure from a run's (aligned) figures.
+type Pick = fn(&ForceFigures) -> f64;
+
+/// The figures extrapolated: label and how to read it.
+const FIGURES: [(&str, Pick); 4] = [
     ("impulse 1.2 s [N s]", |f| f.impulse_ns[1]),
     ("impulse 2.0 s [N s]", |f| f.impulse_ns[2]),
     ("plateau [N]", |f| f.plateau_n),
