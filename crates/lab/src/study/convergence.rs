@@ -16,14 +16,21 @@ pub struct Richardson {
     pub order: f64,
     /// The figure at zero spacing.
     pub extrapolated: f64,
-    /// The finest run's grid-convergence index: 1.25 |φ1 − φ2| / |φ1| / (r21^p − 1), a band
-    /// (as a fraction of φ1) that holds the converged value with about 95 % confidence when the
-    /// runs are in the asymptotic range.
+    /// The finest run's grid-convergence index: Fs |φ1 − φ2| / |φ1| / (r21^p' − 1), a band (as
+    /// a fraction of φ1) that holds the converged value with about 95 % confidence when the
+    /// runs are in the asymptotic range. p' = min(p, 2), SPH's formal order at best, so an
+    /// accidental agreement of two runs (a huge p) does not shrink the band to nothing; the
+    /// safety factor Fs is 1.25 in the asymptotic range and 3 outside it (Roache 1998).
     pub gci_fine: f64,
+    /// 0.5 ≤ p ≤ 4 and not oscillatory: the three runs look like a converging sequence.
+    pub asymptotic: bool,
     /// The differences change sign between the pairs of runs: the figure oscillates under
     /// refinement, and p, the extrapolation and the GCI are not to be trusted.
     pub oscillatory: bool,
 }
+
+/// The order a GCI's band is computed with at most: SPH's formal order with these kernels.
+const FORMAL_ORDER: f64 = 2.0;
 
 /// Why three values give no extrapolation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -62,11 +69,15 @@ pub fn richardson(h: [f64; 3], phi: [f64; 3]) -> Result<Richardson, NoExtrapolat
         return Err(NoExtrapolation::NoOrder);
     }
     let rp = r21.powf(p);
+    let oscillatory = s < 0.0;
+    let asymptotic = !oscillatory && (0.5..=4.0).contains(&p);
+    let safety = if asymptotic { 1.25 } else { 3.0 };
     Ok(Richardson {
         order: p,
         extrapolated: (rp * phi[0] - phi[1]) / (rp - 1.0),
-        gci_fine: 1.25 * (e21 / phi[0]).abs() / (rp - 1.0),
-        oscillatory: s < 0.0,
+        gci_fine: safety * (e21 / phi[0]).abs() / (r21.powf(p.min(FORMAL_ORDER)) - 1.0),
+        oscillatory,
+        asymptotic,
     })
 }
 
@@ -100,9 +111,11 @@ pub fn section(runs: &[VariantRun]) -> String {
         "\n## Convergence under refinement\n\nThe three finest spacings of each series, arrivals lined up: \
          each figure extrapolated to zero spacing (Richardson) with its observed order p and the finest \
          run's grid-convergence index (GCI, Celik et al. 2008, for unequal refinement ratios), the band \
-         around the finest run's value that should hold the converged one. *oscillatory*: the figure's \
-         changes flip sign between the pairs of runs, so p, the extrapolation and the GCI are not to \
-         be trusted; the spread of the three runs is then the honest error bar.\n",
+         around the finest run's value that should hold the converged one, computed with p at most 2 \
+         (SPH's formal order) and a safety factor of 1.25, or 3 where the runs are not asymptotic \
+         (Roache). *oscillatory*: the figure's changes flip sign between the pairs of runs; *not \
+         asymptotic*: p is outside 0.5-4. In both cases p and the extrapolation are not to be \
+         trusted, and the spread of the three runs is the honest error bar.\n",
     );
     for (name, mut members) in series {
         members.sort_by(|a, b| a.spacing_m.total_cmp(&b.spacing_m));
@@ -146,7 +159,11 @@ fn figure_table(three: &[&VariantRun], h: [f64; 3]) -> String {
                     format!("{:.3}", r.extrapolated),
                     format!("{:+.1} %", 100.0 * (r.extrapolated / measured - 1.0)),
                     format!("{:.1} %", 100.0 * r.gci_fine),
-                    if r.oscillatory { "oscillatory".into() } else { String::new() },
+                    match (r.oscillatory, r.asymptotic) {
+                        (true, _) => "oscillatory".into(),
+                        (false, false) => "p outside 0.5-4: not asymptotic".into(),
+                        _ => String::new(),
+                    },
                 ]),
                 Err(why) => row.extend([
                     "-".into(),
@@ -179,7 +196,11 @@ mod tests {
         // GCI = 1.25 |φ1 − φ2| / φ1 / (r^p − 1) with r = 1.4 and p = 2.
         let expected = 1.25 * (phi[1] - phi[0]) / phi[0] / (1.4f64.powi(2) - 1.0);
         assert!((r.gci_fine - expected).abs() < 1e-9);
-        assert!(!r.oscillatory);
+        assert!(!r.oscillatory && r.asymptotic);
+        // Two runs that agree by accident: a huge p, but the band keeps p = 2 and Fs = 3.
+        let r = richardson(h, [1.0, 1.0 + 1e-6, 1.3]).unwrap();
+        assert!(r.order > 4.0 && !r.asymptotic, "{r:?}");
+        assert!((r.gci_fine - 3.0 * 1e-6 / (1.4f64.powi(2) - 1.0)).abs() < 1e-9, "{r:?}");
     }
 
     #[test]
@@ -192,7 +213,7 @@ mod tests {
     #[test]
     fn a_figure_that_flips_between_refinements_is_marked_oscillatory() {
         let r = richardson([0.010, 0.014, 0.020], [1.0, 1.1, 0.9]).unwrap();
-        assert!(r.oscillatory);
+        assert!(r.oscillatory && !r.asymptotic);
         assert_eq!(richardson([0.010, 0.014, 0.020], [1.0, 1.0, 0.9]), Err(NoExtrapolation::EqualValues));
     }
 }

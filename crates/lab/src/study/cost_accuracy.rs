@@ -10,6 +10,7 @@ use std::path::Path;
 
 use crate::markdown::{count, signed_percent, table, Align};
 use crate::output::plots::{draw_log_log_panels, LabelledPoint, LogLogPanel, PointSeries};
+use crate::study::fronts::{self, FrontPoint};
 use crate::study::report::VariantRun;
 use crate::validation::force_score::ForceScore;
 use crate::validation::reference_scores::ReferenceScore;
@@ -92,6 +93,17 @@ pub fn section(dir: &Path, prefix: &str, runs: &[VariantRun], references: &[Refe
     );
     md.push_str(&format!("![wall time against impulse, nrmse and peak errors]({file})\n\n"));
     md.push_str(&cost_table(&costs));
+    let points: Vec<FrontPoint> = costs
+        .iter()
+        .filter(|c| !c.reference && c.series != "variants")
+        .map(|c| FrontPoint {
+            series: c.series.clone(),
+            point: c.point.clone(),
+            wall_time_s: c.wall_time_s,
+            errors: [c.impulse_1_2.abs(), c.impulse_2_0.abs(), c.nrmse, c.peak.abs()],
+        })
+        .collect();
+    md.push_str(&fronts::section(&points));
     Ok(md)
 }
 

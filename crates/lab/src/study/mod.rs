@@ -7,6 +7,7 @@
 
 pub mod convergence;
 pub mod cost_accuracy;
+pub mod fronts;
 pub mod report;
 
 use std::path::{Path, PathBuf};
