@@ -96,8 +96,7 @@ const FIGURES: [(&str, Pick); 4] = [
 pub fn section(runs: &[VariantRun]) -> String {
     let mut series: Vec<(String, Vec<&VariantRun>)> = Vec::new();
     for r in runs.iter().filter(|r| r.aligned.is_some() && r.spacing_m > 0.0) {
-        let Some((_, others)) = r.grid.split_last() else { continue };
-        let name = others.iter().map(|(n, v)| format!("{n}={v}")).collect::<Vec<_>>().join(", ");
+        let Some((name, _)) = r.series_and_point() else { continue };
         match series.iter_mut().find(|(n, _)| *n == name) {
             Some((_, members)) => members.push(r),
             None => series.push((name, vec![r])),

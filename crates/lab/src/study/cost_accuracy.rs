@@ -36,12 +36,7 @@ struct Cost {
 
 impl Cost {
     fn of_run(r: &VariantRun, s: &ForceScore) -> Cost {
-        let (series, point) = match r.grid.split_last() {
-            Some((last, others)) => {
-                (others.iter().map(|(n, v)| format!("{n}={v}")).collect::<Vec<_>>().join(", "), last.1.clone())
-            }
-            None => ("variants".to_string(), r.variant.clone()),
-        };
+        let (series, point) = r.series_and_point().unwrap_or_else(|| ("variants".to_string(), r.variant.clone()));
         Cost {
             series: if series.is_empty() { "sphwave".into() } else { series },
             point,

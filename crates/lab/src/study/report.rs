@@ -96,6 +96,14 @@ impl VariantRun {
         }
     }
 
+    /// The series a grid run belongs to, the settings of every grid axis but the last
+    /// (`boundary=dynamic, sound_factor=20`), and its place along the last (`12mm`); `None`
+    /// for a declared variant.
+    pub fn series_and_point(&self) -> Option<(String, String)> {
+        let (last, others) = self.grid.split_last()?;
+        Some((others.iter().map(|(n, v)| format!("{n}={v}")).collect::<Vec<_>>().join(", "), last.1.clone()))
+    }
+
     fn scored(mut self, experiment: Option<&Experiment>) -> VariantRun {
         let measured = experiment.and_then(|e| e.force.as_ref());
         if let (Some((t, fx)), Some(m), true) = (&self.force, measured, self.status == "completed") {
