@@ -147,6 +147,33 @@ fn no_fluid_inside_a_solid_or_outside_the_tank() {
     }
 }
 
+/// The distance from `p` to the nearest face of `solid` when `p` is outside it (L-infinity:
+/// the box grown by d holds p exactly when the distance is below d).
+fn box_distance(solid: &Aabb, p: &Vec3) -> Real {
+    (0..3).map(|a| (solid.min[a] - p[a]).max(p[a] - solid.max[a])).fold(Real::NEG_INFINITY, Real::max)
+}
+
+#[test]
+fn no_fluid_point_stands_within_a_quarter_spacing_of_a_wall() {
+    // 14 mm was the case that broke: rows 0.07 spacings off the far side wall (y = 0.61 m), the
+    // column's y = 0.37 m face and the gate; 15 and 16 mm had 0.17 and 0.125.
+    for dp in [0.010, 0.012, 0.014, 0.015, 0.016, 0.018] {
+        let s = spheric_test1(dp, lift());
+        let layout = layout(2);
+        let filled = fill(&s, &layout);
+        let mut solids: Vec<Aabb> = s.obstacles().map(|(_, b)| *b).collect();
+        solids.extend(s.gates().filter_map(|(_, g)| g.solid(&s.tank.shape, dp, &layout)));
+        let tank = s.tank.shape;
+        let mut nearest = Real::INFINITY;
+        for p in &filled.fluid.positions {
+            let walls = [p[0] - tank.min[0], tank.max[0] - p[0], p[1] - tank.min[1], tank.max[1] - p[1], p[2]];
+            let solid = solids.iter().map(|b| box_distance(b, p)).fold(Real::INFINITY, Real::min);
+            nearest = nearest.min(walls.into_iter().fold(solid, Real::min) / dp);
+        }
+        assert!(nearest >= 0.25 - 1e-9, "{dp} m: a point {nearest:.3} spacings off a wall");
+    }
+}
+
 #[test]
 fn boundary_normals_are_unit_and_point_into_the_fluid() {
     let s = spheric_test1(0.012, lift());

@@ -13,6 +13,15 @@ use super::water_volume::exact_water_volume;
 /// A layer tag is a `u8`.
 const MAX_LAYERS: usize = u8::MAX as usize + 1;
 
+/// How near a wall a lattice point may stand, in spacings: nearer, more than a quarter of its
+/// cell lies inside the solid. The lattice is anchored at the tank's low corner, so any other
+/// face (an obstacle's, a gate's, the tank's far faces when its size is not a whole number of
+/// spacings) can cut a row at any gap; at 14 mm Test 1 had rows 0.07 spacings off the tank's
+/// far side wall and the column's face, which the repulsive wall blew off at 8 m/s on step 1
+/// and through which the modern scheme leaked at 0.29 s. A quarter leaves the rows of the
+/// commensurate cases (gap 0.5) and of 12 mm Test 1 (0.33) where they are.
+const WALL_CLEARANCE: Real = 0.25;
+
 /// Fills `scene` with fluid and boundary particles laid out as `layout` asks. Pure; never
 /// panics: what it cannot place is left out and said in the report's warnings.
 pub fn fill(scene: &Scene, layout: &BoundaryLayout) -> FilledParticles {
@@ -82,7 +91,10 @@ impl FillPlan {
             plan.warnings.push(FillWarning::InvalidSpacing(dp));
             return plan;
         }
-        plan.lattice = Some(FluidLattice::new(&tank, dp, &water, &solids));
+        let clearance = WALL_CLEARANCE * dp;
+        let kept_off: Vec<Aabb> = solids.iter().map(|s| s.expanded(clearance)).collect();
+        let water = kept_off_tank_walls(scene, &water, clearance);
+        plan.lattice = Some(FluidLattice::new(&tank, dp, &water, &kept_off));
         let layers = layout.layers.min(MAX_LAYERS);
         if layers < layout.layers {
             plan.warnings.push(FillWarning::TooManyLayers { wanted: layout.layers, placed: layers });
@@ -134,4 +146,30 @@ impl FillPlan {
             warnings: self.warnings,
         }
     }
+}
+
+/// The water boxes without their points nearer than `clearance` to a far face of the tank that
+/// is a wall (the near faces stand half a spacing off the lattice): not a symmetry plane, not
+/// a periodic face, not the open top.
+fn kept_off_tank_walls(scene: &Scene, water: &[Aabb], clearance: Real) -> Vec<Aabb> {
+    let tank = &scene.tank;
+    let is_wall = |axis: usize| {
+        let mirror = scene.symmetry.iter().any(|p| p.axis == axis && p.inward < 0.0);
+        let open = match axis {
+            0 => tank.periodic_x,
+            1 => scene.dimension.is_plane(),
+            _ => tank.open_top,
+        };
+        !mirror && !open
+    };
+    water
+        .iter()
+        .map(|w| {
+            let mut kept = *w;
+            for axis in (0..3).filter(|&a| is_wall(a)) {
+                kept.max[axis] = kept.max[axis].min(tank.shape.max[axis] - clearance);
+            }
+            kept
+        })
+        .collect()
 }
