@@ -46,8 +46,8 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
         },
         tank: Tank { body: BodyId(0), shape: tank, open_top: true, periodic_x: false },
         bodies: vec![
-            Body { name: "tank".into(), kind: BodyKind::Tank },
-            Body { name: "column".into(), kind: BodyKind::Obstacle { shape: column } },
+            Body { name: "tank".into(), kind: BodyKind::Tank, motion: None },
+            Body { name: "column".into(), kind: BodyKind::Obstacle { shape: column }, motion: None },
         ],
         water: vec![],
         symmetry: vec![],
@@ -253,7 +253,7 @@ fn solids_under_and_over_the_gauge_bound_what_it_measures() {
         });
         for (k, &(bottom, top)) in solids.iter().enumerate() {
             let shape = Aabb::new(Vec3::new(0.02, 0.02, bottom), Vec3::new(0.08, 0.08, top));
-            s.bodies.push(Body { name: format!("solid{k}"), kind: BodyKind::Obstacle { shape } });
+            s.bodies.push(Body { name: format!("solid{k}"), kind: BodyKind::Obstacle { shape }, motion: None });
         }
         s
     };

@@ -219,7 +219,7 @@ fn the_memory_estimate_check_prints_is_the_size_of_the_solvers_own_arrays() {
         let search = PluginSearch::from_env();
         let (scene, layout) = common::scenes::scene_of(&text, &sets, &search);
         let (_, sim) = simulation_with(&text, &sets, &search);
-        let gates_move = sets.iter().any(|s| s.starts_with("gate_time"));
+        let walls_move = sets.iter().any(|s| s.starts_with("gate_time"));
         assert_eq!(
             sim.fluid.heap_bytes(),
             sim.fluid.len() * FluidState::bytes_per_particle(scene.reads_fluid_pressure()),
@@ -227,7 +227,7 @@ fn the_memory_estimate_check_prints_is_the_size_of_the_solvers_own_arrays() {
         );
         assert_eq!(
             sim.boundary.heap_bytes(),
-            sim.boundary.len() * BoundaryState::bytes_per_particle(layout.joins_sums, gates_move),
+            sim.boundary.len() * BoundaryState::bytes_per_particle(layout.joins_sums, walls_move),
             "{sets:?}"
         );
     }

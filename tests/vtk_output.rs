@@ -200,7 +200,7 @@ output { vtk { every = 2 ms  fields = [pressure] } }
     // The fixed solids leave the gate out; each gate frame has its plate raised by 2 m/s × t.
     assert_eq!(poly_piece(&dir.join("vtk/geometry.vtp")).num_polys(), 5, "the open tank only");
     for (k, t) in times.iter().enumerate() {
-        let plate = poly_piece(&dir.join(format!("vtk/gate_{k:05}.vtp")));
+        let plate = poly_piece(&dir.join(format!("vtk/moving_{k:05}.vtp")));
         assert_eq!(plate.num_polys(), 1);
         let z: Vec<f32> = plate.points.cast_into::<f32>().unwrap().chunks(3).map(|p| p[2]).collect();
         let bottom = z.iter().copied().fold(f32::MAX, f32::min) as f64;
@@ -208,6 +208,6 @@ output { vtk { every = 2 ms  fields = [pressure] } }
         assert!((bottom - 2.0 * t).abs() < 1e-6, "frame {k} at t = {t}: plate bottom at {bottom}");
         assert!((top - (0.2 + 2.0 * t)).abs() < 1e-6, "frame {k}: plate top at {top}");
     }
-    assert_eq!(collection_entries(&dir.join("vtk/gates.pvd")).len(), 3);
+    assert_eq!(collection_entries(&dir.join("vtk/moving.pvd")).len(), 3);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -91,7 +91,7 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     let fluid_n = particles.fluid.positions.len();
     let boundary_n = particles.boundary.len();
     let bytes = fluid_n * FluidState::bytes_per_particle(scene.reads_fluid_pressure())
-        + boundary_n * BoundaryState::bytes_per_particle(layout.joins_sums, scene.gates_move());
+        + boundary_n * BoundaryState::bytes_per_particle(layout.joins_sums, scene.walls_move());
     println!(
         "memory    about {:.1} MB of particle state (an estimate from the solver's arrays; the cell grid and pair lists come on top)",
         bytes as f64 / 1e6

@@ -141,6 +141,7 @@ impl HealthMonitor {
     }
 
     fn judge(&mut self, sim: &Simulation) -> Result<Vec<Warning>, Box<Failure>> {
+        self.walls.follow(&sim.obstacle_offsets());
         let (watching, logging) = (self.watches_departure(), self.limits.log);
         let surface = if watching || logging { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
         let c = self.census_on(sim, if watching { &surface } else { &[] });
@@ -149,8 +150,7 @@ impl HealthMonitor {
                 Some(bulk_density_error(&sim.fluid, &self.columns, &surface, self.rho0, &mut self.errors));
         }
         // Power the moving bodies put into the fluid: −(force of the fluid on the body) · v.
-        let power: Real =
-            sim.gate_lifts().iter().map(|&(b, _)| -sim.body_forces[b].dot(&widen(&sim.boundary.body_vel[b]))).sum();
+        let power: Real = sim.moving_bodies().map(|b| -sim.body_forces[b].dot(&widen(&sim.boundary.body_vel[b]))).sum();
         self.work_in += power * sim.last_dt();
         let energy = self.mass * (c.kinetic + c.potential);
         let drift =
@@ -333,7 +333,7 @@ impl HealthMonitor {
         let nearest = named.first().map(|&i| {
             let p = sim.fluid.pos[i];
             let finite = if p.iter().all(|x| x.is_finite()) { p } else { Vec3::zeros() };
-            nearest_body(&self.scene, &sim.gate_lifts(), &finite)
+            nearest_body(&self.scene, &sim.gate_lifts(), &sim.obstacle_offsets(), &finite)
         });
         Box::new(Failure {
             monitor,

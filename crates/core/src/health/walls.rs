@@ -14,15 +14,17 @@ pub struct WallSurfaces {
     tank: Aabb,
     tank_body: u32,
     open_top: bool,
-    /// (body index, box) of every obstacle.
+    /// (body index, box) of every obstacle, where it now stands.
     obstacles: Vec<(u32, Aabb)>,
+    /// The obstacles' boxes at t = 0, which moving obstacles are displaced from.
+    rest: Vec<Aabb>,
     /// How far behind a surface a particle may be before it counts as through [m].
     depth: Real,
 }
 
 impl WallSurfaces {
     pub fn new(scene: &Scene, layout: &BoundaryLayout) -> Self {
-        let obstacles = scene
+        let obstacles: Vec<(u32, Aabb)> = scene
             .bodies
             .iter()
             .enumerate()
@@ -31,12 +33,23 @@ impl WallSurfaces {
                 _ => None,
             })
             .collect();
+        let rest = obstacles.iter().map(|(_, b)| *b).collect();
         WallSurfaces {
+            rest,
             tank: scene.tank.shape,
             tank_body: scene.tank.body.0 as u32,
             open_top: scene.tank.open_top,
             obstacles,
             depth: layout.first_layer_depth * scene.solver.spacing,
+        }
+    }
+
+    /// Put the moving obstacles where they now stand: (body index, displacement from t = 0).
+    pub fn follow(&mut self, offsets: &[(usize, Vec3)]) {
+        for &(body, d) in offsets {
+            if let Some(k) = self.obstacles.iter().position(|(b, _)| *b as usize == body) {
+                self.obstacles[k].1 = Aabb { min: self.rest[k].min + d, max: self.rest[k].max + d };
+            }
         }
     }
 
@@ -58,7 +71,14 @@ fn inside_by(b: &Aabb, p: &Vec3, d: Real) -> bool {
 
 /// The body nearest to `p` and the distance to its surface [m], for a report's "where": the
 /// tank's nearest face from inside, an obstacle's or a gate's box from outside (0 inside).
-pub fn nearest_body(scene: &Scene, gate_lifts: &[(usize, Real)], p: &Vec3) -> (String, Real) {
+/// Moving bodies stand where `gate_lifts` and `offsets` (each moving obstacle's displacement)
+/// put them.
+pub fn nearest_body(
+    scene: &Scene,
+    gate_lifts: &[(usize, Real)],
+    offsets: &[(usize, Vec3)],
+    p: &Vec3,
+) -> (String, Real) {
     let tank = scene.tank.shape;
     let mut faces = vec![p.x - tank.min.x, tank.max.x - p.x, p.y - tank.min.y, tank.max.y - p.y, p.z - tank.min.z];
     if !scene.tank.open_top {
@@ -68,7 +88,10 @@ pub fn nearest_body(scene: &Scene, gate_lifts: &[(usize, Real)], p: &Vec3) -> (S
     let mut best = (scene.body(scene.tank.body).name.clone(), tank_distance);
     for (i, body) in scene.bodies.iter().enumerate() {
         let shape = match &body.kind {
-            BodyKind::Obstacle { shape } => *shape,
+            BodyKind::Obstacle { shape } => match offsets.iter().find(|(b, _)| *b == i) {
+                Some(&(_, d)) => Aabb { min: shape.min + d, max: shape.max + d },
+                None => *shape,
+            },
             BodyKind::Gate(g) => {
                 let Some(lift) = gate_lifts.iter().find(|(b, _)| *b == i).map(|g| g.1) else { continue };
                 let mut min = tank.min;
@@ -93,13 +116,25 @@ mod tests {
     use super::*;
 
     fn walls(open_top: bool) -> WallSurfaces {
+        let column = Aabb::new(Vec3::new(0.4, 0.2, 0.0), Vec3::new(0.5, 0.3, 0.5));
         WallSurfaces {
             tank: Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.5)),
             tank_body: 0,
             open_top,
-            obstacles: vec![(1, Aabb::new(Vec3::new(0.4, 0.2, 0.0), Vec3::new(0.5, 0.3, 0.5)))],
+            obstacles: vec![(1, column)],
+            rest: vec![column],
             depth: 0.005,
         }
+    }
+
+    #[test]
+    fn a_moving_obstacle_is_watched_where_it_stands() {
+        let mut w = walls(true);
+        let p = Vec3::new(0.45, 0.25, 0.25);
+        assert_eq!(w.crossed(&p), Some(1));
+        w.follow(&[(1, Vec3::new(0.2, 0.0, 0.0))]);
+        assert_eq!(w.crossed(&p), None);
+        assert_eq!(w.crossed(&Vec3::new(0.65, 0.25, 0.25)), Some(1));
     }
 
     #[test]

@@ -4,7 +4,9 @@
 
 mod layout;
 mod model;
+mod motion;
 mod space;
 
 pub use layout::{PluginCatalog, PluginRole, SettingsVerdict};
 pub use model::*;
+pub use motion::{table_at, DisplacementLaw};

@@ -3,6 +3,7 @@
 
 use crate::math::{Aabb, Real, Vec3};
 
+pub use super::motion::{table_top_speed, BodyMotion};
 pub use super::space::{Dimension, SymmetryPlane};
 
 /// Index of a solid body (tank, obstacle or gate) in [`Scene::bodies`].
@@ -132,6 +133,9 @@ pub struct Tank {
 pub struct Body {
     pub name: String,
     pub kind: BodyKind,
+    /// An obstacle's prescribed motion (`motion = sine { .. }`); `None` for a body at rest. A
+    /// gate's lift is its own (`Gate::motion`).
+    pub motion: Option<BodyMotion>,
 }
 
 #[derive(Debug, Clone)]
@@ -176,11 +180,7 @@ impl GateMotion {
         match self {
             GateMotion::Instant => 0.0,
             GateMotion::Lift { speed, .. } => *speed,
-            GateMotion::Table(rows) => rows
-                .windows(2)
-                .filter(|w| w[1].0 > w[0].0)
-                .map(|w| ((w[1].1 - w[0].1) / (w[1].0 - w[0].0)).abs())
-                .fold(0.0, Real::max),
+            GateMotion::Table(rows) => table_top_speed(rows),
         }
     }
 }
@@ -552,6 +552,16 @@ impl Scene {
     /// heights and room above the tank to be lifted into.
     pub fn gates_move(&self) -> bool {
         self.gates().any(|(_, g)| g.motion != GateMotion::Instant)
+    }
+
+    /// Whether an obstacle moves: its particles then need their rest positions.
+    pub fn obstacles_move(&self) -> bool {
+        self.bodies.iter().any(|b| b.motion.is_some())
+    }
+
+    /// Whether any body's particles move during the run.
+    pub fn walls_move(&self) -> bool {
+        self.gates_move() || self.obstacles_move()
     }
 
     /// The obstacles, with their ids.

@@ -1,7 +1,7 @@
 //! Prescribed gate kinematics: lift height and speed against time.
 
 use crate::math::Real;
-use crate::scene::GateMotion;
+use crate::scene::{table_at, GateMotion};
 
 /// (lift height [m], vertical speed [m/s]) at time `t`, never above `max_lift` (once the gate
 /// has cleared the tank it stops, so its particles do not fly off through the grid).
@@ -22,23 +22,6 @@ pub fn lift_at(motion: &GateMotion, t: Real, max_lift: Real) -> (Real, Real) {
     } else {
         (h, v)
     }
-}
-
-/// Linear interpolation in a (time, lift) table; before the first row the first lift, after the
-/// last row the last lift, at rest.
-fn table_at(rows: &[(Real, Real)], t: Real) -> (Real, Real) {
-    let Some(&(t0, h0)) = rows.first() else { return (0.0, 0.0) };
-    if t <= t0 {
-        return (h0, 0.0);
-    }
-    for w in rows.windows(2) {
-        let ((ta, ha), (tb, hb)) = (w[0], w[1]);
-        if t <= tb {
-            let v = (hb - ha) / (tb - ta);
-            return (ha + v * (t - ta), v);
-        }
-    }
-    (rows[rows.len() - 1].1, 0.0)
 }
 
 #[cfg(test)]

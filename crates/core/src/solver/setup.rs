@@ -108,9 +108,8 @@ pub fn initial_boundary(
     };
     let pos: Vec<StoredVec3> = b.positions.iter().map(narrow).collect();
     let normal: Vec<StoredVec3> = b.normals.iter().map(narrow).collect();
-    let gates_move = scene.gates_move();
     Ok(BoundaryState {
-        rest_z: if gates_move { pos.iter().map(|p| p.z).collect() } else { Vec::new() },
+        rest: if scene.walls_move() { pos.clone() } else { Vec::new() },
         pos,
         body_vel: vec![StoredVec3::zeros(); scene.bodies.len()],
         site: b

@@ -21,10 +21,10 @@ use super::stage_times::StageTimes;
 use super::state::{BoundaryState, FluidState};
 use super::timestep::{time_step, StepLimit};
 use super::{SolverError, StepView};
-use crate::math::{widen, Real, Stored, StoredVec3, Vec3};
+use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::FilledParticles;
-use crate::scene::{GateMotion, Integrator, Scene};
+use crate::scene::{BodyMotion, GateMotion, Integrator, Scene};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -37,6 +37,15 @@ pub(super) struct MovingGate {
     /// Lift [m] and vertical speed [m/s] at the boundary particles' current positions.
     pub(super) lift: Real,
     pub(super) speed: Real,
+}
+
+/// An obstacle and its prescribed motion.
+pub(super) struct MovingObstacle {
+    body: u32,
+    motion: BodyMotion,
+    /// Displacement [m] and velocity [m/s] at the boundary particles' current positions.
+    pub(super) offset: Vec3,
+    pub(super) velocity: Vec3,
 }
 
 pub struct Simulation {
@@ -54,6 +63,7 @@ pub struct Simulation {
     /// The periodic x axis, if the tank declares one.
     periodic: Option<PeriodicAxis>,
     pub(super) gates: Vec<MovingGate>,
+    pub(super) obstacles: Vec<MovingObstacle>,
     cfl: Real,
     pub(super) body_count: usize,
     /// Simulated time of the end-of-step state.
@@ -107,6 +117,18 @@ impl Simulation {
                 speed: 0.0,
             })
             .collect();
+        let obstacles = scene
+            .bodies
+            .iter()
+            .enumerate()
+            .filter_map(|(i, b)| Some((i, b.motion.clone()?)))
+            .map(|(i, motion)| MovingObstacle {
+                body: i as u32,
+                motion,
+                offset: Vec3::zeros(),
+                velocity: Vec3::zeros(),
+            })
+            .collect();
         let mut sim = Simulation {
             fluid_grid: CellGrid::new(&fluid_grid_domain(scene, &domain, cell), cell),
             boundary_grid: CellGrid::new(&domain, cell),
@@ -120,6 +142,7 @@ impl Simulation {
             planes,
             periodic: PeriodicAxis::of(scene),
             gates,
+            obstacles,
             cfl: scene.solver.cfl,
             body_count: scene.bodies.len(),
             time: 0.0,
@@ -177,7 +200,7 @@ impl Simulation {
         self.advance(halves(self.integrator).0, dt);
         self.times.integration += t.elapsed();
         let t = Instant::now();
-        self.move_gates(self.time + dt);
+        self.move_walls(self.time + dt);
         self.times.gates += t.elapsed();
     }
 
@@ -361,13 +384,26 @@ impl Simulation {
         self.times.time_step += t.elapsed();
     }
 
-    /// Put every moving gate's particles where its motion says at time `t`.
-    fn move_gates(&mut self, t: Real) {
-        if self.gates.is_empty() {
+    /// Put every moving body's particles where its motion says at time `t`.
+    fn move_walls(&mut self, t: Real) {
+        if self.gates.is_empty() && self.obstacles.is_empty() {
             return;
         }
         let b = &mut self.boundary;
         let mut moved = false;
+        for obstacle in &mut self.obstacles {
+            let (offset, velocity) = obstacle.motion.at(t);
+            if (offset, velocity) == (obstacle.offset, obstacle.velocity) {
+                continue;
+            }
+            (obstacle.offset, obstacle.velocity, moved) = (offset, velocity, true);
+            b.body_vel[obstacle.body as usize] = narrow(&velocity);
+            for k in 0..b.pos.len() {
+                if b.body[k] == obstacle.body {
+                    b.pos[k] = narrow(&(widen(&b.rest[k]) + offset));
+                }
+            }
+        }
         for gate in &mut self.gates {
             let (lift, speed) = lift_at(&gate.motion, t, gate.max_lift);
             // A gate at rest (before its start, or cleared and stopped) leaves the walls as
@@ -379,7 +415,7 @@ impl Simulation {
             b.body_vel[gate.body as usize] = StoredVec3::new(0.0, 0.0, speed as Stored);
             for k in 0..b.pos.len() {
                 if b.body[k] == gate.body {
-                    b.pos[k].z = (b.rest_z[k] as Real + lift) as Stored;
+                    b.pos[k].z = (b.rest[k].z as Real + lift) as Stored;
                 }
             }
         }
@@ -435,6 +471,17 @@ impl Simulation {
     /// (body index, lift [m]) of every gate that moves, where its particles now stand.
     pub fn gate_lifts(&self) -> Vec<(usize, Real)> {
         self.gates.iter().map(|g| (g.body as usize, g.lift)).collect()
+    }
+
+    /// (body index, displacement from t = 0 [m]) of every obstacle that moves, where its
+    /// particles now stand.
+    pub fn obstacle_offsets(&self) -> Vec<(usize, Vec3)> {
+        self.obstacles.iter().map(|o| (o.body as usize, o.offset)).collect()
+    }
+
+    /// The body index of every body that moves: the moving gates, then the moving obstacles.
+    pub fn moving_bodies(&self) -> impl Iterator<Item = usize> + '_ {
+        self.gates.iter().map(|g| g.body as usize).chain(self.obstacles.iter().map(|o| o.body as usize))
     }
 
     /// Total mass of the fluid [kg].

@@ -1,11 +1,13 @@
 //! The solver's part of a checkpoint: every per-particle array of the fluid and the walls in
-//! their current order, the step's scalars, and each moving gate's lift. Arrays that the next
+//! their current order, the step's scalars, each moving gate's lift and each moving obstacle's
+//! displacement. Arrays that the next
 //! step recomputes are saved too, so a restored simulation answers `view()` exactly as the
 //! saved one did.
 
 use super::simulation::Simulation;
 use super::StepLimit;
 use crate::checkpoint::{Decoder, Encoder};
+use crate::math::{Stored, StoredVec3};
 
 impl Simulation {
     /// Append the state to `e`.
@@ -24,7 +26,7 @@ impl Simulation {
         e.stored(&f.drho);
         let b = &self.boundary;
         e.stored_vec3s(&b.pos);
-        e.stored(&b.rest_z);
+        e.stored(&rest_slot(&b.rest, !self.obstacles.is_empty()));
         e.stored_vec3s(&b.body_vel);
         e.stored_vec3s(&b.normal);
         e.u32s(&b.body);
@@ -49,6 +51,9 @@ impl Simulation {
         // other checkpoint is as before.
         if !self.boundary.ghost_offset.is_empty() {
             e.stored_vec3s(&self.boundary.ghost_offset);
+        }
+        if !self.obstacles.is_empty() {
+            e.vec3s(&self.obstacles.iter().flat_map(|o| [o.offset, o.velocity]).collect::<Vec<_>>());
         }
     }
 
@@ -80,11 +85,12 @@ impl Simulation {
             same(&format!("fluid {what}"), n, fluid_count)?;
         }
         let b = &mut self.boundary;
-        let rest_z_len = b.rest_z.len();
+        let rest_len = b.rest.len();
+        let obstacles_move = !self.obstacles.is_empty();
         let rho_len = b.rho.len();
         b.pos = d.stored_vec3s()?;
         same("boundary particles", b.pos.len(), boundary_count)?;
-        b.rest_z = d.stored()?;
+        let rest = d.stored()?;
         b.body_vel = d.stored_vec3s()?;
         b.normal = d.stored_vec3s()?;
         b.body = d.u32s()?;
@@ -92,7 +98,7 @@ impl Simulation {
         b.rho_pred = d.stored()?;
         b.pressure = d.stored()?;
         b.drho = d.stored()?;
-        same("wall rest heights", b.rest_z.len(), rest_z_len)?;
+        b.rest = rest_from_slot(&rest, &b.pos, rest_len, obstacles_move)?;
         same("wall densities", b.rho.len(), rho_len)?;
         b.site = b.normal.iter().map(super::WallSite::from_normal).collect();
         self.time = d.f64()?;
@@ -118,9 +124,45 @@ impl Simulation {
             self.boundary.ghost_offset = d.stored_vec3s()?;
             same("ghost offsets", self.boundary.ghost_offset.len(), boundary_count)?;
         }
+        if !self.obstacles.is_empty() {
+            let states = d.vec3s()?;
+            same("moving obstacles' states", states.len(), 2 * self.obstacles.len())?;
+            for (o, pair) in self.obstacles.iter_mut().zip(states.chunks_exact(2)) {
+                (o.offset, o.velocity) = (pair[0], pair[1]);
+            }
+        }
         // The grids index the arrays as they now stand (both already in cell order).
         self.sort_boundary();
         self.sort_fluid();
         Ok(())
     }
+}
+
+/// The rest positions as a checkpoint holds them: where only gates move (they move along z),
+/// the heights alone, as checkpoints have held them from the start; where an obstacle moves,
+/// x, y, z of every particle.
+fn rest_slot(rest: &[StoredVec3], obstacles_move: bool) -> Vec<Stored> {
+    match obstacles_move {
+        true => rest.iter().flat_map(|p| [p.x, p.y, p.z]).collect(),
+        false => rest.iter().map(|p| p.z).collect(),
+    }
+}
+
+/// [`rest_slot`] read back: heights alone take x and y from the particles' positions (a gate's
+/// particles never leave their rest x and y).
+fn rest_from_slot(
+    slot: &[Stored],
+    pos: &[StoredVec3],
+    want: usize,
+    obstacles_move: bool,
+) -> Result<Vec<StoredVec3>, String> {
+    let rest: Vec<StoredVec3> = match obstacles_move {
+        true => slot.chunks_exact(3).map(|c| StoredVec3::new(c[0], c[1], c[2])).collect(),
+        false => slot.iter().zip(pos).map(|(&z, p)| StoredVec3::new(p.x, p.y, z)).collect(),
+    };
+    let held = if obstacles_move { slot.len() / 3 } else { slot.len() };
+    if held != want || (obstacles_move && slot.len() % 3 != 0) {
+        return Err(format!("the checkpoint holds {held} wall rest positions, this scene has {want}"));
+    }
+    Ok(rest)
 }

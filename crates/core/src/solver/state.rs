@@ -110,9 +110,10 @@ impl FluidState {
 #[derive(Debug, Clone, Default)]
 pub struct BoundaryState {
     pub pos: Vec<StoredVec3>,
-    /// Height at t = 0 of every particle, kept only when a gate moves: a gate particle stands at
-    /// this height plus its gate's lift (gates move vertically).
-    pub rest_z: Vec<Stored>,
+    /// Position at t = 0 of every particle, kept only when a body moves (a gate or an obstacle
+    /// with a motion): a moving body's particle stands at its rest position plus its body's
+    /// displacement, computed from the rest pose every step, so no rounding accumulates.
+    pub rest: Vec<StoredVec3>,
     /// Velocity of each body (`BodyId.0`): walls are rigid, so a particle moves with its body.
     pub body_vel: Vec<StoredVec3>,
     /// Unit normal from the wall into the fluid.
@@ -140,18 +141,18 @@ pub struct BoundaryState {
 impl BoundaryState {
     /// Bytes of one particle's state in these arrays as the solver allocates them:
     /// `joins_sums` for a model that joins the sums (density, pressure and rate arrays),
-    /// `gates_move` when a gate moves (rest heights kept).
-    pub fn bytes_per_particle(joins_sums: bool, gates_move: bool) -> usize {
+    /// `walls_move` when a body moves (rest positions kept).
+    pub fn bytes_per_particle(joins_sums: bool, walls_move: bool) -> usize {
         use std::mem::size_of;
         let always = 2 * size_of::<StoredVec3>() + size_of::<u32>() + size_of::<WallSite>(); // pos, normal, body, site
         let density = size_of::<Real>() + 3 * size_of::<Stored>(); // rho; rho_pred, pressure, drho
-        always + if joins_sums { density } else { 0 } + if gates_move { size_of::<Stored>() } else { 0 }
+        always + if joins_sums { density } else { 0 } + if walls_move { size_of::<StoredVec3>() } else { 0 }
     }
 
     /// Bytes the per-particle arrays hold now (the per-body velocities left out).
     pub fn heap_bytes(&self) -> usize {
         bytes_of(&self.pos)
-            + bytes_of(&self.rest_z)
+            + bytes_of(&self.rest)
             + bytes_of(&self.normal)
             + bytes_of(&self.body)
             + bytes_of(&self.site)
@@ -199,7 +200,7 @@ impl BoundaryState {
     pub fn permute(&mut self, order: &[u32]) {
         use crate::neighbors::permute;
         permute(&mut self.pos, order);
-        permute(&mut self.rest_z, order);
+        permute(&mut self.rest, order);
         permute(&mut self.normal, order);
         permute(&mut self.body, order);
         permute(&mut self.site, order);

@@ -29,6 +29,9 @@ const UNITS: &[(&str, f64, Dim)] = &[
     ("kPa", 1e3, Dim::PRESSURE),
     ("MPa", 1e6, Dim::PRESSURE),
     ("bar", 1e5, Dim::PRESSURE),
+    // Angles are plain numbers in radians: `phase = 90 deg`.
+    ("rad", 1.0, Dim::NONE),
+    ("deg", std::f64::consts::PI / 180.0, Dim::NONE),
     // A share: `density_warning = 1 %`.
     ("%", 0.01, Dim::NONE),
 ];

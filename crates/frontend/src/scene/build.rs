@@ -159,11 +159,12 @@ fn lower_entities(
     }
     let tank = tank::lower_tank(cx, tank_e?)?;
     let mut spans = EntitySpans { bodies: vec![tank_e?.keyword.span], ..Default::default() };
-    let mut bodies_out = vec![Body { name: "tank".into(), kind: BodyKind::Tank }];
+    let mut bodies_out = vec![Body { name: "tank".into(), kind: BodyKind::Tank, motion: None }];
 
     for e in entities(doc, "obstacle") {
-        if let Some((name, shape)) = bodies::lower_obstacle(cx, e) {
-            add_body(cx, &mut bodies_out, &mut spans.bodies, Body { name, kind: BodyKind::Obstacle { shape } }, e);
+        if let Some((name, shape, motion)) = bodies::lower_obstacle(cx, e) {
+            let body = Body { name, kind: BodyKind::Obstacle { shape }, motion };
+            add_body(cx, &mut bodies_out, &mut spans.bodies, body, e);
         }
     }
     let mut water = Vec::new();
@@ -187,7 +188,7 @@ fn lower_entities(
     }
     for e in entities(doc, "gate") {
         if let Some((name, g)) = gate::lower_gate(cx, e, &tank.shape, &water) {
-            add_body(cx, &mut bodies_out, &mut spans.bodies, Body { name, kind: BodyKind::Gate(g) }, e);
+            add_body(cx, &mut bodies_out, &mut spans.bodies, Body { name, kind: BodyKind::Gate(g), motion: None }, e);
         }
     }
 

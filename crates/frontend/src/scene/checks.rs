@@ -77,17 +77,22 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         .iter()
         .enumerate()
         .filter_map(|(i, b)| match &b.kind {
-            BodyKind::Obstacle { shape } => Some((i, *shape)),
+            // A moving obstacle takes every place of its stroke.
+            BodyKind::Obstacle { shape } => Some((i, b.motion.as_ref().map_or(*shape, |m| m.swept(shape)))),
             BodyKind::Gate(g) => g.solid(&tank, dp, layout).map(|s| (i, s)),
             BodyKind::Tank => None,
         })
         .collect();
+    // Said where a body moves, so the error tells why a box that fits at t = 0 is refused.
+    let moving = |i: usize| scene.bodies[i].motion.is_some();
+    let stroke = |i: usize| if moving(i) { " over its motion" } else { "" };
     // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
     let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
     for (n, &(i, shape)) in solids.iter().enumerate() {
         let name = &scene.bodies[i].name;
         if !whole.contains_box(&shape, TOL) {
-            cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], format!("`{name}` reaches outside the tank"));
+            let message = format!("`{name}` reaches outside the tank{}", stroke(i));
+            cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], message);
         }
         let thickness = thinnest_side(scene, &shape);
         if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && fewer_spacings_than(thickness, 2.0, dp) {
@@ -107,7 +112,11 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
                     Diagnostic::error(
                         DiagnosticKind::Overlap,
                         spans.bodies[i],
-                        format!("`{name}` overlaps `{}`", scene.bodies[j].name),
+                        format!(
+                            "`{name}` overlaps `{}`{}",
+                            scene.bodies[j].name,
+                            if moving(i) || moving(j) { " as it moves" } else { "" }
+                        ),
                     )
                     .with_label(spans.bodies[j], "the other solid"),
                 );
@@ -178,6 +187,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         }
     }
     check_gate_speeds(cx, scene, spans);
+    check_obstacle_speeds(cx, scene, spans);
     check_wall_depth(cx, scene, layout, spans);
     check_periodic(cx, scene, layout, spans);
     check_count(cx, scene, layout, spans);
@@ -282,6 +292,26 @@ fn check_gate_speeds(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
                 .with_hint(
                     "check the motion's unit; a measured gate takes 0.05-0.1 s to clear a 0.3 m column (3-6 m/s), \
                      and `motion = instant` removes it at t = 0",
+                ),
+            );
+        }
+    }
+}
+
+/// An obstacle moved faster than the sound speed has the same trouble as such a gate.
+fn check_obstacle_speeds(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
+    let c = scene.fluid.sound_speed;
+    for (i, body) in scene.bodies.iter().enumerate() {
+        let Some(motion) = &body.motion else { continue };
+        let speed = motion.law.top_speed();
+        if speed > c {
+            cx.warn(
+                DiagnosticKind::InvalidValue,
+                spans.bodies[i],
+                format!(
+                    "obstacle `{}` moves at up to {speed:.3} m/s, faster than the sound speed {c:.3} m/s: \
+                     it outruns the pressure waves that move the water aside",
+                    body.name
                 ),
             );
         }

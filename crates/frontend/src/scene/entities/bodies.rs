@@ -1,11 +1,12 @@
 //! Obstacles and water volumes: boxes with names.
 
+use super::motion::lower_body_motion;
 use super::tank::lower_box;
 use crate::scenario::syntax::{Entity, Ident};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::WaterVolume;
+use crate::scene::{BodyMotion, WaterVolume};
 use sphwave_core::math::{Aabb, Vec3};
 use sphwave_core::units::Dim;
 
@@ -29,11 +30,18 @@ pub fn name_label<'a>(cx: &mut Cx, e: &'a Entity, example: &str) -> Option<&'a I
     }
 }
 
-/// `obstacle NAME { min max }`: a rigid box, such as the column.
-pub fn lower_obstacle(cx: &mut Cx, e: &Entity) -> Option<(String, Aabb)> {
+/// `obstacle NAME { min max [motion] }`: a rigid box, such as the column, at rest or moved as
+/// its `motion` says (a piston paddle).
+pub fn lower_obstacle(cx: &mut Cx, e: &Entity) -> Option<(String, Aabb, Option<BodyMotion>)> {
     let name = name_label(cx, e, "obstacle column { min = (..) m  max = (..) m }")?;
-    let f = Fields::new(cx, &e.body, format!("obstacle `{}`", name.text), name.span, &["min", "max"]);
-    Some((name.text.clone(), lower_box(cx, &f)?))
+    let what = format!("obstacle `{}`", name.text);
+    let f = Fields::new(cx, &e.body, what.clone(), name.span, &["min", "max", "motion"]);
+    let shape = lower_box(cx, &f)?;
+    let motion = match f.get("motion") {
+        Some(v) => Some(lower_body_motion(cx, v, &what)?),
+        None => None,
+    };
+    Some((name.text.clone(), shape, motion))
 }
 
 /// `water NAME { min max }` (a block) or `water NAME { depth }` (a bed over the whole floor).

@@ -4,6 +4,7 @@ pub mod bodies;
 pub mod dimension;
 pub mod fluid;
 pub mod gate;
+pub mod motion;
 pub mod output;
 pub mod plugin;
 pub mod probe;

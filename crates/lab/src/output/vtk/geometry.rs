@@ -1,7 +1,7 @@
 //! The solids and the probe points as VTK PolyData: the tank's faces (the open top left out) and
-//! each obstacle's six faces, written once when the run starts; each moving gate's plate at its
-//! current lift, written with every frame; each polygon carrying the index of its body; and the
-//! points where probes sample.
+//! each fixed obstacle's six faces, written once when the run starts; each moving gate's plate at
+//! its current lift and each moving obstacle's faces where it stands, written with every frame;
+//! each polygon carrying the index of its body; and the points where probes sample.
 
 use vtkio::model::{Attribute, Attributes, ByteOrder, DataSet, PolyDataPiece, Version, VertexNumbers, Vtk};
 
@@ -27,14 +27,15 @@ impl Surfaces {
     }
 }
 
-/// The fixed solids of `scene` (tank and obstacles) as polygons with a cell field `body` (the
-/// body's index). Gates move: see [`gate_surfaces`].
+/// The fixed solids of `scene` (tank and obstacles at rest) as polygons with a cell field `body`
+/// (the body's index). Gates and obstacles with a motion move: see [`moving_surfaces`].
 pub fn solid_surfaces(scene: &Scene) -> Vtk {
     let mut s = Surfaces::default();
     for (index, body) in scene.bodies.iter().enumerate() {
         match &body.kind {
             BodyKind::Tank => box_faces(&mut s, &scene.tank.shape, index, scene.tank.open_top),
-            BodyKind::Obstacle { shape } => box_faces(&mut s, shape, index, false),
+            BodyKind::Obstacle { shape } if body.motion.is_none() => box_faces(&mut s, shape, index, false),
+            BodyKind::Obstacle { .. } => {}
             BodyKind::Gate(_) => {}
         }
     }
@@ -42,12 +43,20 @@ pub fn solid_surfaces(scene: &Scene) -> Vtk {
 }
 
 /// The plates of the gates that exist (an instant gate has none), each raised by its lift in
-/// `lifts` (body index, lift [m]); `None` when the scene has no such gate.
-pub fn gate_surfaces(scene: &Scene, lifts: &[(usize, f64)]) -> Option<Vtk> {
+/// `lifts` (body index, lift [m]), and the moving obstacles, each displaced by its offset in
+/// `offsets` (body index, displacement [m]); `None` when nothing in the scene moves.
+pub fn moving_surfaces(scene: &Scene, lifts: &[(usize, f64)], offsets: &[(usize, Vec3)]) -> Option<Vtk> {
     let mut s = Surfaces::default();
     for (index, gate) in scene.gates().map(|(id, g)| (id.0, g)) {
         let lift = lifts.iter().find(|(b, _)| *b == index).map_or(0.0, |(_, l)| *l);
         gate_plate(&mut s, gate, &scene.tank.shape, index, lift);
+    }
+    for (index, shape) in scene.obstacles().map(|(id, shape)| (id.0, shape)) {
+        if scene.bodies[index].motion.is_none() {
+            continue;
+        }
+        let d = offsets.iter().find(|(b, _)| *b == index).map_or(Vec3::zeros(), |(_, d)| *d);
+        box_faces(&mut s, &Aabb { min: shape.min + d, max: shape.max + d }, index, false);
     }
     (!s.polygons.is_empty()).then(|| surfaces_data(s))
 }

@@ -1,13 +1,13 @@
 //! The VTK output of a run: `vtk/geometry.vtp` and `vtk/probes.vtp` once at the start, then a
 //! `vtk/particles_NNNNN.vtu` at every multiple of the scene's interval, each followed by a
-//! rewrite of `vtk/particles.pvd`; with a moving gate, its plate too (`vtk/gate_NNNNN.vtp`,
-//! listed in `vtk/gates.pvd`). Holds one frame in memory at a time, while it is written.
+//! rewrite of `vtk/particles.pvd`; with a moving gate or obstacle, the moving solids too
+//! (`vtk/moving_NNNNN.vtp`, listed in `vtk/moving.pvd`). Holds one frame in memory at a time, while it is written.
 
 use std::path::{Path, PathBuf};
 
 use crate::output::vtk::collection::Collection;
 use crate::output::vtk::frames::particle_frame;
-use crate::output::vtk::geometry::{gate_surfaces, probe_points, solid_surfaces};
+use crate::output::vtk::geometry::{moving_surfaces, probe_points, solid_surfaces};
 use crate::output::vtk::xml_file::write_vtk_xml;
 use crate::output::OutputError;
 use sphwave_core::checkpoint::{Decoder, Encoder};
@@ -26,8 +26,9 @@ struct Active {
     fields: Vec<Field>,
     clock: SampleClock,
     collection: Collection,
-    /// The scene, for the gates' plates; with the collection of their frames, when a gate moves.
-    gates: Option<(Scene, Collection)>,
+    /// The scene, for the moving solids; with the collection of their frames, when a gate or an
+    /// obstacle moves.
+    moving: Option<(Scene, Collection)>,
     /// Time of the last frame written, so a closing frame is not a copy of it.
     last_time: Option<Real>,
 }
@@ -44,13 +45,13 @@ impl VtkWriter {
             write_vtk_xml(&dir.join("probes.vtp"), points)?;
         }
         let collection = Collection::new(dir.join("particles.pvd"));
-        let gates = gate_surfaces(scene, &[]).map(|_| (scene.clone(), Collection::new(dir.join("gates.pvd"))));
+        let moving = moving_surfaces(scene, &[], &[]).map(|_| (scene.clone(), Collection::new(dir.join("moving.pvd"))));
         let active = Active {
             dir,
             fields: vtk.fields.clone(),
             clock: SampleClock::new(vtk.every),
             collection,
-            gates,
+            moving,
             last_time: None,
         };
         Ok(VtkWriter { active: Some(active) })
@@ -82,7 +83,7 @@ impl VtkWriter {
         e.u64(1);
         e.u64(a.clock.next_index());
         save_frames(e, a.collection.frames());
-        save_frames(e, a.gates.as_ref().map_or(&[][..], |(_, c)| c.frames()));
+        save_frames(e, a.moving.as_ref().map_or(&[][..], |(_, c)| c.frames()));
         e.reals(&a.last_time.into_iter().collect::<Vec<_>>());
     }
 
@@ -96,7 +97,7 @@ impl VtkWriter {
                 a.clock = SampleClock::resumed(vtk.every, d.u64()?);
                 a.collection = Collection::resumed(a.collection.path().to_path_buf(), load_frames(d)?);
                 let plates = load_frames(d)?;
-                if let Some((_, c)) = &mut a.gates {
+                if let Some((_, c)) = &mut a.moving {
                     *c = Collection::resumed(c.path().to_path_buf(), plates);
                 }
                 a.last_time = d.reals()?.first().copied();
@@ -135,9 +136,9 @@ impl Active {
         let file = format!("particles_{:05}.vtu", self.collection.len());
         write_vtk_xml(&self.dir.join(&file), particle_frame(sim, &self.fields))?;
         self.collection.add(sim.time, file)?;
-        if let Some((scene, plates)) = &mut self.gates {
-            if let Some(vtk) = gate_surfaces(scene, &sim.gate_lifts()) {
-                let file = format!("gate_{:05}.vtp", plates.len());
+        if let Some((scene, plates)) = &mut self.moving {
+            if let Some(vtk) = moving_surfaces(scene, &sim.gate_lifts(), &sim.obstacle_offsets()) {
+                let file = format!("moving_{:05}.vtp", plates.len());
                 write_vtk_xml(&self.dir.join(&file), vtk)?;
                 plates.add(sim.time, file)?;
             }

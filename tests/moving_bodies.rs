@@ -1,0 +1,126 @@
+//! Issue 18's moving bodies: an obstacle with `motion = sine { .. }` is translated along its
+//! direction, its wall particles computed from the rest pose every step. A 2D piston moved
+//! slowly (period 10 s, amplitude 1 cm) in water 0.5 m deep is pushed by the water's weight,
+//! ρ g d² / 2 per metre of width, d the depth the water stands at (read by a surface gauge: the
+//! walls hold the water's first row off them, so it stands higher than the fill's 0.5 m), and no
+//! water gets behind it.
+
+mod common;
+
+use common::scenes::simulation;
+use sphwave::math::{widen, Real, Vec3};
+use sphwave::probes::SurfaceGauge;
+
+const DEPTH: Real = 0.5;
+const DP: Real = 0.02;
+
+/// A 2D tank 1.5 m long; the piston is a plate 4 cm thick standing at x = 0.02-0.06 m, moved
+/// along x; the water fills the rest of the tank to `DEPTH`.
+fn piston_tank(boundary: &str, motion: &str) -> String {
+    format!(
+        r#"
+dimension 2
+fluid water {{ density = 1000 kg/m^3  viscosity = 0.05 Pa*s  sound_speed = 10 x max_speed  eos = tait }}
+plugin dynamic {{ layers = 3 }}
+plugin mdbc {{ layers = 4 }}
+tank {{ min = (0, 0) m  max = (1.5, 0.8) m  top = open }}
+obstacle piston {{ min = (0.02, 0) m  max = (0.06, 0.8) m  motion = {motion} }}
+water still {{ min = (0.06, 0) m  max = (1.5, {DEPTH}) m }}
+solver {{ spacing = {DP} m  end_time = 3 s  gravity = (0, -9.81) m/s^2  boundary = {boundary} }}
+probe force on_piston {{ body = piston  every = 10 ms }}
+"#
+    )
+}
+
+const SLOW: &str = "sine { amplitude = 1 cm  period = 10 s  direction = x }";
+
+/// The mean horizontal force on the slow piston over 1-3 s relative to ρ g d² / 2, less 1 (d
+/// the gauge's time-mean level); and at every step no fluid particle behind the piston's back
+/// face.
+fn slow_piston_holds_the_water_back(boundary: &str) -> Real {
+    let (scene, mut sim) = simulation(&piston_tank(boundary, SLOW), &[]);
+    let piston = scene.bodies.iter().position(|b| b.name == "piston").unwrap();
+    let gauge = SurfaceGauge::in_scene(&scene, 0.75, 0.0);
+    let (mut sum, mut level, mut samples) = (0.0, 0.0, 0);
+    while sim.time < 3.0 {
+        sim.step().unwrap_or_else(|e| panic!("{boundary}: {e:?}"));
+        // The piston's back face where it now stands (its displacement is a 1 cm sine).
+        let back = 0.02 + 0.01 * (2.0 * std::f64::consts::PI * sim.time / 10.0).sin();
+        let behind = sim.fluid.pos.iter().filter(|p| p.x < back).count();
+        assert_eq!(behind, 0, "{boundary}: {behind} fluid particles behind the piston at t = {:.3} s", sim.time);
+        if sim.time > 1.0 {
+            sum += sim.body_forces[piston].x;
+            level += gauge.height(&sim.view());
+            samples += 1;
+        }
+    }
+    let (mean, depth) = (sum / samples as Real, level / samples as Real);
+    let weight = |d: Real| -0.5 * scene.fluid.density * scene.solver.gravity.norm() * d * d;
+    let off = mean / weight(depth) - 1.0;
+    println!(
+        "{boundary}: mean F_x on the piston {mean:.1} N/m; the water stands {depth:.4} m deep: -rho g d^2/2 = {:.1} N/m \
+         ({:+.2} %; {:+.2} % against the fill's {DEPTH} m)",
+        weight(depth),
+        100.0 * off,
+        100.0 * (mean / weight(DEPTH) - 1.0)
+    );
+    off
+}
+
+#[test]
+fn a_slow_piston_is_pushed_by_the_waters_weight_mdbc() {
+    let off = slow_piston_holds_the_water_back("mdbc");
+    assert!(off.abs() < 0.03, "mdbc: {:+.2} % off rho g d^2/2", 100.0 * off);
+}
+
+/// The dynamic wall's force on a wall in still water is high, and more so at a finer spacing
+/// (+5.3 % at 20 mm, +8.3 % at 10 mm, measured): its wall particles' pressures, evolved from
+/// their density, stand above the fluid's (a face probe, which reads the fluid, is within 2 %:
+/// `tests/gauges_in_still_water.rs`). Pinned here so that a change to it is seen.
+#[test]
+fn a_slow_piston_reads_high_with_the_dynamic_wall() {
+    let off = slow_piston_holds_the_water_back("dynamic");
+    assert!(off > 0.02 && off < 0.12, "dynamic: {:+.2} % off rho g d^2/2", 100.0 * off);
+}
+
+/// The repulsive wall pushes back what the water weighs (-0.1 % at 20 mm), though the fluid
+/// beside it is compressed (its face probe reads twice the pressure there).
+#[test]
+fn a_slow_piston_is_pushed_by_the_waters_weight_repulsive_wall() {
+    let off = slow_piston_holds_the_water_back("repulsive");
+    assert!(off.abs() < 0.03, "repulsive: {:+.2} % off rho g d^2/2", 100.0 * off);
+}
+
+#[test]
+fn the_pistons_wall_particles_stand_at_their_rest_position_plus_the_displacement() {
+    let (_, mut sim) = simulation(
+        &piston_tank("dynamic", "sine { amplitude = 2 cm  period = 0.5 s  direction = x  ramp = 0.1 s }"),
+        &[],
+    );
+    let piston = sim.boundary.body.iter().position(|&b| b == 1).map(|_| 1u32).unwrap();
+    let rest: Vec<Vec3> = (0..sim.boundary.len())
+        .filter(|&k| sim.boundary.body[k] == piston)
+        .map(|k| widen(&sim.boundary.pos[k]))
+        .collect();
+    let (lo, hi) = rest.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), p| (lo.min(p.x), hi.max(p.x)));
+    for _ in 0..200 {
+        sim.step().expect("a step");
+    }
+    let offsets = sim.obstacle_offsets();
+    assert_eq!(offsets.len(), 1);
+    let d = offsets[0].1;
+    assert!(d.x.abs() > 1e-3 && d.y == 0.0 && d.z == 0.0, "displaced along x only: {d:?}");
+    let now: Vec<Vec3> = (0..sim.boundary.len())
+        .filter(|&k| sim.boundary.body[k] == piston)
+        .map(|k| widen(&sim.boundary.pos[k]))
+        .collect();
+    let (lo2, hi2) = now.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), p| (lo.min(p.x), hi.max(p.x)));
+    let ulp = 4.0 * Real::from(f32::EPSILON);
+    assert!(
+        (lo2 - (lo + d.x)).abs() < ulp && (hi2 - (hi + d.x)).abs() < ulp,
+        "{lo} {hi} moved by {} to {lo2} {hi2}",
+        d.x
+    );
+    let v = widen(&sim.boundary.body_vel[1]);
+    assert!(v.x != 0.0 && v.y == 0.0 && v.z == 0.0, "the body's velocity is along x: {v:?}");
+}
