@@ -124,3 +124,18 @@ fn the_pistons_wall_particles_stand_at_their_rest_position_plus_the_displacement
     let v = widen(&sim.boundary.body_vel[1]);
     assert!(v.x != 0.0 && v.y == 0.0 && v.z == 0.0, "the body's velocity is along x: {v:?}");
 }
+
+/// The shipped flume runs: its paddle moves the water at the paddle and the gauges stay wet.
+#[test]
+fn the_piston_flume_scenario_runs_its_first_half_second() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/piston_flume_2d.wave")).unwrap();
+    let (scene, mut sim) = simulation(&text, &["dp=40mm"]);
+    let gauge = SurfaceGauge::in_scene(&scene, 2.0, 0.0);
+    while sim.time < 0.5 {
+        sim.step().unwrap_or_else(|e| panic!("{e:?}"));
+    }
+    let level = gauge.height(&sim.view());
+    assert!((level - 0.5).abs() < 0.05, "the gauge at 2 m reads {level} m");
+    let paddle = scene.bodies.iter().position(|b| b.name == "paddle").unwrap();
+    assert!(sim.obstacle_offsets().iter().any(|&(b, d)| b == paddle && d.x > 0.0), "the ramped paddle has moved");
+}

@@ -626,3 +626,58 @@ fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
     assert_eq!(warning.1, scheme_line());
     assert!(warning.5.iter().any(|h| h.contains("density_diffusion = fourtakas")), "{found:?}");
 }
+
+#[test]
+fn a_moving_obstacle_is_checked_over_its_whole_motion() {
+    let column = "  min = (0.90, 0.25, 0) m\n  max = (1.02, 0.37, 0.75) m\n";
+    let moved = |motion: &str| BASE.replacen(column, &format!("{column}  motion = {motion}\n"), 1);
+    // Along y by 5 cm: the column stays in the tank and clear of the gate.
+    let fine = moved("sine { amplitude = 5 cm  period = 1 s  direction = y }");
+    let checked = check_scenario("s", fine.as_bytes(), &options(), &catalog());
+    let scene = checked.scene.expect("valid");
+    let motion = scene.bodies.iter().find(|b| b.name == "column").and_then(|b| b.motion.clone()).expect("a motion");
+    assert_eq!(motion.direction, sphwave::math::Vec3::new(0.0, 1.0, 0.0));
+    // By 30 cm it would leave through the tank's side: refused, with the reason.
+    let out = moved("sine { amplitude = 30 cm  period = 1 s  direction = y }");
+    let got = check_scenario("s", out.as_bytes(), &options(), &catalog());
+    assert!(got.scene.is_none());
+    assert!(
+        got.diagnostics.iter().any(|d| d.kind == K::OutsideTank && d.message.contains("over its motion")),
+        "{:?}",
+        got.diagnostics
+    );
+    // A table whose last row would push the column through the tank's upstream wall.
+    let through = moved("table { rows = [(0 s, 0 m), (1 s, -0.5 m), (2 s, -1 m)]  direction = x }");
+    let got = check_scenario("s", through.as_bytes(), &options(), &catalog());
+    assert!(got.diagnostics.iter().any(|d| d.kind == K::OutsideTank), "{:?}", got.diagnostics);
+    // A phase in degrees is the same as in radians.
+    let deg = moved("sine { amplitude = 1 cm  period = 1 s  phase = 90 deg  direction = (0, 2, 0) }");
+    let rad = moved("sine { amplitude = 1 cm  period = 1 s  phase = 1.5707963267948966  direction = y }");
+    let law = |text: &str| {
+        let s = check_scenario("s", text.as_bytes(), &options(), &catalog()).scene.expect("valid");
+        s.bodies.iter().find_map(|b| b.motion.clone()).expect("a motion")
+    };
+    assert_eq!(law(&deg), law(&rad));
+}
+
+#[test]
+fn a_motion_written_wrong_is_an_error_with_a_hint() {
+    let column = "  max = (1.02, 0.37, 0.75) m\n";
+    let with = |motion: &str| BASE.replacen(column, &format!("{column}  motion = {motion}\n"), 1);
+    for (motion, marker, expect) in [
+        ("sinus { amplitude = 1 cm }", "sinus", "choose one of: sine, table"),
+        ("sine { amplitude = 1 cm  period = 1 s  direction = (0, 0, 0) }", "(0, 0, 0) }", "a vector that is not zero"),
+        ("sine { amplitude = 1 cm  period = 1 s }", "sine", "direction = x"),
+        ("sine { amplitude = 1 s  period = 1 s  direction = x }", "1 s  period", "length"),
+    ] {
+        let text = with(motion);
+        let got = findings_with_hints(&text);
+        let (line, col) = position_of(&text, marker);
+        assert!(
+            got.iter().any(|(_, l, c, _, m, h)| *l == line
+                && *c == col
+                && (m.contains(expect) || h.iter().any(|h| h.contains(expect)))),
+            "`{motion}`: expected `{expect}` at {line}:{col}, got {got:?}"
+        );
+    }
+}
