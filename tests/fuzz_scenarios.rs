@@ -100,6 +100,8 @@ const VOCABULARY: &[&str] = &[
     "deg",
     "90 deg",
     "rad",
+    "file = \"lift.csv\"",
+    "units = [s, mm]",
     "\\",
     "\u{feff}",
     "∞",

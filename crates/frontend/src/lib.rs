@@ -24,6 +24,8 @@ pub struct Checked {
     pub layout: Option<BoundaryLayout>,
     /// Errors and warnings, in the order found.
     pub diagnostics: Vec<Diagnostic>,
+    /// The files the scenario read (motion tables), with their bytes.
+    pub inputs: Vec<scene::inputs::InputFile>,
 }
 
 /// Check a scenario given as raw bytes. Syntax errors stop before the meaning is checked, so a
@@ -34,7 +36,7 @@ pub fn check_scenario(file_name: &str, bytes: &[u8], options: &BuildOptions, cat
     let (doc, syntax) = scenario::parse(&source);
     diagnostics.extend(syntax);
     if diagnostics.iter().any(Diagnostic::is_error) {
-        return Checked { source, scene: None, layout: None, diagnostics };
+        return Checked { source, scene: None, layout: None, diagnostics, inputs: Vec::new() };
     }
     let mut outcome = scene::build(&doc, options, catalog);
     diagnostics.extend(outcome.diagnostics);
@@ -47,5 +49,5 @@ pub fn check_scenario(file_name: &str, bytes: &[u8], options: &BuildOptions, cat
             }
         }
     }
-    Checked { source, scene: outcome.scene, layout: outcome.layout, diagnostics }
+    Checked { source, scene: outcome.scene, layout: outcome.layout, diagnostics, inputs: outcome.inputs }
 }

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use crate::check_scenario;
 use crate::scenario::{render, Diagnostic, SourceFile};
+use crate::scene::inputs::{InputFile, InputFiles, KEPT_FOLDER};
 use crate::scene::{BoundaryLayout, BuildOptions, Override, Scene};
 use sphwave_core::plugin::HostCatalog;
 
@@ -37,6 +38,8 @@ pub struct Loaded {
     pub layout: BoundaryLayout,
     /// The scenario's bytes as read (copied into a run folder, hashed in its manifest).
     pub bytes: Vec<u8>,
+    /// The files it read (motion tables): a run folder keeps a copy in `inputs/`.
+    pub inputs: Vec<InputFile>,
     /// Its warnings, rendered (each ends in a newline).
     pub warnings: Vec<String>,
 }
@@ -94,13 +97,20 @@ pub fn load_scenario(file: &Path, changes: &Changes, paths: Paths) -> Result<Loa
         }
     }
     let name = file.file_stem().map_or_else(|| "scenario".into(), |s| s.to_string_lossy().into_owned());
-    let scenario_dir = (paths == Paths::BesideFile).then(|| file.parent().unwrap_or(Path::new("")).to_path_buf());
+    let folder = file.parent().unwrap_or(Path::new("")).to_path_buf();
+    let scenario_dir = (paths == Paths::BesideFile).then(|| folder.clone());
+    // A run folder's copy reads the copies of its files, kept beside it.
+    let inputs = match paths {
+        Paths::BesideFile => InputFiles::Beside(folder),
+        Paths::NotLookedUp => InputFiles::Kept(folder.join(KEPT_FOLDER)),
+    };
     let options = BuildOptions {
         name,
         variant: changes.variant.clone(),
         overrides,
         scenario_dir,
         no_step_limit: changes.no_step_limit,
+        inputs,
     };
     let checked = check_scenario(&shown, &bytes, &options, &HostCatalog::from_env());
     let rendered: Vec<(Diagnostic, String)> = bad
@@ -119,6 +129,7 @@ pub fn load_scenario(file: &Path, changes: &Changes, paths: Paths) -> Result<Loa
             scene,
             layout,
             bytes,
+            inputs: checked.inputs,
             warnings: rendered.into_iter().map(|(_, text)| text).collect(),
         }),
         _ => Err(LoadError::Invalid { file: shown, rendered, errors, warnings }),

@@ -8,6 +8,7 @@ use super::params::{read_variants, Override, ParamTable};
 use super::plugin_blocks::{self, KnownPlugins};
 use crate::scenario::syntax::{Document, Entity, Item};
 use crate::scenario::{did_you_mean, Diagnostic, DiagnosticKind, Origin, Span};
+use crate::scene::inputs::{InputFile, InputFiles};
 use crate::scene::{Body, BodyKind, BoundaryLayout, OutputSettings, ParamSource, Scene};
 use crate::scene::{PluginCatalog, PluginRole};
 
@@ -23,6 +24,8 @@ pub struct BuildOptions {
     pub scenario_dir: Option<std::path::PathBuf>,
     /// Start a scene that needs more than `frontend::MAX_STEPS` steps (warned, not refused).
     pub no_step_limit: bool,
+    /// Where the files the scenario names (motion tables) are read from.
+    pub inputs: InputFiles,
 }
 
 /// The scene (when there are no errors), the particle layout its boundary model asks for, and
@@ -31,6 +34,8 @@ pub struct BuildOutcome {
     pub scene: Option<Scene>,
     pub layout: Option<BoundaryLayout>,
     pub diagnostics: Vec<Diagnostic>,
+    /// The files the scenario read, with their bytes.
+    pub inputs: Vec<InputFile>,
 }
 
 /// Check a syntax tree and build its scene; `catalog` says which plugins exist.
@@ -69,12 +74,13 @@ pub fn build(doc: &Document, options: &BuildOptions, catalog: &dyn PluginCatalog
     }
     let mut cx = Cx::new(&params);
     cx.diags = diags;
+    cx.inputs = options.inputs.clone();
     let lowered = lower_entities(&mut cx, doc, options, catalog, variants.into_iter().map(|(v, _)| v).collect());
     match lowered {
         Some((scene, layout)) if !cx.has_errors() => {
-            BuildOutcome { scene: Some(scene), layout: Some(layout), diagnostics: cx.diags }
+            BuildOutcome { scene: Some(scene), layout: Some(layout), diagnostics: cx.diags, inputs: cx.inputs_read }
         }
-        _ => BuildOutcome { scene: None, layout: None, diagnostics: cx.diags },
+        _ => BuildOutcome { scene: None, layout: None, diagnostics: cx.diags, inputs: Vec::new() },
     }
 }
 

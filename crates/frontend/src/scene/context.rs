@@ -1,5 +1,6 @@
 //! What every lowering step shares: the parameters in force and the list of findings.
 
+use super::inputs::{InputFile, InputFiles};
 use super::params::ParamTable;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::Dimension;
@@ -12,11 +13,21 @@ pub struct Cx<'a> {
     pub dimension: Dimension,
     /// Half the thickness of a 2D scene's slab (half the particle spacing); unused in 3D.
     pub slab_half_width: f64,
+    /// Where the files the scenario names are read from, and those read so far.
+    pub inputs: InputFiles,
+    pub inputs_read: Vec<InputFile>,
 }
 
 impl<'a> Cx<'a> {
     pub fn new(params: &'a ParamTable) -> Self {
-        Cx { params, diags: Vec::new(), dimension: Dimension::Three, slab_half_width: 0.5 }
+        Cx {
+            params,
+            diags: Vec::new(),
+            dimension: Dimension::Three,
+            slab_half_width: 0.5,
+            inputs: InputFiles::Unavailable,
+            inputs_read: Vec::new(),
+        }
     }
 
     /// Record a diagnostic and return `None`, so readers can write `return cx.fail(...)`.

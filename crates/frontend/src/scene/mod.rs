@@ -7,6 +7,7 @@ mod checks;
 mod context;
 mod entities;
 mod fields;
+pub mod inputs;
 mod params;
 mod plugin_blocks;
 mod values;

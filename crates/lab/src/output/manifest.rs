@@ -49,6 +49,10 @@ pub struct Manifest {
     /// it), absolute; absent when there is none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub experiment: Option<String>,
+    /// The files the scenario read (motion tables) as written in it, with their FNV-1a; the run
+    /// folder keeps a copy of each in `inputs/`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub inputs: Vec<ScenarioRecord>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -187,6 +191,7 @@ impl Manifest {
             },
             probes: Vec::new(),
             experiment: None,
+            inputs: Vec::new(),
         }
     }
 

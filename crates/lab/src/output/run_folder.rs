@@ -1,4 +1,5 @@
-//! The folder a run writes into: a copy of the scenario, `manifest.json`, `probes/`.
+//! The folder a run writes into: a copy of the scenario (and of the files it read, in
+//! `inputs/`), `manifest.json`, `probes/`.
 //! An existing folder with files in it is refused unless forced, so a finished run is never
 //! overwritten by accident; forcing writes into it, replacing files of the same name only.
 
@@ -6,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use crate::output::write_atomically;
 use crate::output::{Manifest, OutputError};
+use sphwave_frontend::scene::inputs::{kept_name, InputFile, KEPT_FOLDER};
 
 #[derive(Debug, Clone)]
 pub struct RunFolder {
@@ -51,6 +53,20 @@ impl RunFolder {
             std::fs::copy(scenario_file, &copy).map_err(OutputError::io("copy the scenario to", &copy))?;
         }
         Ok(folder)
+    }
+
+    /// Keep a copy of each file the scenario read, so a resumed run (which reads the folder's
+    /// copy of the scenario) reads the same bytes.
+    pub fn keep_inputs(&self, inputs: &[InputFile]) -> Result<(), OutputError> {
+        if inputs.is_empty() {
+            return Ok(());
+        }
+        let dir = self.root.join(KEPT_FOLDER);
+        std::fs::create_dir_all(&dir).map_err(OutputError::io("create the folder", &dir))?;
+        for input in inputs {
+            write_atomically(&dir.join(kept_name(&input.written)), &input.bytes)?;
+        }
+        Ok(())
     }
 
     pub fn root(&self) -> &Path {

@@ -12,7 +12,7 @@ use super::experiment_for;
 use crate::output::csv::CsvWriter;
 use crate::output::hash::fnv1a64_hex;
 use crate::output::vtk::VtkWriter;
-use crate::output::{Manifest, RunFolder, RunStatus};
+use crate::output::{Manifest, RunFolder, RunStatus, ScenarioRecord};
 use sphwave_core::checkpoint::{file, Decoder, FILE_NAME};
 use sphwave_core::health::HealthMonitor;
 use sphwave_core::particles::fill;
@@ -114,11 +114,14 @@ pub fn fresh(request: &FreshRun, loaded: Loaded) -> Result<RecordedRun, OpenErro
     let file = request.file;
     let dir = request.out.clone().unwrap_or_else(|| RunFolder::default_for(file));
     let folder = RunFolder::create(&dir, file, request.force).map_err(|e| OpenError::Folder(e.to_string()))?;
-    let Loaded { scene, layout, bytes, .. } = loaded;
+    let Loaded { scene, layout, bytes, inputs, .. } = loaded;
+    folder.keep_inputs(&inputs).map_err(|e| OpenError::Folder(e.to_string()))?;
     let particles = fill(&scene, &layout);
     let plugins = load_plugins(&scene).map_err(OpenError::Start)?;
     let name = file.file_name().map_or_else(|| "scenario.wave".into(), |n| n.to_string_lossy().into_owned());
     let mut manifest = Manifest::new(&scene, &name, &bytes, request.changes.variant.as_deref(), &particles.report);
+    manifest.inputs =
+        inputs.iter().map(|i| ScenarioRecord { file: i.written.clone(), fnv1a64: fnv1a64_hex(&i.bytes) }).collect();
     // Absolute, so that `sphwave score` finds it from any working directory.
     manifest.experiment = experiment_for(request.experiment, &scene, file)
         .filter(|d| d.is_dir())

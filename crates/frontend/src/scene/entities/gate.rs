@@ -1,6 +1,7 @@
 //! `gate NAME { x = 0.4 m  top = 0.4 m  motion = ... }`: a plate that holds water back.
 
 use super::bodies::name_label;
+use super::table::{lower_table_rows, TableOf, TABLE_KEYS};
 use crate::scenario::syntax::{Entity, Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
@@ -174,9 +175,9 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
             Some(GateMotion::Lift { speed, start })
         }
         "table" => {
-            let f = Fields::new(cx, block, "a gate motion table", word.span, &["rows"]);
-            let rows_v = f.require(cx, "rows", "[(0 s, 0 m), (0.1 s, 0.4 m)]")?;
-            lower_table(cx, rows_v).map(GateMotion::Table)
+            let f = Fields::new(cx, block, "a gate motion table", word.span, &TABLE_KEYS);
+            let of = TableOf { value: "lift", non_negative: true };
+            lower_table_rows(cx, &f, word.span, &of).map(GateMotion::Table)
         }
         other => {
             let hint = crate::scenario::did_you_mean(other, KINDS)
@@ -187,40 +188,4 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
             )
         }
     }
-}
-
-/// Rows of (time, lift height), times strictly increasing from zero or later.
-fn lower_table(cx: &mut Cx, v: &Value) -> Option<Vec<(Real, Real)>> {
-    let ValueKind::List(rows) = &v.kind else {
-        return cx.fail(crate::scene::values::wrong_type(
-            v.span,
-            "rows",
-            "a list of (time, lift) rows",
-            crate::scene::values::describe(&v.kind),
-        ));
-    };
-    let mut out: Vec<(Real, Real)> = Vec::with_capacity(rows.len());
-    for row in rows {
-        let xs = cx.vector(row, "rows", &[Dim::TIME, Dim::LENGTH])?;
-        let (t, h) = (xs[0], xs[1]);
-        if t < 0.0 || h < 0.0 || out.last().is_some_and(|&(t0, _)| t <= t0) {
-            return cx.fail(
-                Diagnostic::error(
-                    DiagnosticKind::InvalidValue,
-                    row.span,
-                    "table rows need times that increase from zero and lifts of zero or more",
-                )
-                .with_hint("for example `[(0 s, 0 m), (50 ms, 0.1 m), (0.1 s, 0.4 m)]`"),
-            );
-        }
-        out.push((t, h));
-    }
-    if out.is_empty() {
-        return cx.fail(Diagnostic::error(
-            DiagnosticKind::InvalidValue,
-            v.span,
-            "a motion table needs at least one row",
-        ));
-    }
-    Some(out)
 }

@@ -11,4 +11,5 @@ pub mod probe;
 pub mod scheme;
 pub mod solver;
 pub mod symmetry;
+pub mod table;
 pub mod tank;

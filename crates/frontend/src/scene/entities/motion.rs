@@ -1,6 +1,7 @@
 //! An obstacle's `motion = sine { .. }` or `motion = table { .. }`: a translation along a
 //! direction, displacing the box as written (its pose at t = 0).
 
+use super::table::{lower_table_rows, TableOf, TABLE_KEYS};
 use crate::scenario::syntax::{Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
@@ -43,9 +44,10 @@ pub fn lower_body_motion(cx: &mut Cx, v: &Value, what: &str) -> Option<BodyMotio
             (DisplacementLaw::Sine { amplitude, period, phase, ramp }, f)
         }
         "table" => {
-            let f = Fields::new(cx, block, "a motion table", word.span, &["rows", "direction"]);
-            let rows = f.require(cx, "rows", "rows = [(0 s, 0 m), (1 s, 0.05 m)]")?;
-            (DisplacementLaw::Table(lower_rows(cx, rows)?), f)
+            let keys = [&TABLE_KEYS[..], &["direction"]].concat();
+            let f = Fields::new(cx, block, "a motion table", word.span, &keys);
+            let of = TableOf { value: "displacement", non_negative: false };
+            (DisplacementLaw::Table(lower_table_rows(cx, &f, word.span, &of)?), f)
         }
         other => {
             let hint = crate::scenario::did_you_mean(other, KINDS)
@@ -100,34 +102,4 @@ fn non_negative(cx: &mut Cx, v: &Value, key: &str, dim: Dim) -> Option<Real> {
         ));
     }
     Some(x)
-}
-
-/// Rows of (time, displacement), times increasing from zero or later.
-fn lower_rows(cx: &mut Cx, v: &Value) -> Option<Vec<(Real, Real)>> {
-    let ValueKind::List(rows) = &v.kind else {
-        return cx.fail(wrong_type(v.span, "rows", "a list of (time, displacement) rows", describe(&v.kind)));
-    };
-    let mut out: Vec<(Real, Real)> = Vec::with_capacity(rows.len());
-    for row in rows {
-        let xs = cx.vector(row, "rows", &[Dim::TIME, Dim::LENGTH])?;
-        if xs[0] < 0.0 || out.last().is_some_and(|&(t0, _)| xs[0] <= t0) {
-            return cx.fail(
-                Diagnostic::error(
-                    DiagnosticKind::InvalidValue,
-                    row.span,
-                    "table rows need times that increase from zero",
-                )
-                .with_hint("for example `[(0 s, 0 m), (0.5 s, 0.02 m), (1 s, 0 m)]`"),
-            );
-        }
-        out.push((xs[0], xs[1]));
-    }
-    if out.is_empty() {
-        return cx.fail(Diagnostic::error(
-            DiagnosticKind::InvalidValue,
-            v.span,
-            "a motion table needs at least one row",
-        ));
-    }
-    Some(out)
 }
