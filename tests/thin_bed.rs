@@ -8,7 +8,7 @@
 //! flood running over the row, not from the still row. The modified dynamic boundary with
 //! English et al.'s fallback (the Shepard density where the correction matrix is singular,
 //! which is everywhere under a single row) gives the floor the row's own near-zero pressure:
-//! nothing carries the row's weight, and within 0.3 s a particle is 0.92 Δp inside the floor.
+//! nothing carries the row's weight, and within 0.3 s a particle is 0.46 Δp inside the floor.
 //! With the fallback continued hydrostatically (the `mdbc` plugin's default, `hydrostatic = 1`)
 //! the row stays within 0.07 Δp of its rest height, the lowest particle 0.12 Δp below the
 //! floor's surface (at the column's foot), the column force under 0.08 N.
@@ -85,10 +85,13 @@ fn the_dynamic_wall_family_holds_a_one_row_bed_still_and_off_the_column() {
     }
 }
 
+/// Measured with the fill of 5740d52 (no point within Δp/4 of a wall, so no row on the column's
+/// y = 0.21 m face any more): 0.46 Δp into the floor and 0.18 Δp off the rest height within
+/// 0.3 s, no further by 0.6 s (before that fill, with the row on the face, 0.92 Δp).
 #[test]
 fn without_the_hydrostatic_fallback_the_row_sinks_into_the_floor() {
     let bed = still_bed("mdbc", "scheme = delta_sph", "hydrostatic = 0", 0.3);
-    assert!(bed.lowest < -0.5, "{bed:?}");
+    assert!(bed.lowest < -0.3 && bed.largest_rise > 0.1, "{bed:?}");
 }
 
 /// The approach mirror (mDBC's `approach_mirror`, which keeps Test 1's impacts from leaking
