@@ -681,3 +681,22 @@ fn a_motion_written_wrong_is_an_error_with_a_hint() {
         );
     }
 }
+
+#[test]
+fn a_pressure_probe_on_a_moving_face_is_refused_with_a_way_out() {
+    let column = "  max = (1.02, 0.37, 0.75) m\n";
+    let text = BASE.replacen(
+        column,
+        &format!("{column}  motion = sine {{ amplitude = 1 cm  period = 1 s  direction = y }}\n"),
+        1,
+    ) + "probe pressure on_front { at = (0.9, 0.31, 0.05) m  on = column  face = x_min  every = 1 ms }\n";
+    let got = findings_with_hints(&text);
+    let (line, col) = position_of(&text, "column  face");
+    assert!(
+        got.iter().any(|(_, l, c, _, m, h)| *l == line
+            && *c == col
+            && m.contains("moves")
+            && h.iter().any(|h| h.contains("probe force"))),
+        "{got:?}"
+    );
+}

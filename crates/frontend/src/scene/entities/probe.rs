@@ -110,6 +110,19 @@ fn on_face(
             .with_hint("on the tank's walls or a gate, give the point with `at` alone"),
         );
     };
+    if bodies[body.0].motion.is_some() {
+        // The probe reads the pressure one spacing inside the water off a fixed face.
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                on.span,
+                format!("`{}` moves: a probe on a moving face is not supported yet", bodies[body.0].name),
+            )
+            .with_hint(
+                "probe the load with `probe force NAME { body = ... }`, or a point in the fluid with `at` alone",
+            ),
+        );
+    }
     let mut words: Vec<&str> = Face::ALL.iter().map(|f| f.word()).collect();
     if cx.dimension.is_plane() {
         words.retain(|w| !w.starts_with('y'));
