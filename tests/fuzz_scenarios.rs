@@ -100,6 +100,8 @@ const VOCABULARY: &[&str] = &[
     "deg",
     "90 deg",
     "rad",
+    "damping",
+    "damping d { from = 1 m  to = 2 m }",
     "file = \"lift.csv\"",
     "units = [s, mm]",
     "\\",

@@ -139,3 +139,41 @@ fn the_piston_flume_scenario_runs_its_first_half_second() {
     let paddle = scene.bodies.iter().position(|b| b.name == "paddle").unwrap();
     assert!(sim.obstacle_offsets().iter().any(|&(b, d)| b == paddle && d.x > 0.0), "the ramped paddle has moved");
 }
+
+/// A damping zone over the far half of a 2D dam break's tank takes the surge's energy: at
+/// 1 s the kinetic energy is a fraction of the undamped run's, and in the zone's strongest
+/// part the water is nearly at rest.
+#[test]
+fn a_damping_zone_takes_the_energy_of_the_flow_that_enters_it() {
+    let tank = |zone: &str| {
+        format!(
+            r#"
+dimension 2
+fluid water {{ density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 10 x max_speed  eos = tait }}
+plugin repulsive {{ s = 8  b = 1 }}
+tank {{ min = (0, 0) m  max = (1.6, 0.5) m  top = open }}
+water column {{ min = (0, 0) m  max = (0.3, 0.3) m }}
+{zone}
+solver {{ spacing = 10 mm  end_time = 1 s  gravity = (0, -9.81) m/s^2  boundary = repulsive }}
+"#
+        )
+    };
+    let kinetic_at_one_second = |text: &str| {
+        let (_, mut sim) = simulation(text, &[]);
+        while sim.time < 1.0 {
+            sim.step().unwrap_or_else(|e| panic!("{e:?}"));
+        }
+        let ke: Real = sim.fluid.vel.iter().map(|v| 0.5 * widen(v).norm_squared()).sum();
+        let far: Vec<Real> =
+            sim.fluid.pos.iter().zip(&sim.fluid.vel).filter(|(p, _)| p.x > 1.4).map(|(_, v)| widen(v).norm()).collect();
+        let far_mean = far.iter().sum::<Real>() / far.len().max(1) as Real;
+        (ke, far_mean, far.len())
+    };
+    let (free, free_far, _) = kinetic_at_one_second(&tank(""));
+    let (damped, damped_far, n) =
+        kinetic_at_one_second(&tank("damping far_half { from = 0.8 m  to = 1.6 m  time = 0.1 s }"));
+    println!("kinetic energy at 1 s: {damped:.3} against {free:.3} (per unit mass); speed beyond x = 1.4 m: {damped_far:.3} against {free_far:.3} m/s ({n} particles)");
+    assert!(damped < 0.7 * free, "{damped} against {free}"); // measured 0.48
+    assert!(n > 0 && damped_far < 0.3 * free_far, "{damped_far} against {free_far} m/s");
+    // measured 0.17
+}

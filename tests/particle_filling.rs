@@ -57,6 +57,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
         bodies: bodies.map(|(i, kind)| body(i, kind)).collect(),
         water: water.collect(),
         symmetry: vec![],
+        damping: vec![],
         boundary: plugin("repulsive"),
         solver,
         probes: vec![],

@@ -51,6 +51,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
         ],
         water: vec![],
         symmetry: vec![],
+        damping: vec![],
         boundary: plugin("repulsive"),
         solver: SolverSettings {
             spacing: DP,

@@ -700,3 +700,19 @@ fn a_pressure_probe_on_a_moving_face_is_refused_with_a_way_out() {
         "{got:?}"
     );
 }
+
+#[test]
+fn a_damping_zone_is_read_and_checked() {
+    let text = format!("{BASE}\ndamping far_end {{ from = 1.2 m  to = 1.6 m  time = 0.1 s }}\n");
+    let scene = check_scenario("s", text.as_bytes(), &options(), &catalog()).scene.expect("valid");
+    assert_eq!(scene.damping.len(), 1);
+    let z = &scene.damping[0];
+    assert_eq!((z.from, z.to, z.time), (1.2, 1.6, 0.1));
+    assert_eq!(z.factor(1.0, 0.01), 1.0, "before the zone: untouched");
+    assert!((z.factor(1.6, 0.01) - 0.9).abs() < 1e-12, "at full strength: 1 - dt / time");
+    assert!((z.factor(1.4, 0.01) - (1.0 - 0.25 * 0.1)).abs() < 1e-12, "half way: a quarter of the strength");
+    let outside = format!("{BASE}\ndamping far_end {{ from = 1.2 m  to = 2 m }}\n");
+    let got = findings_with_hints(&outside);
+    let (line, col) = position_of(&outside, "2 m }");
+    assert!(got.iter().any(|(k, l, c, ..)| *k == K::OutsideTank && *l == line && *c == col), "{got:?}");
+}

@@ -85,6 +85,12 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
         let axis = ["x", "y"][p.axis];
         println!("symmetry  {}: the tank's {side} face {axis} = {} m, a mirror", p.name, p.at);
     }
+    for z in &scene.damping {
+        println!(
+            "damping   {}: x = {} to {} m, velocities relaxed to rest (time {} s where strongest, growing as the square)",
+            z.name, z.from, z.to, z.time
+        );
+    }
     let particles = fill(scene, layout);
     print_particles(scene, &particles.report, layout.layers);
 

@@ -24,7 +24,7 @@ use super::{SolverError, StepView};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::FilledParticles;
-use crate::scene::{BodyMotion, GateMotion, Integrator, Scene};
+use crate::scene::{BodyMotion, DampingZone, GateMotion, Integrator, Scene};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -64,6 +64,8 @@ pub struct Simulation {
     periodic: Option<PeriodicAxis>,
     pub(super) gates: Vec<MovingGate>,
     pub(super) obstacles: Vec<MovingObstacle>,
+    /// The scene's damping zones (none unless declared: the step then skips the pass).
+    damping: Vec<DampingZone>,
     cfl: Real,
     pub(super) body_count: usize,
     /// Simulated time of the end-of-step state.
@@ -143,6 +145,7 @@ impl Simulation {
             periodic: PeriodicAxis::of(scene),
             gates,
             obstacles,
+            damping: scene.damping.clone(),
             cfl: scene.solver.cfl,
             body_count: scene.bodies.len(),
             time: 0.0,
@@ -212,12 +215,26 @@ impl Simulation {
         let t = Instant::now();
         self.advance(halves(self.integrator).1, dt);
         return_crossed(&mut self.fluid, &self.planes);
+        if !self.damping.is_empty() {
+            self.damp(dt);
+        }
         self.times.integration += t.elapsed();
         self.time += dt;
         self.last_dt = dt;
         self.steps += 1;
         self.choose_dt();
         Ok(())
+    }
+
+    /// The damping zones' relaxation of the end-of-step velocities over `dt`.
+    fn damp(&mut self, dt: Real) {
+        let zones = &self.damping;
+        self.fluid.vel.par_iter_mut().zip(self.fluid.pos.par_iter()).for_each(|(v, p)| {
+            let factor: Real = zones.iter().map(|z| z.factor(p.x, dt)).product();
+            if factor < 1.0 {
+                *v *= factor as Stored;
+            }
+        });
     }
 
     /// One half of the integrator's step over `dt`, on the fluid and the walls whose density

@@ -27,6 +27,7 @@ pub const TOP_LEVEL_KEYWORDS: &[&str] = &[
     "water",
     "gate",
     "symmetry",
+    "damping",
     "solver",
     "probe",
     "output",

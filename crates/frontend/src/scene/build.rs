@@ -3,7 +3,7 @@
 
 use super::checks::{check_scene, EntitySpans};
 use super::context::Cx;
-use super::entities::{bodies, dimension, fluid, gate, output, probe, solver, symmetry, tank};
+use super::entities::{bodies, damping, dimension, fluid, gate, output, probe, solver, symmetry, tank};
 use super::params::{read_variants, Override, ParamTable};
 use super::plugin_blocks::{self, KnownPlugins};
 use crate::scenario::syntax::{Document, Entity, Item};
@@ -199,6 +199,7 @@ fn lower_entities(
     }
 
     let mut planes = Vec::new();
+    let damping: Vec<_> = entities(doc, "damping").filter_map(|e| damping::lower_damping(cx, e, &tank.shape)).collect();
     for e in entities(doc, "symmetry") {
         if let Some((plane, span)) = symmetry::lower_symmetry(cx, e, &tank.shape) {
             if planes
@@ -293,6 +294,7 @@ fn lower_entities(
         bodies: bodies_out,
         water,
         symmetry: planes.into_iter().map(|(p, _)| p).collect(),
+        damping,
         boundary: solver.boundary.clone(),
         solver,
         probes,

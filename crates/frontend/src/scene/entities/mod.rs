@@ -1,6 +1,7 @@
 //! One lowering function per kind of top-level entity.
 
 pub mod bodies;
+pub mod damping;
 pub mod dimension;
 pub mod fluid;
 pub mod gate;
