@@ -8,7 +8,7 @@
 mod common;
 
 use common::scenes::simulation;
-use sphwave::math::{widen, Real, Vec3};
+use sphwave::math::{widen, Real};
 use sphwave::probes::SurfaceGauge;
 
 const DEPTH: Real = 0.5;
@@ -91,18 +91,22 @@ fn a_slow_piston_is_pushed_by_the_waters_weight_repulsive_wall() {
     assert!(off.abs() < 0.03, "repulsive: {:+.2} % off rho g d^2/2", 100.0 * off);
 }
 
+/// The least and greatest x of the piston's wall particles (the piston is body 1).
+fn piston_x_extent(sim: &sphwave::solver::Simulation) -> (Real, Real) {
+    let b = &sim.boundary;
+    (0..b.len())
+        .filter(|&k| b.body[k] == 1)
+        .map(|k| widen(&b.pos[k]).x)
+        .fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)))
+}
+
 #[test]
 fn the_pistons_wall_particles_stand_at_their_rest_position_plus_the_displacement() {
     let (_, mut sim) = simulation(
         &piston_tank("dynamic", "sine { amplitude = 2 cm  period = 0.5 s  direction = x  ramp = 0.1 s }"),
         &[],
     );
-    let piston = sim.boundary.body.iter().position(|&b| b == 1).map(|_| 1u32).unwrap();
-    let rest: Vec<Vec3> = (0..sim.boundary.len())
-        .filter(|&k| sim.boundary.body[k] == piston)
-        .map(|k| widen(&sim.boundary.pos[k]))
-        .collect();
-    let (lo, hi) = rest.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), p| (lo.min(p.x), hi.max(p.x)));
+    let (lo, hi) = piston_x_extent(&sim);
     for _ in 0..200 {
         sim.step().expect("a step");
     }
@@ -110,11 +114,7 @@ fn the_pistons_wall_particles_stand_at_their_rest_position_plus_the_displacement
     assert_eq!(offsets.len(), 1);
     let d = offsets[0].1;
     assert!(d.x.abs() > 1e-3 && d.y == 0.0 && d.z == 0.0, "displaced along x only: {d:?}");
-    let now: Vec<Vec3> = (0..sim.boundary.len())
-        .filter(|&k| sim.boundary.body[k] == piston)
-        .map(|k| widen(&sim.boundary.pos[k]))
-        .collect();
-    let (lo2, hi2) = now.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), p| (lo.min(p.x), hi.max(p.x)));
+    let (lo2, hi2) = piston_x_extent(&sim);
     let ulp = 4.0 * Real::from(f32::EPSILON);
     assert!(
         (lo2 - (lo + d.x)).abs() < ulp && (hi2 - (hi + d.x)).abs() < ulp,

@@ -2,6 +2,7 @@
 //! from a scenario by the front end (`sphwave::scene::build`) or by hand through the library; the
 //! core never sees syntax.
 
+mod damping;
 mod layout;
 mod model;
 mod motion;
