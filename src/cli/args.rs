@@ -22,6 +22,11 @@ pub enum Command {
     /// peak, plateau, trough, impulses, nrmse), as the independent checker `test1_force.py`
     /// scores it, with the same table and, with --json, the same keys.
     Score(ScoreArgs),
+    /// Score a wave flume run against linear theory: each surface gauge's mean wave height over
+    /// its clean window (train arrived, no reflection back yet) against the wave maker's target,
+    /// the celerity from the phase lag between gauges against the dispersion relation, the mean
+    /// level's change, and the reflection coefficient (Goda and Suzuki's two-gauge method).
+    Waves(WavesArgs),
     /// Compare probe histories with tolerances: a run folder's probe CSVs (or one CSV file)
     /// against a reference's, row by row, each column within abs + rel · |reference|. Exit 0
     /// when every value is within, 6 when one is not.
@@ -267,6 +272,12 @@ pub struct ScoreArgs {
     /// Print the result as JSON, with the independent checker's keys.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct WavesArgs {
+    /// The run folder of a scenario with a wave maker (`motion = wave { .. }`) and surface gauges.
+    pub run_dir: PathBuf,
 }
 
 #[derive(Args, Debug)]

@@ -1,4 +1,4 @@
-//! The command line: `check`, `run`, `plot`, `score`, `compare`, and the lab's `bench`, `scaling`, `study` and `stability`. `main.rs` only calls [`main`].
+//! The command line: `check`, `run`, `plot`, `score`, `waves`, `compare`, and the lab's `bench`, `scaling`, `study` and `stability`. `main.rs` only calls [`main`].
 
 mod args;
 mod check;
@@ -11,6 +11,7 @@ mod run;
 mod score;
 mod setup;
 mod summary;
+mod waves;
 
 pub use crate::scenario::{kind_name, render};
 pub use args::{Cli, Command};
@@ -66,6 +67,7 @@ pub fn main() -> ExitCode {
         Command::Run(a) => run::run(a),
         Command::Plot(a) => plot::plot(a),
         Command::Score(a) => score::score(a),
+        Command::Waves(a) => waves::waves(a),
         Command::Compare(a) => compare::compare(a),
         Command::Bench(a) => lab::bench(a),
         Command::Scaling(a) => lab::scaling(a),

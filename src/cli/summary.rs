@@ -3,8 +3,8 @@
 use crate::particles::{fill, FillReport};
 use crate::probes::SurfaceGauge;
 use crate::scene::{
-    BodyKind, BoundaryLayout, Filter, GateMotion, ParamSource, ParamValue, PluginChoice, PluginValue, ProbeKind, Scene,
-    SoundSpeedRule,
+    BodyKind, BodyMotion, BoundaryLayout, DisplacementLaw, Filter, GateMotion, ParamSource, ParamValue, PluginChoice,
+    PluginValue, ProbeKind, Scene, SoundSpeedRule,
 };
 use crate::solver::{expected_time_step, BoundaryState, FluidState};
 
@@ -15,6 +15,36 @@ const SEED_TOTALS: [(f64, &str, usize); 4] = [
     (0.005, "repulsive", 744_391),
     (0.005, "dynamic", 891_916),
 ];
+
+/// A moving obstacle's motion in words; a wave maker with the wave theory gives for its target.
+fn describe_motion(m: &BodyMotion) -> String {
+    let d = m.direction;
+    let along = format!("along ({:.3}, {:.3}, {:.3})", d.x, d.y, d.z);
+    match &m.law {
+        DisplacementLaw::Sine { amplitude, period, phase, ramp } => {
+            format!("sine {along}, amplitude {amplitude} m, period {period} s, phase {phase} rad, ramp {ramp} s")
+        }
+        DisplacementLaw::Table(rows) => format!("a table of {} rows {along}", rows.len()),
+        DisplacementLaw::Wave(w) => {
+            let t = &w.target;
+            format!(
+                "piston wave maker {along}: H = {} m, T = {} s in d = {} m: L = {:.4} m (kd = {:.3}, H/L = {:.4}), \
+                 c = {:.3} m/s, c_g = {:.3} m/s; stroke S = {:.4} m (Biesel H/S = {:.3}), ramp {} s",
+                t.height,
+                t.period,
+                t.depth,
+                t.wavelength(),
+                t.wave_number() * t.depth,
+                t.steepness(),
+                t.celerity(),
+                t.group_velocity(),
+                t.piston_stroke(),
+                t.piston_height_to_stroke(),
+                w.ramp
+            )
+        }
+    }
+}
 
 pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     println!("scenario  {} ({file})", scene.name);
@@ -76,6 +106,11 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
             GateMotion::Table(rows) => format!("lifted by a table of {} rows", rows.len()),
         };
         println!("gate      {} at {} = {} m: {motion}", scene.body(id).name, ["x", "y"][g.axis], g.position);
+    }
+    for body in &scene.bodies {
+        if let Some(m) = &body.motion {
+            println!("moving    {}: {}", body.name, describe_motion(m));
+        }
     }
     if scene.dimension.is_plane() {
         println!("space     2D, the x-z plane (forces per metre of width)");

@@ -7,7 +7,9 @@ mod layout;
 mod model;
 mod motion;
 mod space;
+mod wave_maker;
 
 pub use layout::{PluginCatalog, PluginRole, SettingsVerdict};
 pub use model::*;
 pub use motion::{table_at, DisplacementLaw};
+pub use wave_maker::{PistonWave, TargetWave};

@@ -6,6 +6,8 @@ use std::f64::consts::PI;
 
 use crate::math::{Aabb, Real, Vec3};
 
+use super::wave_maker::PistonWave;
+
 /// A body translated along `direction` (a unit vector) by `law`'s displacement.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyMotion {
@@ -23,6 +25,9 @@ pub enum DisplacementLaw {
     /// (time [s], displacement [m]) rows, linear in between, held before the first row and
     /// after the last; less the displacement at t = 0.
     Table(Vec<(Real, Real)>),
+    /// A piston paddle making a target wave: the sine of amplitude S / 2 that Biesel's transfer
+    /// function gives (phase 0), ramped as `Sine`'s.
+    Wave(PistonWave),
 }
 
 impl DisplacementLaw {
@@ -41,6 +46,7 @@ impl DisplacementLaw {
                 (amplitude * r * sin, amplitude * (dr * sin + r * omega * cos))
             }
             DisplacementLaw::Table(rows) => table_at(rows, t),
+            DisplacementLaw::Wave(w) => sine_law(w.amplitude(), w.target.period, 0.0, w.ramp).raw(t),
         }
     }
 
@@ -49,6 +55,7 @@ impl DisplacementLaw {
         let s0 = self.raw(0.0).0;
         match self {
             DisplacementLaw::Sine { amplitude, .. } => (-amplitude.abs() - s0, amplitude.abs() - s0),
+            DisplacementLaw::Wave(w) => (-w.amplitude() - s0, w.amplitude() - s0),
             DisplacementLaw::Table(rows) => rows
                 .iter()
                 .fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), &(_, s)| (lo.min(s - s0), hi.max(s - s0))),
@@ -63,6 +70,7 @@ impl DisplacementLaw {
                 amplitude.abs() * (2.0 * PI / period + ramp_rate)
             }
             DisplacementLaw::Table(rows) => table_top_speed(rows),
+            DisplacementLaw::Wave(w) => sine_law(w.amplitude(), w.target.period, 0.0, w.ramp).top_speed(),
         }
     }
 }
@@ -80,6 +88,10 @@ impl BodyMotion {
         let (a, b) = (self.direction * lo, self.direction * hi);
         Aabb { min: shape.min + a.inf(&b), max: shape.max + a.sup(&b) }
     }
+}
+
+fn sine_law(amplitude: Real, period: Real, phase: Real, ramp: Real) -> DisplacementLaw {
+    DisplacementLaw::Sine { amplitude, period, phase, ramp }
 }
 
 /// The ramp factor and its rate at `t`.
@@ -148,6 +160,18 @@ mod tests {
         assert_eq!(law.at(0.0), (0.0, 0.0));
         // After the ramp, a quarter period after a zero crossing: the full amplitude.
         assert!((law.at(2.5).0 - 0.01).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_wave_maker_moves_as_the_sine_of_half_its_biesel_stroke() {
+        let target = crate::scene::TargetWave { height: 0.03, period: 1.2, depth: 0.5, gravity: 9.81 };
+        let wave = DisplacementLaw::Wave(PistonWave { target, ramp: 2.4 });
+        let same = sine_law(0.5 * target.piston_stroke(), 1.2, 0.0, 2.4);
+        for t in [0.0, 0.3, 1.7, 2.4, 5.05] {
+            assert_eq!(wave.at(t), same.at(t));
+        }
+        assert_eq!(wave.extent(), same.extent());
+        assert_eq!(wave.top_speed(), same.top_speed());
     }
 
     #[test]

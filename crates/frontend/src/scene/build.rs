@@ -162,6 +162,7 @@ fn lower_entities(
     let solver = solver_e.and_then(|e| solver::lower_solver(cx, e));
     if let Some((s, _)) = &solver {
         cx.slab_half_width = 0.5 * s.spacing;
+        cx.gravity = s.gravity.norm();
     }
     let tank = tank::lower_tank(cx, tank_e?)?;
     let mut spans = EntitySpans { bodies: vec![tank_e?.keyword.span], ..Default::default() };

@@ -3,7 +3,7 @@
 
 use super::context::Cx;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
-use crate::scene::{BodyKind, BoundaryLayout, ProbeKind, Scene};
+use crate::scene::{BodyKind, BoundaryLayout, DisplacementLaw, ProbeKind, Scene};
 use sphwave_core::math::Real;
 use sphwave_core::probes::{solids_over, still_water_level, stretch_at};
 
@@ -188,6 +188,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
     }
     check_gate_speeds(cx, scene, spans);
     check_obstacle_speeds(cx, scene, spans);
+    check_wave_makers(cx, scene, spans);
     check_wall_depth(cx, scene, layout, spans);
     check_periodic(cx, scene, layout, spans);
     check_count(cx, scene, layout, spans);
@@ -312,6 +313,67 @@ fn check_obstacle_speeds(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
                     "obstacle `{}` moves at up to {speed:.3} m/s, faster than the sound speed {c:.3} m/s: \
                      it outruns the pressure waves that move the water aside",
                     body.name
+                ),
+            );
+        }
+    }
+}
+
+/// A wave maker's target against the scene: its depth is the still water's, the wave does not
+/// break, and it is resolved. Linear generation is only accurate for gentle waves, so steeper
+/// targets are flagged too.
+fn check_wave_makers(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
+    let dp = scene.solver.spacing;
+    let still = still_water_level(scene) - scene.tank.shape.min.z;
+    for (i, body) in scene.bodies.iter().enumerate() {
+        let Some(crate::scene::BodyMotion { law: DisplacementLaw::Wave(w), .. }) = &body.motion else {
+            continue;
+        };
+        let t = w.target;
+        let span = spans.bodies[i];
+        let name = &body.name;
+        if (t.depth - still).abs() > 0.5 * dp {
+            cx.warn(
+                DiagnosticKind::InvalidValue,
+                span,
+                format!(
+                    "wave maker `{name}` is set for a depth of {:.4} m, but the still water stands {still:.4} m deep: \
+                     the stroke and the wave it makes follow the depth written",
+                    t.depth
+                ),
+            );
+        }
+        // Miche's limit of a progressive wave: H / L = 0.142 tanh(kd).
+        let kd = t.wave_number() * t.depth;
+        let limit = 0.142 * kd.tanh();
+        if t.steepness() > limit {
+            cx.warn(
+                DiagnosticKind::InvalidValue,
+                span,
+                format!(
+                    "wave maker `{name}`: H / L = {:.3} is past the breaking limit {limit:.3} (Miche, 0.142 tanh kd): \
+                     the wave breaks at the paddle",
+                    t.steepness()
+                ),
+            );
+        } else if t.steepness() > 0.02 {
+            cx.warn(
+                DiagnosticKind::InvalidValue,
+                span,
+                format!(
+                    "wave maker `{name}`: H / L = {:.3}; first-order generation is accurate to H / L of about 0.02, \
+                     steeper waves come with spurious second harmonics (expect heights off by several per cent)",
+                    t.steepness()
+                ),
+            );
+        }
+        if t.height < 10.0 * dp {
+            cx.warn(
+                DiagnosticKind::InvalidValue,
+                span,
+                format!(
+                    "wave maker `{name}`: the wave is {:.1} spacings high, fewer than the 10 usual for SPH waves: expect its height to decay along the flume",
+                    t.height / dp
                 ),
             );
         }

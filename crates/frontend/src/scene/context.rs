@@ -13,6 +13,8 @@ pub struct Cx<'a> {
     pub dimension: Dimension,
     /// Half the thickness of a 2D scene's slab (half the particle spacing); unused in 3D.
     pub slab_half_width: f64,
+    /// |g| of the solver (9.81 m/s^2 until the solver is read): a wave maker's stroke needs it.
+    pub gravity: f64,
     /// Where the files the scenario names are read from, and those read so far.
     pub inputs: InputFiles,
     pub inputs_read: Vec<InputFile>,
@@ -25,6 +27,7 @@ impl<'a> Cx<'a> {
             diags: Vec::new(),
             dimension: Dimension::Three,
             slab_half_width: 0.5,
+            gravity: 9.81,
             inputs: InputFiles::Unavailable,
             inputs_read: Vec::new(),
         }

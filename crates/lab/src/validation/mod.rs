@@ -9,3 +9,4 @@ pub mod history;
 pub mod noise;
 pub mod reference_scores;
 pub mod run_score;
+pub mod waves;

@@ -1,5 +1,6 @@
-//! An obstacle's `motion = sine { .. }` or `motion = table { .. }`: a translation along a
-//! direction, displacing the box as written (its pose at t = 0).
+//! An obstacle's `motion = sine { .. }`, `table { .. }` or `wave { .. }`: a translation along a
+//! direction, displacing the box as written (its pose at t = 0). `wave` makes the obstacle a
+//! piston wave maker: the sine that linear wavemaker theory gives for a target wave.
 
 use super::table::{lower_table_rows, TableOf, TABLE_KEYS};
 use crate::scenario::syntax::{Value, ValueKind};
@@ -7,14 +8,15 @@ use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::values::{describe, wrong_type};
-use crate::scene::{BodyMotion, DisplacementLaw};
+use crate::scene::{BodyMotion, DisplacementLaw, PistonWave, TargetWave};
 use sphwave_core::math::{Real, Vec3};
 use sphwave_core::units::Dim;
 
-const KINDS: [&str; 2] = ["sine", "table"];
+const KINDS: [&str; 3] = ["sine", "table", "wave"];
 const EXAMPLE: &str = "motion = sine { amplitude = 1 cm  period = 2 s  direction = x }";
 
-/// `sine { amplitude period [phase] [ramp] direction }` or `table { rows direction }`.
+/// `sine { amplitude period [phase] [ramp] direction }`, `table { rows direction }` or
+/// `wave { height period depth [ramp] direction }`.
 pub fn lower_body_motion(cx: &mut Cx, v: &Value, what: &str) -> Option<BodyMotion> {
     let ValueKind::Word { word, settings } = &v.kind else {
         return cx.fail(
@@ -42,6 +44,24 @@ pub fn lower_body_motion(cx: &mut Cx, v: &Value, what: &str) -> Option<BodyMotio
                 None => 0.0,
             };
             (DisplacementLaw::Sine { amplitude, period, phase, ramp }, f)
+        }
+        "wave" => {
+            let keys = ["height", "period", "depth", "ramp", "direction"];
+            let f = Fields::new(cx, block, "a wave maker", word.span, &keys);
+            let height = f.require(cx, "height", "height = 3 cm")?;
+            let height = cx.positive(height, "height", Dim::LENGTH)?;
+            let period = f.require(cx, "period", "period = 1.2 s")?;
+            let period = cx.positive(period, "period", Dim::TIME)?;
+            let depth = f.require(cx, "depth", "depth = 0.5 m")?;
+            let depth = cx.positive(depth, "depth", Dim::LENGTH)?;
+            // Two periods of ramp unless told: a wave train started at full stroke sends a
+            // transient ahead of it.
+            let ramp = match f.get("ramp") {
+                Some(r) => non_negative(cx, r, "ramp", Dim::TIME)?,
+                None => 2.0 * period,
+            };
+            let target = TargetWave { height, period, depth, gravity: cx.gravity };
+            (DisplacementLaw::Wave(PistonWave { target, ramp }), f)
         }
         "table" => {
             let keys = [&TABLE_KEYS[..], &["direction"]].concat();

@@ -1,0 +1,56 @@
+//! A run folder's flume: its scene rebuilt from the scenario copy with the parameters the run
+//! was started with (the manifest's), and its surface gauges' records.
+
+use std::path::{Path, PathBuf};
+
+use super::flume::{score_flume, Flume, FlumeScore, GaugeRecord};
+use crate::output::plots::Table;
+use crate::output::Manifest;
+use crate::output::RecordedValue;
+use sphwave_frontend::{load_scenario, Changes, Paths};
+
+/// A scored flume run.
+#[derive(Debug, Clone)]
+pub struct FlumeRun {
+    pub flume: Flume,
+    pub score: FlumeScore,
+    /// The last time the gauges recorded [s].
+    pub recorded_to: f64,
+}
+
+/// Score the flume of the run in `dir`; the error says what is missing.
+pub fn score_flume_run(dir: &Path) -> Result<FlumeRun, String> {
+    let manifest_path = dir.join("manifest.json");
+    let manifest = std::fs::read_to_string(&manifest_path)
+        .map_err(|e| e.to_string())
+        .and_then(|t| Manifest::from_json(&t).map_err(|e| format!("manifest.json: {e}")))
+        .map_err(|why| format!("{} is not a run folder ({why}): give the folder `sphwave run` wrote", dir.display()))?;
+    let copy: PathBuf = dir.join(&manifest.scenario.file);
+    // The parameters the command line set, written back as `--set` would have them.
+    let set = manifest
+        .parameters
+        .iter()
+        .filter(|p| p.source == "command line")
+        .map(|p| match &p.value {
+            RecordedValue::Number(x) => {
+                format!("{}={x} {}", p.name, p.unit.as_deref().unwrap_or("")).trim().to_string()
+            }
+            RecordedValue::Word(w) => format!("{}={w}", p.name),
+        })
+        .collect();
+    let changes = Changes { set, variant: manifest.variant.clone(), no_step_limit: true };
+    let loaded = load_scenario(&copy, &changes, Paths::NotLookedUp).map_err(|e| e.report(false))?;
+    let flume = Flume::of(&loaded.scene)?;
+    let mut records = Vec::new();
+    for (name, _) in &flume.gauges {
+        let csv = dir.join("probes").join(format!("{name}.csv"));
+        let table = Table::read(&csv).map_err(|e| format!("cannot read gauge `{name}` ({}): {e}", csv.display()))?;
+        let (Some(t), Some(h)) = (table.column("t"), table.column("height")) else {
+            return Err(format!("{} has no `t` and `height` columns", csv.display()));
+        };
+        records.push(GaugeRecord { t: t.to_vec(), height: h.to_vec() });
+    }
+    let recorded_to = records.iter().filter_map(|r| r.t.last().copied()).fold(f64::INFINITY, f64::min);
+    let score = score_flume(&flume, &records);
+    Ok(FlumeRun { flume, score, recorded_to })
+}
