@@ -268,6 +268,88 @@ fn one_particle_past_the_density_limit_is_warned_of_a_share_of_the_fluid_stops_t
 }
 
 #[test]
+fn a_particle_past_the_density_limit_is_excluded_and_the_run_goes_on_until_a_share_is() {
+    // Issue 17: the modern scheme at 16 mm put one particle into the column at 1.35 s; past the
+    // density limit, kept, it reached 7.6e7 m/s and collapsed the time step at 1.41 s. It is now
+    // taken out of the run (as DualSPHysics excludes particles outside its density range).
+    let (scene, layout, mut sim) = started(&common::scenes::still_tank(0.1));
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    sim.step().unwrap();
+    let n = sim.fluid.len();
+    let before: Vec<u32> = sim.fluid.id.clone();
+    let (rogue, rogue_id) = (7, sim.fluid.id[7]);
+    // Moving at 3 m/s, its kinetic energy is in the budget's reading before it goes ...
+    sim.fluid.vel[rogue] = nalgebra::Vector3::new(0.0, 0.0, 3.0).cast();
+    monitor.check(&sim).expect("a fast particle does not stop the run");
+    let drift_before = monitor.last_record().unwrap().energy_drift;
+    sim.fluid.rho[rogue] = 1300.0;
+    let warnings = monitor.exclude_runaways(&mut sim);
+    assert_eq!(sim.fluid.len(), n - 1);
+    assert!(!sim.fluid.id.contains(&rogue_id));
+    let kept: Vec<u32> = before.iter().copied().filter(|&i| i != rogue_id).collect();
+    assert_eq!(sim.fluid.id, kept, "the others keep their order");
+    assert!(
+        warnings.iter().any(|w| w.monitor == Monitor::DensityLimit && w.message.contains("excluded")),
+        "{warnings:?}"
+    );
+    assert_eq!(monitor.excluded(), 1);
+    // ... and after: its energy stays in the budget, so excluding it neither adds nor takes any.
+    monitor.check(&sim).expect("one excluded particle does not stop the run");
+    let drift_after = monitor.last_record().unwrap().energy_drift;
+    assert!(drift_before > 1e-4, "the fast particle's energy shows: {drift_before}");
+    assert!((drift_after - drift_before).abs() < 1e-12, "{drift_before} then {drift_after}");
+    // The step goes on with the others.
+    sim.step().unwrap();
+    assert!(monitor.exclude_runaways(&mut sim).is_empty());
+    monitor.check(&sim).expect("still water is stable");
+    // More than 0.1 % of the fluid excluded stops the run.
+    let share = n / 500;
+    for rho in sim.fluid.rho.iter_mut().take(share) {
+        *rho = 1300.0;
+    }
+    assert!(monitor.exclude_runaways(&mut sim).is_empty());
+    assert_eq!((sim.fluid.len(), monitor.excluded()), (n - 1, 1), "left in for the failure to show");
+    let failure = monitor.check(&sim).expect_err("a share past the limit stops the run");
+    assert_eq!(failure.monitor, Monitor::Density);
+    let counted = format!("{} particles", share + 1);
+    assert!(
+        failure.message.contains(&counted) && failure.message.contains("1 of them excluded"),
+        "{}",
+        failure.message
+    );
+}
+
+#[test]
+fn a_run_with_an_excluded_particle_checkpoints_and_resumes_as_it_was() {
+    use sphwave::checkpoint::{Decoder, Encoder};
+    let (scene, layout, mut sim) = started(&common::scenes::still_tank(0.1));
+    let mut monitor = HealthMonitor::new(&scene, &layout, &sim);
+    sim.step().unwrap();
+    sim.fluid.rho[3] = 1300.0;
+    monitor.exclude_runaways(&mut sim);
+    monitor.check(&sim).unwrap();
+    let (mut e, mut h) = (Encoder::default(), Encoder::default());
+    sim.save(&mut e);
+    monitor.save(&mut h);
+    // A fresh simulation of the same scene (the full fill) takes the shorter state back.
+    let (_, _, mut resumed) = started(&common::scenes::still_tank(0.1));
+    let bytes = e.into_bytes();
+    resumed.restore(&mut Decoder::new(&bytes)).expect("fewer particles than the fill are accepted");
+    assert_eq!((resumed.fluid.len(), &resumed.fluid.id), (sim.fluid.len(), &sim.fluid.id));
+    let mut again = HealthMonitor::new(&scene, &layout, &resumed);
+    let budget = h.into_bytes();
+    again.restore(&mut Decoder::new(&budget)).unwrap();
+    assert_eq!(again.excluded(), 1);
+    for s in [&mut sim, &mut resumed] {
+        s.step().unwrap();
+    }
+    assert_eq!(sim.fluid.pos, resumed.fluid.pos, "the same step from the same state");
+    again.check(&resumed).unwrap();
+    monitor.check(&sim).unwrap();
+    assert_eq!(again.last_record(), monitor.last_record());
+}
+
+#[test]
 fn still_water_compressed_by_its_own_weight_draws_no_density_warning() {
     // Issue 15, item 7. At c = 4 √(2 g H) the bottom of a still 0.2 m column is 2.9 % denser
     // than ρ0 under its own weight (Tait): |ρ/ρ0 − 1| passes the 1 % warning at once, though

@@ -28,7 +28,7 @@ pub struct HealthMonitor {
     rho0: Real,
     mass: Real,
     gravity: Vec3,
-    fluid_count: usize,
+    pub(super) fluid_count: usize,
     pub(super) first_dt: Real,
     /// The water columns whose depth gives each particle's density at rest.
     columns: WaterColumns,
@@ -39,6 +39,10 @@ pub struct HealthMonitor {
     pub(super) energy_scale: Real,
     /// Work done on the fluid by moving bodies so far [J].
     pub(super) work_in: Real,
+    /// Fluid particles excluded from the run past the density limit so far, and the mechanical
+    /// energy they took with them [J] (kept in the budget, so excluding one is not a loss).
+    pub(super) excluded: usize,
+    pub(super) excluded_energy: Real,
     pub(super) history: VecDeque<StepRecord>,
     pub(super) warned: Vec<Monitor>,
     /// The bulk density error of the last step checked (`bulk_density.rs`); measured only when
@@ -69,6 +73,8 @@ impl HealthMonitor {
             energy0: 0.0,
             energy_scale: 0.0,
             work_in: 0.0,
+            excluded: 0,
+            excluded_energy: 0.0,
             history: VecDeque::with_capacity(HISTORY + 1),
             warned: Vec::new(),
             bulk_density_error: None,
@@ -140,6 +146,58 @@ impl HealthMonitor {
         verdict
     }
 
+    /// Take out of the run every fluid particle past the density limit (|ρ/ρ0 − 1| >
+    /// `health.density_limit`), as DualSPHysics excludes particles outside its density range:
+    /// one such particle is a fault of its own (a particle forced into a solid, a tensile
+    /// clump), not of the flow, and kept it would blow up and stop the run. Their count and
+    /// energy go into the budget; the first is warned of once, and `check` stops the run when
+    /// more than `health.density_share` of the fluid is or was past the limit (particles that
+    /// would take the count past it are left in, so the failure shows them). Call it after each step,
+    /// before `check`; one pass over the densities, none when the monitor is off.
+    pub fn exclude_runaways(&mut self, sim: &mut Simulation) -> Vec<Warning> {
+        if !self.limits.enabled {
+            return Vec::new();
+        }
+        let started = Instant::now();
+        let (rho0, limit) = (self.rho0, self.limits.density_limit);
+        let f = &sim.fluid;
+        let doomed: Vec<usize> = (0..f.len())
+            .filter(|&i| f.owns(i) && f.rho[i].is_finite() && (f.rho[i] / rho0 - 1.0).abs() > limit)
+            .collect();
+        let mut warnings = Vec::new();
+        // Past the share the run stops: those are left in, for `check` to report the state as
+        // it failed (a fluid no longer weakly compressible is not a few runaways).
+        let past_share = (self.excluded + doomed.len()) as Real > self.limits.density_share * self.fluid_count as Real;
+        if let (Some(&first), false) = (doomed.first(), past_share) {
+            let energy = |i: usize| 0.5 * widen(&f.vel[i]).norm_squared() - self.gravity.dot(&f.pos[i]);
+            self.excluded_energy += self.mass * doomed.iter().map(|&i| energy(i)).sum::<Real>();
+            self.excluded += doomed.len();
+            if !self.warned.contains(&Monitor::DensityLimit) {
+                self.warned.push(Monitor::DensityLimit);
+                let p = f.pos[first];
+                let message = format!(
+                    "particle {} at ({:.4}, {:.4}, {:.4}) m is past the density limit {:.2} % ({:+.2} %): excluded from the run (the run stops past {:.2} % of the fluid excluded, health.density_share)",
+                    f.id[first],
+                    p.x,
+                    p.y,
+                    p.z,
+                    100.0 * limit,
+                    100.0 * (f.rho[first] / rho0 - 1.0),
+                    100.0 * self.limits.density_share
+                );
+                warnings.push(Warning { monitor: Monitor::DensityLimit, message, step: sim.steps, time_s: sim.time });
+            }
+            sim.remove_fluid(&doomed);
+        }
+        self.spent += started.elapsed();
+        warnings
+    }
+
+    /// Fluid particles excluded from the run so far (`exclude_runaways`).
+    pub fn excluded(&self) -> usize {
+        self.excluded
+    }
+
     fn judge(&mut self, sim: &Simulation) -> Result<Vec<Warning>, Box<Failure>> {
         self.walls.follow(&sim.obstacle_offsets());
         let (watching, logging) = (self.watches_departure(), self.limits.log);
@@ -152,7 +210,7 @@ impl HealthMonitor {
         // Power the moving bodies put into the fluid: −(force of the fluid on the body) · v.
         let power: Real = sim.moving_bodies().map(|b| -sim.body_forces[b].dot(&widen(&sim.boundary.body_vel[b]))).sum();
         self.work_in += power * sim.last_dt();
-        let energy = self.mass * (c.kinetic + c.potential);
+        let energy = self.mass * (c.kinetic + c.potential) + self.excluded_energy;
         let drift =
             if self.energy_scale > 0.0 { (energy - self.energy0 - self.work_in) / self.energy_scale } else { 0.0 };
         let record = StepRecord {
@@ -184,14 +242,16 @@ impl HealthMonitor {
         }
         // One particle past the limit is a splash or a tensile clump, warned of; the fluid is
         // no longer weakly compressible when a share of it is.
-        if share(c.beyond_density_limit) > l.density_share {
+        let beyond = c.beyond_density_limit + self.excluded;
+        if share(beyond) > l.density_share {
             let worst = self.worst_density(sim, l.density_limit);
             let message = format!(
-                "the density error reached {} and {} particles ({}) are past the limit {} (health.density_limit, health.density_share {}): the fluid is no longer weakly compressible; raise the sound speed or lower the CFL factor",
+                "the density error reached {} and {} particles ({}) are or were past the limit {} ({} of them excluded; health.density_limit, health.density_share {}): the fluid is no longer weakly compressible; raise the sound speed or lower the CFL factor",
                 pct(c.density_error.0),
-                c.beyond_density_limit,
-                pct(share(c.beyond_density_limit)),
+                beyond,
+                pct(share(beyond)),
                 pct(l.density_limit),
+                self.excluded,
                 pct(l.density_share)
             );
             return Err(self.failure(sim, Monitor::Density, message, &worst));

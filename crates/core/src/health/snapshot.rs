@@ -12,7 +12,14 @@ const RECORD_LEN: usize = 7;
 impl HealthMonitor {
     /// Append the monitor's budget, warnings given and history to `e`.
     pub fn save(&self, e: &mut Encoder) {
-        e.reals(&[self.first_dt, self.energy0, self.energy_scale, self.work_in]);
+        e.reals(&[
+            self.first_dt,
+            self.energy0,
+            self.energy_scale,
+            self.work_in,
+            self.excluded as Real,
+            self.excluded_energy,
+        ]);
         let warned: Vec<u32> =
             self.warned.iter().map(|m| ALL.iter().position(|a| a == m).unwrap_or(0) as u32).collect();
         e.u32s(&warned);
@@ -37,10 +44,17 @@ impl HealthMonitor {
     /// Take what [`HealthMonitor::save`] wrote, in place of what `new` measured.
     pub fn restore(&mut self, d: &mut Decoder) -> Result<(), String> {
         let budget = d.reals()?;
-        let [first_dt, energy0, energy_scale, work_in] = budget[..] else {
-            return Err("the health monitor's budget is malformed".into());
+        // Four numbers in a checkpoint written before particles could be excluded: none was.
+        let (first_dt, energy0, energy_scale, work_in, excluded, excluded_energy) = match budget[..] {
+            [a, b, c, d] => (a, b, c, d, 0.0, 0.0),
+            [a, b, c, d, e, f] => (a, b, c, d, e, f),
+            _ => return Err("the health monitor's budget is malformed".into()),
         };
         (self.first_dt, self.energy0, self.energy_scale, self.work_in) = (first_dt, energy0, energy_scale, work_in);
+        (self.excluded, self.excluded_energy) = (excluded as usize, excluded_energy);
+        // `new` counted the restored simulation's fluid, which lacks the excluded particles;
+        // shares are of the fluid the run started with.
+        self.fluid_count += self.excluded;
         self.warned = d
             .u32s()?
             .iter()

@@ -104,7 +104,14 @@ pub fn drive(end: End, hooks: &mut dyn RunHooks) -> RunEnd {
             return RunEnd::Failed(e.to_string());
         }
         taken += 1;
-        let verdict = health.map(|h| h.check(sim));
+        // A particle past the density limit leaves the run before the step is judged.
+        let (excluded, verdict) = match health {
+            Some(h) => (h.exclude_runaways(sim), Some(h.check(sim))),
+            None => (Vec::new(), None),
+        };
+        if !excluded.is_empty() {
+            hooks.warned(excluded);
+        }
         if let Err(e) = hooks.after_step() {
             return RunEnd::Failed(e);
         }

@@ -492,6 +492,14 @@ impl Simulation {
 
     /// (body index, displacement from t = 0 [m]) of every obstacle that moves, where its
     /// particles now stand.
+    /// Take the fluid particles at `doomed` (indices into `fluid`) out of the run, between
+    /// steps: what the health monitor does with a particle past the density limit (see
+    /// `HealthMonitor::exclude_runaways`). Nothing else holds per-particle fluid state across
+    /// steps: the cell grid and the pair lists are rebuilt from the positions every step.
+    pub fn remove_fluid(&mut self, doomed: &[usize]) {
+        self.fluid.remove(doomed);
+    }
+
     pub fn obstacle_offsets(&self) -> Vec<(usize, Vec3)> {
         self.obstacles.iter().map(|o| (o.body as usize, o.offset)).collect()
     }

@@ -70,7 +70,12 @@ impl Simulation {
         };
         let f = &mut self.fluid;
         f.id = d.u32s()?;
-        same("fluid particles", f.id.len(), fluid_count)?;
+        // Fewer than the fill made when the health monitor excluded some (past the density
+        // limit); never more.
+        if f.id.len() > fluid_count {
+            return Err(format!("the checkpoint holds {} fluid particles, this scene has {fluid_count}", f.id.len()));
+        }
+        let fluid_count = f.id.len();
         f.pos = d.vec3s()?;
         f.vel = d.stored_vec3s()?;
         f.rho = d.reals()?;

@@ -102,6 +102,45 @@ impl FluidState {
         // evaluation; pressure and its term are recomputed from the predicted density after
         // every sort. None of them needs moving.
     }
+
+    /// Take the particles at `doomed` (indices, any order) out of the state, the others kept in
+    /// their order, every array compacted alike (the rates too: a symplectic step's first kick
+    /// reads them). Between steps only, where there is no halo.
+    pub fn remove(&mut self, doomed: &[usize]) {
+        if doomed.is_empty() {
+            return;
+        }
+        let mut keep = vec![true; self.len()];
+        doomed.iter().for_each(|&i| keep[i] = false);
+        compact(&mut self.id, &keep);
+        compact(&mut self.pos, &keep);
+        compact(&mut self.vel, &keep);
+        compact(&mut self.rho, &keep);
+        compact(&mut self.pos_pred, &keep);
+        compact(&mut self.vel_pred, &keep);
+        compact(&mut self.rho_pred, &keep);
+        compact(&mut self.pressure, &keep);
+        compact(&mut self.pressure_term, &keep);
+        compact(&mut self.acc, &keep);
+        compact(&mut self.drho, &keep);
+        compact(&mut self.halo, &keep);
+    }
+}
+
+/// Keep the elements whose `keep` is set, in order; an empty array (a field not in use) stays
+/// empty.
+fn compact<T: Copy>(values: &mut Vec<T>, keep: &[bool]) {
+    if values.is_empty() {
+        return;
+    }
+    let mut next = 0;
+    for i in 0..values.len() {
+        if keep[i] {
+            values[next] = values[i];
+            next += 1;
+        }
+    }
+    values.truncate(next);
 }
 
 /// Boundary particles. Densities, pressures and their rates exist only for models whose boundary
@@ -261,5 +300,32 @@ impl WallSite {
                 (d > 0.0).then(|| (d, 0.0, r / d))
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn removing_particles_compacts_every_array_alike() {
+        let n = 6;
+        let mut f = FluidState {
+            id: (0..n as u32).collect(),
+            pos: (0..n).map(|i| Vec3::repeat(i as Real)).collect(),
+            vel: (0..n).map(|i| StoredVec3::repeat(i as Stored)).collect(),
+            rho: (0..n).map(|i| 1000.0 + i as Real).collect(),
+            acc: (0..n).map(|i| StoredVec3::repeat(-(i as Stored))).collect(),
+            drho: (0..n).map(|i| i as Stored).collect(),
+            ..Default::default()
+        };
+        f.remove(&[4, 1]);
+        assert_eq!(f.id, vec![0, 2, 3, 5]);
+        for (k, &id) in f.id.iter().enumerate() {
+            let i = id as Real;
+            assert_eq!((f.pos[k].x, f.vel[k].x as Real, f.rho[k], f.acc[k].x as Real), (i, i, 1000.0 + i, -i));
+            assert_eq!(f.drho[k] as Real, i);
+        }
+        assert!(f.pos_pred.is_empty() && f.halo.is_empty(), "unused arrays stay empty");
     }
 }

@@ -191,7 +191,8 @@ pub fn resumed(dir: &Path) -> Result<RecordedRun, OpenError> {
     let particles = fill(&scene, &layout);
     let plugins = load_plugins(&scene).map_err(OpenError::Start)?;
     let mut sim = start_simulation(&scene, particles, plugins).map_err(OpenError::Start)?;
-    if (sim.fluid.len(), sim.boundary.len()) != (header.fluid, header.boundary) {
+    // Fewer fluid particles than the fill when some were excluded past the density limit.
+    if header.fluid > sim.fluid.len() || sim.boundary.len() != header.boundary {
         return Err(OpenError::Refused(format!(
             "the checkpoint holds {} fluid and {} boundary particles, the scene fills {} and {}",
             header.fluid,
