@@ -90,3 +90,21 @@ fn variants_are_reachable_from_the_command_line() {
     assert_eq!(o.status.code(), Some(0), "{err}");
     assert!(out.contains("lifted at 3.000 m/s"), "{out}");
 }
+
+/// `sphwave check FILE | head -1`: the reader closes the pipe early. That is no internal error:
+/// sphwave leaves quietly, as a process stopped by SIGPIPE does (status 141).
+#[test]
+fn a_closed_output_pipe_is_not_an_internal_error() {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(["check", "scenarios/spheric_test1.wave"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // closed before the child writes its summary
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("internal error"), "{stderr}");
+    assert_eq!(out.status.code(), Some(141), "{stderr}");
+}

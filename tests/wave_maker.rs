@@ -127,7 +127,7 @@ fn sphwave_waves_scores_a_flume_run_from_its_folder() {
     let text = String::from_utf8_lossy(&scored.stdout).to_string();
     assert!(scored.status.success(), "{text}{}", String::from_utf8_lossy(&scored.stderr));
     // T = 1 s from the manifest's --set, not the scenario's 1.2 s.
-    assert!(text.contains("T = 1 s, d = 0.5 m"), "{text}");
+    assert!(text.contains("T = 1 s in d = 0.5 m"), "{text}");
     assert!(text.contains("recorded   to 3.500 s"), "{text}");
     for gauge in ["wg1", "wg2", "wg3"] {
         assert!(text.lines().any(|l| l.starts_with(gauge)), "{text}");

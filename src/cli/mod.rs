@@ -55,11 +55,25 @@ impl Exit {
     }
 }
 
+/// Whether a panic is `println!`'s on a closed pipe (Rust ignores SIGPIPE, so the write fails
+/// and the print panics with the error).
+fn closed_stdout(info: &std::panic::PanicHookInfo) -> bool {
+    let payload = info.payload();
+    let message =
+        payload.downcast_ref::<String>().map(String::as_str).or_else(|| payload.downcast_ref::<&str>().copied());
+    message.is_some_and(|m| m.starts_with("failed printing to stdout") && m.contains("Broken pipe"))
+}
+
 /// Parse the arguments and run the command. A panic is caught here and reported as an
 /// internal error, so none reaches a user as a backtrace.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     std::panic::set_hook(Box::new(|info| {
+        // `sphwave check FILE | head`: the reader stopped reading, nothing is wrong. Leave as a
+        // process killed by SIGPIPE leaves (status 141), without a word.
+        if closed_stdout(info) {
+            std::process::exit(141);
+        }
         eprintln!("internal error in sphwave (please report it): {info}");
     }));
     let exit = std::panic::catch_unwind(|| match &cli.command {

@@ -28,16 +28,8 @@ fn describe_motion(m: &BodyMotion) -> String {
         DisplacementLaw::Wave(w) => {
             let t = &w.target;
             format!(
-                "piston wave maker {along}: H = {} m, T = {} s in d = {} m: L = {:.4} m (kd = {:.3}, H/L = {:.4}), \
-                 c = {:.3} m/s, c_g = {:.3} m/s; stroke S = {:.4} m (Biesel H/S = {:.3}), ramp {} s",
-                t.height,
-                t.period,
-                t.depth,
-                t.wavelength(),
-                t.wave_number() * t.depth,
-                t.steepness(),
-                t.celerity(),
-                t.group_velocity(),
+                "piston wave maker {along}: {}; stroke S = {:.4} m (Biesel H/S = {:.3}), ramp {} s",
+                t.describe(),
                 t.piston_stroke(),
                 t.piston_height_to_stroke(),
                 w.ramp

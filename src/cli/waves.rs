@@ -13,19 +13,7 @@ pub fn waves(args: &WavesArgs) -> Exit {
         }
     };
     let (f, t) = (&run.flume, &run.flume.target);
-    println!(
-        "target     `{}`: H = {} m, T = {} s, d = {} m: L = {:.4} m, kd = {:.3}, H/L = {:.4}, c = {:.4} m/s, c_g = {:.4} m/s, ramp {} s",
-        f.paddle,
-        t.height,
-        t.period,
-        t.depth,
-        t.wavelength(),
-        t.wave_number() * t.depth,
-        t.steepness(),
-        t.celerity(),
-        t.group_velocity(),
-        f.ramp
-    );
+    println!("target     `{}`: {}, ramp {} s", f.paddle, t.describe(), f.ramp);
     let reflector = match f.absorber {
         Some(s) => format!("the damping zone {s:.3} m from the paddle"),
         None => format!("the far wall {:.3} m from the paddle", f.far_wall),

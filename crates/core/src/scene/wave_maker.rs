@@ -78,6 +78,22 @@ impl TargetWave {
     pub fn steepness(&self) -> Real {
         self.height / self.wavelength()
     }
+
+    /// The wave and what linear theory gives for it, in words: `sphwave check` and
+    /// `sphwave waves` print it.
+    pub fn describe(&self) -> String {
+        format!(
+            "H = {} m, T = {} s in d = {} m: L = {:.4} m (kd = {:.3}, H/L = {:.4}), c = {:.4} m/s, c_g = {:.4} m/s",
+            self.height,
+            self.period,
+            self.depth,
+            self.wavelength(),
+            self.wave_number() * self.depth,
+            self.steepness(),
+            self.celerity(),
+            self.group_velocity()
+        )
+    }
 }
 
 /// A piston paddle making `target`: a sine of amplitude S / 2 at the wave's period, ramped up
