@@ -11,4 +11,4 @@ mod run;
 pub use flume::{score_flume, CelerityScore, Flume, FlumeScore, GaugeRecord, GaugeScore, ReflectionScore};
 pub use harmonic::{fit_harmonic, zero_up_crossing_heights, Harmonic};
 pub use reflection::{separate, wave_number_from_lag, IllPosed, Separated};
-pub use run::{score_flume_run, FlumeRun};
+pub use run::{score_flume_run, FlumeError, FlumeRun};
