@@ -46,7 +46,7 @@ impl DisplacementLaw {
                 (amplitude * r * sin, amplitude * (dr * sin + r * omega * cos))
             }
             DisplacementLaw::Table(rows) => table_at(rows, t),
-            DisplacementLaw::Wave(w) => sine_law(w.amplitude(), w.target.period, 0.0, w.ramp).raw(t),
+            DisplacementLaw::Wave(w) => w.sine().raw(t),
         }
     }
 
@@ -55,7 +55,7 @@ impl DisplacementLaw {
         let s0 = self.raw(0.0).0;
         match self {
             DisplacementLaw::Sine { amplitude, .. } => (-amplitude.abs() - s0, amplitude.abs() - s0),
-            DisplacementLaw::Wave(w) => (-w.amplitude() - s0, w.amplitude() - s0),
+            DisplacementLaw::Wave(w) => w.sine().extent(),
             DisplacementLaw::Table(rows) => rows
                 .iter()
                 .fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), &(_, s)| (lo.min(s - s0), hi.max(s - s0))),
@@ -70,7 +70,7 @@ impl DisplacementLaw {
                 amplitude.abs() * (2.0 * PI / period + ramp_rate)
             }
             DisplacementLaw::Table(rows) => table_top_speed(rows),
-            DisplacementLaw::Wave(w) => sine_law(w.amplitude(), w.target.period, 0.0, w.ramp).top_speed(),
+            DisplacementLaw::Wave(w) => w.sine().top_speed(),
         }
     }
 }
@@ -88,10 +88,6 @@ impl BodyMotion {
         let (a, b) = (self.direction * lo, self.direction * hi);
         Aabb { min: shape.min + a.inf(&b), max: shape.max + a.sup(&b) }
     }
-}
-
-fn sine_law(amplitude: Real, period: Real, phase: Real, ramp: Real) -> DisplacementLaw {
-    DisplacementLaw::Sine { amplitude, period, phase, ramp }
 }
 
 /// The ramp factor and its rate at `t`.
@@ -165,8 +161,9 @@ mod tests {
     #[test]
     fn a_wave_maker_moves_as_the_sine_of_half_its_biesel_stroke() {
         let target = crate::scene::TargetWave { height: 0.03, period: 1.2, depth: 0.5, gravity: 9.81 };
-        let wave = DisplacementLaw::Wave(PistonWave { target, ramp: 2.4 });
-        let same = sine_law(0.5 * target.piston_stroke(), 1.2, 0.0, 2.4);
+        let wave = DisplacementLaw::Wave(PistonWave::new(target, 2.4));
+        let same =
+            DisplacementLaw::Sine { amplitude: 0.5 * target.piston_stroke(), period: 1.2, phase: 0.0, ramp: 2.4 };
         for t in [0.0, 0.3, 1.7, 2.4, 5.05] {
             assert_eq!(wave.at(t), same.at(t));
         }

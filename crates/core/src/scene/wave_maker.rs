@@ -8,6 +8,7 @@
 
 use std::f64::consts::PI;
 
+use super::motion::DisplacementLaw;
 use crate::math::Real;
 
 /// The regular wave a wave maker is to make.
@@ -97,16 +98,27 @@ impl TargetWave {
 }
 
 /// A piston paddle making `target`: a sine of amplitude S / 2 at the wave's period, ramped up
-/// over `ramp` seconds.
+/// over `ramp` seconds. The stroke is solved once, here, not at every step the paddle moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PistonWave {
     pub target: TargetWave,
     pub ramp: Real,
+    amplitude: Real,
 }
 
 impl PistonWave {
+    pub fn new(target: TargetWave, ramp: Real) -> Self {
+        PistonWave { target, ramp, amplitude: 0.5 * target.piston_stroke() }
+    }
+
+    /// S / 2 [m].
     pub fn amplitude(&self) -> Real {
-        0.5 * self.target.piston_stroke()
+        self.amplitude
+    }
+
+    /// The displacement law it is: the sine of amplitude S / 2, phase 0, with its ramp.
+    pub fn sine(&self) -> DisplacementLaw {
+        DisplacementLaw::Sine { amplitude: self.amplitude, period: self.target.period, phase: 0.0, ramp: self.ramp }
     }
 }
 
@@ -155,7 +167,7 @@ mod tests {
         let w = TargetWave { height: 0.03, period: 1.2, depth: 0.5, gravity: 9.81 };
         assert!((w.wavelength() - 2.0483).abs() < 1e-4, "{}", w.wavelength());
         assert!((w.piston_height_to_stroke() - 1.4167).abs() < 1e-4, "{}", w.piston_height_to_stroke());
-        let p = PistonWave { target: w, ramp: 2.4 };
+        let p = PistonWave::new(w, 2.4);
         assert!((p.amplitude() - 0.5 * 0.03 / w.piston_height_to_stroke()).abs() < 1e-15);
     }
 }

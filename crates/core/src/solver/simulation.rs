@@ -490,8 +490,6 @@ impl Simulation {
         self.gates.iter().map(|g| (g.body as usize, g.lift)).collect()
     }
 
-    /// (body index, displacement from t = 0 [m]) of every obstacle that moves, where its
-    /// particles now stand.
     /// Take the fluid particles at `doomed` (indices into `fluid`) out of the run, between
     /// steps: what the health monitor does with a particle past the density limit (see
     /// `HealthMonitor::exclude_runaways`). Nothing else holds per-particle fluid state across
@@ -500,6 +498,8 @@ impl Simulation {
         self.fluid.remove(doomed);
     }
 
+    /// (body index, displacement from t = 0 [m]) of every obstacle that moves, where its
+    /// particles now stand.
     pub fn obstacle_offsets(&self) -> Vec<(usize, Vec3)> {
         self.obstacles.iter().map(|o| (o.body as usize, o.offset)).collect()
     }

@@ -212,6 +212,13 @@ impl Manifest {
     pub fn from_json(text: &str) -> serde_json::Result<Self> {
         serde_json::from_str(text)
     }
+
+    /// The manifest of the run folder `dir`; the error says why it cannot be read.
+    pub fn read_from(dir: &std::path::Path) -> Result<Self, String> {
+        std::fs::read_to_string(dir.join("manifest.json"))
+            .map_err(|e| e.to_string())
+            .and_then(|t| Manifest::from_json(&t).map_err(|e| format!("manifest.json: {e}")))
+    }
 }
 
 /// How a run records a parameter in force (also what a study compares runs by).

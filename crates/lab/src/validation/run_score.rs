@@ -82,11 +82,7 @@ impl std::error::Error for ScoreError {}
 
 /// Score the force probe of the run in `dir` with `shift`.
 pub fn score_run(dir: &Path, request: &ScoreRequest, shift: Shift) -> Result<RunScore, ScoreError> {
-    let manifest_path = dir.join("manifest.json");
-    let manifest = std::fs::read_to_string(&manifest_path)
-        .map_err(|e| e.to_string())
-        .and_then(|t| Manifest::from_json(&t).map_err(|e| format!("manifest.json: {e}")))
-        .map_err(|why| ScoreError::NoManifest { dir: dir.to_path_buf(), why })?;
+    let manifest = Manifest::read_from(dir).map_err(|why| ScoreError::NoManifest { dir: dir.to_path_buf(), why })?;
     let forces: Vec<String> = manifest.probes.iter().filter(|p| p.kind == "force").map(|p| p.name.clone()).collect();
     let probe = match request.probe {
         Some(name) if forces.iter().any(|n| n == name) => name.to_string(),

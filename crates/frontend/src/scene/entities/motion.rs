@@ -61,7 +61,7 @@ pub fn lower_body_motion(cx: &mut Cx, v: &Value, what: &str) -> Option<BodyMotio
                 None => 2.0 * period,
             };
             let target = TargetWave { height, period, depth, gravity: cx.gravity };
-            (DisplacementLaw::Wave(PistonWave { target, ramp }), f)
+            (DisplacementLaw::Wave(PistonWave::new(target, ramp)), f)
         }
         "table" => {
             let keys = [&TABLE_KEYS[..], &["direction"]].concat();

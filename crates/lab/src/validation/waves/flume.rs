@@ -11,7 +11,7 @@
 
 use super::harmonic::{fit_harmonic, zero_up_crossing_heights, Harmonic};
 use super::reflection::{separate, wave_number_from_lag};
-use sphwave_core::scene::{DisplacementLaw, ProbeKind, Scene, TargetWave};
+use sphwave_core::scene::{BodyKind, DisplacementLaw, ProbeKind, Scene, TargetWave};
 
 /// The flume's geometry and target, read from its scene.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,7 +51,7 @@ impl Flume {
         if (direction.x.abs() - 1.0).abs() > 1e-9 {
             return Err(format!("wave maker `{}` does not move along x: a flume is scored along x", body.name));
         }
-        let Some(shape) = scene.obstacles().find(|(id, _)| scene.body(*id).name == body.name).map(|(_, s)| *s) else {
+        let BodyKind::Obstacle { shape } = body.kind else {
             return Err(format!("wave maker `{}` is not an obstacle", body.name));
         };
         let sign = direction.x.signum();

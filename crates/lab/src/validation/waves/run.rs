@@ -53,11 +53,7 @@ pub struct FlumeRun {
 
 /// Score the flume of the run in `dir`; the error says what is missing.
 pub fn score_flume_run(dir: &Path) -> Result<FlumeRun, FlumeError> {
-    let manifest_path = dir.join("manifest.json");
-    let manifest = std::fs::read_to_string(&manifest_path)
-        .map_err(|e| e.to_string())
-        .and_then(|t| Manifest::from_json(&t).map_err(|e| format!("manifest.json: {e}")))
-        .map_err(|why| FlumeError::NotARunFolder { dir: dir.to_path_buf(), why })?;
+    let manifest = Manifest::read_from(dir).map_err(|why| FlumeError::NotARunFolder { dir: dir.to_path_buf(), why })?;
     let copy: PathBuf = dir.join(&manifest.scenario.file);
     // The parameters the command line set, written back as `--set` would have them.
     let set = manifest
