@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::time::Instant;
 
-use sphwave::math::{Aabb, Real, Vec3};
+use sphwave::math::{Aabb, Cylinder, Real, Solid, Vec3};
 use sphwave::particles::{estimate_counts, fill, FillWarning, FilledParticles};
 use sphwave::scene::*;
 
@@ -40,6 +40,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
         kernel: Default::default(),
         diffusion: Default::default(),
         artificial_viscosity: 0.0,
+        wall_artificial_viscosity: 0.0,
         integrator: Default::default(),
         viscous_term: Default::default(),
         cfl: 0.3,
@@ -68,7 +69,7 @@ fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: V
 
 /// SPHERIC Test 1: tank, column (body 1), reservoir, 10 mm bed, gate at x = 0.4 (body 2).
 fn spheric_test1(dp: Real, motion: GateMotion) -> Scene {
-    let column = BodyKind::Obstacle { shape: aabb([0.90, 0.25, 0.0], [1.02, 0.37, 0.75]) };
+    let column = BodyKind::Obstacle { shape: Solid::Box(aabb([0.90, 0.25, 0.0], [1.02, 0.37, 0.75])) };
     let (position, top, layer_side) = (0.4, 0.4, 1.0);
     let gate = BodyKind::Gate(Gate { axis: 0, position, top, layer_side, motion });
     let reservoir = (aabb([0.0; 3], [0.4, 0.61, 0.3]), false);
@@ -139,7 +140,7 @@ fn no_fluid_inside_a_solid_or_outside_the_tank() {
         let s = spheric_test1(0.012, motion);
         let layout = layout(layers);
         let filled = fill(&s, &layout);
-        let mut solids: Vec<Aabb> = s.obstacles().map(|(_, b)| *b).collect();
+        let mut solids: Vec<Aabb> = s.obstacles().map(|(_, b)| b.bounds()).collect();
         solids.extend(s.gates().filter_map(|(_, g)| g.solid(&s.tank.shape, 0.012, &layout)));
         for p in &filled.fluid.positions {
             assert!(s.tank.shape.contains_half_open(p), "{p:?} outside the tank");
@@ -162,7 +163,7 @@ fn no_fluid_point_stands_within_a_quarter_spacing_of_a_wall() {
         let s = spheric_test1(dp, lift());
         let layout = layout(2);
         let filled = fill(&s, &layout);
-        let mut solids: Vec<Aabb> = s.obstacles().map(|(_, b)| *b).collect();
+        let mut solids: Vec<Aabb> = s.obstacles().map(|(_, b)| b.bounds()).collect();
         solids.extend(s.gates().filter_map(|(_, g)| g.solid(&s.tank.shape, dp, &layout)));
         let tank = s.tank.shape;
         let mut nearest = Real::INFINITY;
@@ -341,7 +342,7 @@ fn degenerate_spacing_fills_nothing_and_does_not_panic() {
 #[test]
 fn obstacle_too_thin_for_all_layers_stops_and_warns_naming_the_obstacle() {
     // 30 mm at dp = 10 mm: layer 0 is 20 mm wide, layer 1 would be 0 mm.
-    let thin = BodyKind::Obstacle { shape: aabb([0.5, 0.2, 0.0], [0.53, 0.3, 0.75]) };
+    let thin = BodyKind::Obstacle { shape: Solid::Box(aabb([0.5, 0.2, 0.0], [0.53, 0.3, 0.75])) };
     let water = (aabb([0.0; 3], [1.0, 0.5, 0.2]), false);
     let s = scene(0.01, aabb([0.0; 3], [1.0, 0.5, 0.75]), true, &[water], vec![thin]);
     let filled = fill(&s, &layout(3));
@@ -350,4 +351,57 @@ fn obstacle_too_thin_for_all_layers_stops_and_warns_naming_the_obstacle() {
     assert_eq!(filled.report.warnings, vec![warning.clone()]);
     // Issue 15, item 4: the note names the body, as the scenario does.
     assert_eq!(warning.to_string(), "obstacle `body1` is too thin for 3 boundary layers; only 1 laid");
+}
+
+/// A vertical pile through 0.2 m of water (r = 5 cm, dp = 1 cm), and a horizontal pipe under
+/// water (r = 4 cm, its ends short of the side walls).
+fn pile_and_pipe() -> Scene {
+    let pile = Cylinder { axis: 2, base: Vec3::new(0.15, 0.15, 0.0), radius: 0.05, length: 0.3 };
+    let pipe = Cylinder { axis: 1, base: Vec3::new(0.45, 0.05, 0.1), radius: 0.04, length: 0.2 };
+    let water = (aabb([0.0; 3], [0.6, 0.3, 0.2]), false);
+    let solids = [pile, pipe].map(|c| BodyKind::Obstacle { shape: Solid::Cylinder(c) }).to_vec();
+    scene(0.01, aabb([0.0; 3], [0.6, 0.3, 0.3]), true, &[water], solids)
+}
+
+#[test]
+fn a_cylinder_keeps_the_fluid_a_quarter_spacing_off_its_surface_and_is_counted_in_advance() {
+    let s = pile_and_pipe();
+    let filled = fill(&s, &layout(3));
+    let (fluid, boundary) = estimate_counts(&s, &layout(3));
+    assert_eq!((fluid, boundary), (filled.fluid.positions.len(), filled.boundary.len()));
+    for (_, body) in s.obstacles() {
+        let grown = body.expanded(0.25 * 0.01 - 1e-12);
+        assert!(filled.fluid.positions.iter().all(|p| !grown.contains(p)), "a point within Δp/4 of {body:?}");
+    }
+    // The fill is the water less the cylinders' wetted volume (and the clearance shell round them).
+    let report = &filled.report;
+    let wetted = std::f64::consts::PI * (0.05f64.powi(2) * 0.2 + 0.04f64.powi(2) * 0.2);
+    assert!((report.water_volume - (0.6 * 0.3 * 0.2 - wetted)).abs() < 2e-3 * wetted, "{report:?}");
+    assert!(report.fluid_count_relative_difference.abs() < 0.02, "{report:?}");
+}
+
+#[test]
+fn a_pile_s_layers_are_rings_at_their_depths_with_radial_normals_and_a_pipe_has_end_discs() {
+    let s = pile_and_pipe();
+    let filled = fill(&s, &layout(3));
+    let pile = boundary_of(&filled, BodyId(1)).collect::<Vec<_>>();
+    assert!(!pile.is_empty());
+    for (p, n, k) in &pile {
+        let r = Vec3::new(p.x - 0.15, p.y - 0.15, 0.0);
+        let depth = (0.5 + *k as Real) * 0.01;
+        assert!((r.norm() - (0.05 - depth)).abs() < 1e-12, "{p} of layer {k}");
+        assert!((n - r / r.norm()).norm() < 1e-12, "{n} at {p}");
+    }
+    // Neighbours along a ring stand about a spacing apart: 2π r / round(2π r / Δp).
+    let spacing = nearest_neighbour_distances(&pile.iter().map(|(p, _, _)| *p).collect::<Vec<_>>(), 0.02);
+    assert!(
+        spacing.iter().all(|&d| (0.0085..=0.0101).contains(&d)),
+        "{:?}",
+        spacing.iter().fold((1.0, 0.0), |(lo, hi): (Real, Real), &d| (lo.min(d), hi.max(d)))
+    );
+    // The pipe's ends are discs normal to y, each at its depth inside the end.
+    let pipe: Vec<_> = boundary_of(&filled, BodyId(2)).collect();
+    let end: Vec<_> = pipe.iter().filter(|(p, _, k)| *k == 0 && (p.y - 0.245).abs() < 1e-12).collect();
+    assert!(end.len() > 30, "{}", end.len());
+    assert!(end.iter().filter(|(_, n, _)| n.y == 1.0).count() > 20);
 }

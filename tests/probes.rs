@@ -47,7 +47,11 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
         tank: Tank { body: BodyId(0), shape: tank, open_top: true, periodic_x: false },
         bodies: vec![
             Body { name: "tank".into(), kind: BodyKind::Tank, motion: None },
-            Body { name: "column".into(), kind: BodyKind::Obstacle { shape: column }, motion: None },
+            Body {
+                name: "column".into(),
+                kind: BodyKind::Obstacle { shape: sphwave::math::Solid::Box(column) },
+                motion: None,
+            },
         ],
         water: vec![],
         symmetry: vec![],
@@ -59,6 +63,7 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
             kernel: Default::default(),
             diffusion: Default::default(),
             artificial_viscosity: 0.0,
+            wall_artificial_viscosity: 0.0,
             integrator: Default::default(),
             viscous_term: Default::default(),
             cfl: 0.3,

@@ -84,6 +84,9 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     if s.artificial_viscosity > 0.0 {
         diffusion += &format!(", artificial viscosity alpha = {}", s.artificial_viscosity);
     }
+    if s.wall_artificial_viscosity != s.artificial_viscosity {
+        diffusion += &format!(", at the walls alpha = {}", s.wall_artificial_viscosity);
+    }
     println!(
         "scheme    kernel {}, density diffusion {diffusion}, integrator {}, viscous term {}, boundary {}",
         s.kernel.word(),

@@ -5,7 +5,7 @@
 //! keeps it outside. Gates are not watched: water may stand on both sides of a plate (the bed
 //! of SPHERIC Test 1 runs under and past it), so "behind" is not defined by position alone.
 
-use crate::math::{Aabb, Real, Vec3};
+use crate::math::{Aabb, Real, Solid, Vec3};
 use crate::scene::{BodyKind, BoundaryLayout, Scene};
 
 /// The wall surfaces of a scene that the monitor checks particles against.
@@ -14,17 +14,17 @@ pub struct WallSurfaces {
     tank: Aabb,
     tank_body: u32,
     open_top: bool,
-    /// (body index, box) of every obstacle, where it now stands.
-    obstacles: Vec<(u32, Aabb)>,
-    /// The obstacles' boxes at t = 0, which moving obstacles are displaced from.
-    rest: Vec<Aabb>,
+    /// (body index, shape) of every obstacle, where it now stands.
+    obstacles: Vec<(u32, Solid)>,
+    /// The obstacles' shapes at t = 0, which moving obstacles are displaced from.
+    rest: Vec<Solid>,
     /// How far behind a surface a particle may be before it counts as through [m].
     depth: Real,
 }
 
 impl WallSurfaces {
     pub fn new(scene: &Scene, layout: &BoundaryLayout) -> Self {
-        let obstacles: Vec<(u32, Aabb)> = scene
+        let obstacles: Vec<(u32, Solid)> = scene
             .bodies
             .iter()
             .enumerate()
@@ -48,7 +48,7 @@ impl WallSurfaces {
     pub fn follow(&mut self, offsets: &[(usize, Vec3)]) {
         for &(body, d) in offsets {
             if let Some(k) = self.obstacles.iter().position(|(b, _)| *b as usize == body) {
-                self.obstacles[k].1 = Aabb { min: self.rest[k].min + d, max: self.rest[k].max + d };
+                self.obstacles[k].1 = self.rest[k].translated(&d);
             }
         }
     }
@@ -60,13 +60,8 @@ impl WallSurfaces {
         if below_or_beside || (!self.open_top && p.z > hi.z + d) {
             return Some(self.tank_body);
         }
-        self.obstacles.iter().find(|(_, b)| inside_by(b, p, d)).map(|(body, _)| *body)
+        self.obstacles.iter().find(|(_, b)| b.inside_by(p, d)).map(|(body, _)| *body)
     }
-}
-
-/// Whether `p` lies inside `b` by more than `d` on every axis.
-fn inside_by(b: &Aabb, p: &Vec3, d: Real) -> bool {
-    (0..3).all(|i| p[i] > b.min[i] + d && p[i] < b.max[i] - d)
 }
 
 /// The body nearest to `p` and the distance to its surface [m], for a report's "where": the
@@ -89,7 +84,7 @@ pub fn nearest_body(
     for (i, body) in scene.bodies.iter().enumerate() {
         let shape = match &body.kind {
             BodyKind::Obstacle { shape } => match offsets.iter().find(|(b, _)| *b == i) {
-                Some(&(_, d)) => Aabb { min: shape.min + d, max: shape.max + d },
+                Some(&(_, d)) => shape.translated(&d),
                 None => *shape,
             },
             BodyKind::Gate(g) => {
@@ -99,13 +94,13 @@ pub fn nearest_body(
                 min[g.axis] = g.position;
                 max[g.axis] = g.position;
                 (min.z, max.z) = (tank.min.z + lift, g.top + lift);
-                Aabb::new(min, max)
+                Solid::Box(Aabb::new(min, max))
             }
             BodyKind::Tank => continue,
         };
-        let outside = Vec3::from_fn(|k, _| (shape.min[k] - p[k]).max(p[k] - shape.max[k]).max(0.0));
-        if outside.norm() < best.1 {
-            best = (body.name.clone(), outside.norm());
+        let outside = shape.distance_outside(p);
+        if outside < best.1 {
+            best = (body.name.clone(), outside);
         }
     }
     best

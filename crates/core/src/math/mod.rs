@@ -33,3 +33,7 @@ pub fn narrow(v: &Vec3) -> StoredVec3 {
 
 mod aabb;
 pub use aabb::Aabb;
+mod cylinder;
+pub use cylinder::Cylinder;
+mod solid;
+pub use solid::Solid;

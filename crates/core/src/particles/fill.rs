@@ -1,14 +1,14 @@
 //! Filling a scene: the fluid lattice, the boundary layers of every body, and the report.
 
-use crate::math::{Aabb, Real};
+use crate::math::{Aabb, Real, Solid};
 use crate::scene::{BodyId, BodyKind, BoundaryLayout, Scene};
 
 use super::filled::{BodyCount, FillReport, FillWarning, FilledParticles};
 use super::lattice::FluidLattice;
-use super::shell::LayerShell;
+use super::layer::BodyLayer;
 use super::symmetry_walls::{whole_solid, whole_tank, within_reach};
-use super::wall_shells::{gate_shells, obstacle_shells, tank_shells};
-use super::water_volume::exact_water_volume;
+use super::wall_shells::{cylinder_shells, gate_shells, obstacle_shells, tank_shells};
+use super::water_volume::{curved_solids_water_volume, exact_water_volume};
 
 /// A layer tag is a `u8`.
 const MAX_LAYERS: usize = u8::MAX as usize + 1;
@@ -30,6 +30,9 @@ pub fn fill(scene: &Scene, layout: &BoundaryLayout) -> FilledParticles {
     if let Some(lattice) = &plan.lattice {
         let _ = out.fluid.positions.try_reserve(usize::try_from(lattice.count()).unwrap_or(0));
         lattice.fill(&mut out.fluid.positions);
+        if !plan.curved.is_empty() {
+            out.fluid.positions.retain(|p| !plan.curved.iter().any(|s| s.contains(p)));
+        }
     }
     let boundary = &mut out.boundary;
     let mut boundary_counts = Vec::with_capacity(plan.bodies.len());
@@ -40,7 +43,7 @@ pub fn fill(scene: &Scene, layout: &BoundaryLayout) -> FilledParticles {
                 boundary.positions.push(p);
                 boundary.normals.push(n);
                 boundary.body.push(*body);
-                boundary.layer.push(shell.layer);
+                boundary.layer.push(shell.layer());
             });
         }
         boundary_counts.push(BodyCount { body: *body, count: boundary.len() - before });
@@ -53,9 +56,9 @@ pub fn fill(scene: &Scene, layout: &BoundaryLayout) -> FilledParticles {
 /// allocating particles, so absurd counts can be refused first. Saturates at `usize::MAX`.
 pub fn estimate_counts(scene: &Scene, layout: &BoundaryLayout) -> (usize, usize) {
     let plan = FillPlan::new(scene, layout);
-    let fluid = plan.lattice.as_ref().map_or(0, FluidLattice::count);
+    let fluid = plan.lattice.as_ref().map_or(0, |lattice| lattice.count().saturating_sub(plan.curved_fluid(lattice)));
     let boundary =
-        plan.bodies.iter().flat_map(|(_, shells)| shells.iter().map(LayerShell::count)).fold(0u64, u64::saturating_add);
+        plan.bodies.iter().flat_map(|(_, shells)| shells.iter().map(BodyLayer::count)).fold(0u64, u64::saturating_add);
     let to_usize = |n: u64| usize::try_from(n).unwrap_or(usize::MAX);
     (to_usize(fluid), to_usize(boundary))
 }
@@ -65,7 +68,10 @@ struct FillPlan {
     dp: Real,
     water_volume: Real,
     lattice: Option<FluidLattice>,
-    bodies: Vec<(BodyId, Vec<LayerShell>)>,
+    /// The curved solids grown by the wall clearance: the lattice holds boxes only, and the
+    /// fill leaves out the points these hold.
+    curved: Vec<Solid>,
+    bodies: Vec<(BodyId, Vec<BodyLayer>)>,
     warnings: Vec<FillWarning>,
 }
 
@@ -76,14 +82,17 @@ impl FillPlan {
         let water: Vec<Aabb> = scene.water.iter().map(|w| w.region).collect();
         let solids: Vec<Aabb> = scene
             .obstacles()
-            .map(|(_, shape)| *shape)
+            .filter_map(|(_, shape)| shape.as_box().copied())
             // A gate normal to z is not one the model describes; `gate_shells` skips it too.
             .chain(scene.gates().filter(|(_, g)| g.axis <= 1).filter_map(|(_, g)| g.solid(&tank, dp, layout)))
             .collect();
+        let curved: Vec<Solid> = scene.obstacles().map(|(_, s)| *s).filter(|s| s.as_box().is_none()).collect();
         let mut plan = FillPlan {
             dp,
-            water_volume: exact_water_volume(&tank, &water, &solids),
+            water_volume: exact_water_volume(&tank, &water, &solids)
+                - curved_solids_water_volume(&tank, &water, &solids, &curved),
             lattice: None,
+            curved: Vec::new(),
             bodies: Vec::new(),
             warnings: Vec::new(),
         };
@@ -95,6 +104,7 @@ impl FillPlan {
         let kept_off: Vec<Aabb> = solids.iter().map(|s| s.expanded(clearance)).collect();
         let water = kept_off_tank_walls(scene, &water, clearance);
         plan.lattice = Some(FluidLattice::new(&tank, dp, &water, &kept_off));
+        plan.curved = curved.iter().map(|s| s.expanded(clearance)).collect();
         let layers = layout.layers.min(MAX_LAYERS);
         if layers < layout.layers {
             plan.warnings.push(FillWarning::TooManyLayers { wanted: layout.layers, placed: layers });
@@ -107,10 +117,17 @@ impl FillPlan {
         for (i, body) in scene.bodies.iter().enumerate() {
             let id = BodyId(i);
             let shells = match &body.kind {
-                BodyKind::Tank => tank_shells(&whole, dp, &depths, 2.0 * scene.solver.smoothing_length + dp),
+                BodyKind::Tank => boxes(tank_shells(&whole, dp, &depths, 2.0 * scene.solver.smoothing_length + dp)),
                 BodyKind::Obstacle { shape } => {
-                    let shape = whole_solid(shape, planes, 1e-9 * dp);
-                    let shells = obstacle_shells(&shape, &whole.shape, dp, &depths);
+                    let shells: Vec<BodyLayer> = match shape {
+                        Solid::Box(shape) => {
+                            boxes(obstacle_shells(&whole_solid(shape, planes, 1e-9 * dp), &whole.shape, dp, &depths))
+                        }
+                        // A cylinder is written whole in a half scene too (its axis on the plane).
+                        Solid::Cylinder(c) => {
+                            cylinder_shells(c, &whole.shape, dp, &depths).into_iter().map(BodyLayer::Cylinder).collect()
+                        }
+                    };
                     if shells.len() < layers {
                         plan.warnings.push(FillWarning::ObstacleTooThin {
                             body: id,
@@ -121,17 +138,33 @@ impl FillPlan {
                     }
                     shells
                 }
-                BodyKind::Gate(gate) => gate_shells(gate, &whole.shape, dp, &depths),
+                BodyKind::Gate(gate) => boxes(gate_shells(gate, &whole.shape, dp, &depths)),
             };
-            let shells: Vec<LayerShell> = shells.into_iter().map(|s| within_reach(s, planes, reach)).collect();
+            let shells: Vec<BodyLayer> = shells.into_iter().map(|s| within_reach(s, planes, reach)).collect();
             // A 2D scene's walls are lines in the x-z plane: one sample across y, on no face.
             let shells = match scene.dimension.is_plane() {
-                true => shells.into_iter().map(LayerShell::in_plane).collect(),
+                true => shells.into_iter().map(BodyLayer::in_plane).collect(),
                 false => shells,
             };
             plan.bodies.push((id, shells));
         }
         plan
+    }
+
+    /// The points of `lattice` that the curved solids hold (each once), which `fill` leaves out.
+    fn curved_fluid(&self, lattice: &FluidLattice) -> u64 {
+        let Some(first) = self.curved.first() else { return 0 };
+        let region = self.curved.iter().fold(first.bounds(), |r, s| {
+            let b = s.bounds();
+            Aabb { min: r.min.inf(&b.min), max: r.max.sup(&b.max) }
+        });
+        // Visiting the points costs their number: past 5·10⁷ (a spacing no run would take, which
+        // the caller refuses) the solids' volume over the cell's stands for them.
+        if region.volume() / self.dp.powi(3) > 5e7 {
+            let volume: Real = self.curved.iter().map(Solid::volume).sum();
+            return (volume / self.dp.powi(3)).min(u64::MAX as Real) as u64;
+        }
+        lattice.count_within(&region, |p| self.curved.iter().any(|s| s.contains(p)))
     }
 
     fn report(self, fluid_count: usize, boundary_counts: Vec<BodyCount>) -> FillReport {
@@ -146,6 +179,10 @@ impl FillPlan {
             warnings: self.warnings,
         }
     }
+}
+
+fn boxes(shells: Vec<super::shell::LayerShell>) -> Vec<BodyLayer> {
+    shells.into_iter().map(BodyLayer::Box).collect()
 }
 
 /// The water boxes without their points nearer than `clearance` to a far face of the tank that

@@ -103,6 +103,31 @@ impl FluidLattice {
         });
     }
 
+    /// Number of fluid points in the closed box `region` for which `counts` holds, by visiting
+    /// them: the points a curved solid removes from the count, found near it alone.
+    pub(crate) fn count_within(&self, region: &Aabb, counts: impl Fn(&Vec3) -> bool) -> u64 {
+        let [ax, ay, az] = &self.axes;
+        let span = |a: &LatticeAxis, k: usize, r: &Run| {
+            let lo = a.first_at_or_above(region.min[k]).max(r.start);
+            let hi = a.first_at_or_above(region.max[k]).saturating_add(1).min(r.end);
+            lo..hi.max(lo)
+        };
+        let mut total = 0u64;
+        self.for_each_fluid_block(|[x, y, z]| {
+            for k in span(az, 2, z) {
+                for j in span(ay, 1, y) {
+                    for i in span(ax, 0, x) {
+                        let p = Vec3::new(ax.coord(i), ay.coord(j), az.coord(k));
+                        if region.contains_closed(&p, 0.0) && counts(&p) {
+                            total += 1;
+                        }
+                    }
+                }
+            }
+        });
+        total
+    }
+
     fn for_each_fluid_block(&self, mut visit: impl FnMut([&Run; 3])) {
         let [xs, ys, zs] = &self.runs;
         for z in zs {

@@ -1,9 +1,11 @@
 //! Particle storage and the filling of a scene with particles.
 
 mod axis_samples;
+mod cylinder_shell;
 mod fill;
 mod filled;
 mod lattice;
+mod layer;
 mod monotone;
 mod shell;
 mod symmetry_walls;

@@ -7,7 +7,7 @@
 use crate::math::{Aabb, Real};
 use crate::scene::{SymmetryPlane, Tank};
 
-use super::shell::LayerShell;
+use super::layer::BodyLayer;
 
 /// The whole tank: the half mirrored across each of its symmetry planes.
 pub(crate) fn whole_tank(tank: &Tank, planes: &[SymmetryPlane]) -> Tank {
@@ -28,7 +28,7 @@ pub(crate) fn whole_solid(shape: &Aabb, planes: &[SymmetryPlane], tol: Real) -> 
 }
 
 /// `shell` without its samples farther than `reach` beyond any plane.
-pub(crate) fn within_reach(shell: LayerShell, planes: &[SymmetryPlane], reach: Real) -> LayerShell {
+pub(crate) fn within_reach(shell: BodyLayer, planes: &[SymmetryPlane], reach: Real) -> BodyLayer {
     planes.iter().fold(shell, |s, p| {
         let limit = p.at - p.inward * reach;
         let (lo, hi) = if p.inward > 0.0 { (limit, Real::INFINITY) } else { (Real::NEG_INFINITY, limit) };

@@ -1,10 +1,11 @@
 //! Where each body's boundary layers lie: layer k sits `d_k = (first_layer_depth + k) dp` behind
 //! the wall surface, on the side away from the fluid.
 
-use crate::math::{Aabb, Real, Vec3};
+use crate::math::{Aabb, Cylinder, Real, Vec3};
 use crate::scene::{Gate, GateMotion, Tank};
 
 use super::axis_samples::AxisSamples;
+use super::cylinder_shell::CylinderShell;
 use super::shell::{LayerShell, NormalRule};
 
 /// The tank's layers: the surface of the tank grown by `d_k` on every present face. An open top
@@ -58,6 +59,18 @@ pub(crate) fn obstacle_shells(shape: &Aabb, tank: &Aabb, dp: Real, depths: &[Rea
         shells.push(LayerShell { layer, axes, normals: NormalRule::OutOfBox });
     }
     shells
+}
+
+/// A cylinder's layers: tubes `d_k` inside its curved side, with discs `d_k` inside each end
+/// that does not lie on a tank wall, clipped to the tank. Layers stop where the tube would be
+/// thinner than half a spacing, so fewer may come back.
+pub(crate) fn cylinder_shells(cylinder: &Cylinder, tank: &Aabb, dp: Real, depths: &[Real]) -> Vec<CylinderShell> {
+    let tol = 1e-9 * dp;
+    let a = cylinder.axis;
+    let (lo, hi) = cylinder.ends();
+    let caps = (lo > tank.min[a] + tol, hi < tank.max[a] - tol);
+    let keep = tank.expanded(tol);
+    layers(depths).map_while(|(layer, d)| CylinderShell::new(layer, cylinder, d, caps, dp, keep)).collect()
 }
 
 /// A gate's layers: plates normal to its axis at `position + layer_side d_k`, across the whole

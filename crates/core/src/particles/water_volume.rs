@@ -3,7 +3,7 @@
 //! The box faces cut space into cells, and every cell lies wholly inside or outside each box; so
 //! the volume of "in some water region, in no solid, inside the tank" is a sum of whole cells.
 
-use crate::math::{Aabb, Real, Vec3};
+use crate::math::{Aabb, Real, Solid, Vec3};
 
 /// Volume [m^3] of the union of `water` minus the union of `solids`, clipped to `tank`.
 pub fn exact_water_volume(tank: &Aabb, water: &[Aabb], solids: &[Aabb]) -> Real {
@@ -34,6 +34,39 @@ pub fn exact_water_volume(tank: &Aabb, water: &[Aabb], solids: &[Aabb]) -> Real 
     volume
 }
 
+/// Cells per axis of the sampling in [`curved_solids_water_volume`]: 128³ midpoints, a relative
+/// error of about 1/128 of the curved solids' wetted volume.
+const CURVED_SAMPLES: usize = 128;
+
+/// The volume [m^3] of the water of [`exact_water_volume`] that lies inside `curved` solids,
+/// by midpoint sampling of the box around them: the water at t = 0 is that volume less this.
+pub fn curved_solids_water_volume(tank: &Aabb, water: &[Aabb], solids: &[Aabb], curved: &[Solid]) -> Real {
+    let Some(region) = curved
+        .iter()
+        .filter_map(|s| s.bounds().intersection(tank))
+        .reduce(|r, b| Aabb { min: r.min.inf(&b.min), max: r.max.sup(&b.max) })
+    else {
+        return 0.0;
+    };
+    let n = CURVED_SAMPLES;
+    let cell = region.size() / n as Real;
+    let mut wet = 0usize;
+    for k in 0..n {
+        for j in 0..n {
+            for i in 0..n {
+                let p = region.min + Vec3::new(i as Real + 0.5, j as Real + 0.5, k as Real + 0.5).component_mul(&cell);
+                if curved.iter().any(|s| s.contains(&p))
+                    && water.iter().any(|w| w.contains_half_open(&p))
+                    && !solids.iter().any(|s| s.contains_half_open(&p))
+                {
+                    wet += 1;
+                }
+            }
+        }
+    }
+    wet as Real * cell.x * cell.y * cell.z
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,6 +82,16 @@ mod tests {
         let solid = cube([1.0, 0.0, 0.0], [1.2, 1.0, 1.0]);
         let v = exact_water_volume(&tank, &water, &[solid]);
         assert!((v - (1.5 - 0.2) * 0.5).abs() < 1e-12, "{v}");
+    }
+
+    #[test]
+    fn a_pile_standing_in_the_water_takes_its_wetted_volume_off() {
+        let tank = cube([0.0; 3], [2.0, 1.0, 1.0]);
+        let water = [cube([0.0; 3], [2.0, 1.0, 0.4])];
+        let pile = crate::math::Cylinder { axis: 2, base: Vec3::new(1.0, 0.5, 0.0), radius: 0.1, length: 1.0 };
+        let v = curved_solids_water_volume(&tank, &water, &[], &[Solid::Cylinder(pile)]);
+        let exact = std::f64::consts::PI * 0.01 * 0.4;
+        assert!((v / exact - 1.0).abs() < 0.01, "{v} against {exact}");
     }
 
     #[test]

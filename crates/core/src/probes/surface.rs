@@ -13,7 +13,7 @@
 //! from the beach and one under a deck measures up to the deck's underside. Where no water fills
 //! half a kernel at the stretch's foot the gauge is dry and reads the foot's height (the ground).
 
-use crate::math::{Aabb, Real};
+use crate::math::Real;
 use crate::scene::Scene;
 use crate::solver::StepView;
 
@@ -118,14 +118,11 @@ pub fn still_water_level(scene: &Scene) -> Real {
     scene.water.iter().map(|w| w.region.max.z).fold(scene.tank.shape.min.z, Real::max)
 }
 
-/// The solids that cover the vertical line through (x, y): the obstacles whose footprint holds
-/// it (gates move, so a gate is not taken as cutting the line).
-pub fn solids_over(scene: &Scene, x: Real, y: Real) -> Vec<(usize, Aabb)> {
-    scene
-        .obstacles()
-        .filter(|(_, o)| x > o.min.x && x < o.max.x && y > o.min.y && y < o.max.y)
-        .map(|(id, o)| (id.0, *o))
-        .collect()
+/// The solids that cover the vertical line through (x, y), with the stretch (low, high) of z
+/// each covers: the obstacles the line passes through (gates move, so a gate is not taken as
+/// cutting the line).
+pub fn solids_over(scene: &Scene, x: Real, y: Real) -> Vec<(usize, (Real, Real))> {
+    scene.obstacles().filter_map(|(id, o)| o.vertical_span(x, y).map(|span| (id.0, span))).collect()
 }
 
 /// The open stretch (from, to) of the line through (x, y) a gauge measures in: the line from
@@ -133,15 +130,15 @@ pub fn solids_over(scene: &Scene, x: Real, y: Real) -> Vec<(usize, Aabb)> {
 /// top rises above the still-water level; `None` when there is none.
 pub fn stretch_at(scene: &Scene, x: Real, y: Real) -> Option<(Real, Real)> {
     let tank = &scene.tank.shape;
-    let mut solids: Vec<Aabb> = solids_over(scene, x, y).into_iter().map(|(_, o)| o).collect();
-    solids.sort_by(|a, b| a.min.z.total_cmp(&b.min.z));
+    let mut solids: Vec<(Real, Real)> = solids_over(scene, x, y).into_iter().map(|(_, span)| span).collect();
+    solids.sort_by(|a, b| a.0.total_cmp(&b.0));
     let level = still_water_level(scene);
     let mut from = tank.min.z;
-    for solid in &solids {
-        if solid.min.z > from && solid.min.z > level {
-            return Some((from, solid.min.z));
+    for &(low, high) in &solids {
+        if low > from && low > level {
+            return Some((from, low));
         }
-        from = from.max(solid.max.z);
+        from = from.max(high);
     }
     (tank.max.z > from).then_some((from, tank.max.z))
 }

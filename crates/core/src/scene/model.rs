@@ -1,7 +1,7 @@
 //! The checked, typed scene: what the solver consumes. Every quantity is in SI units; every
 //! reference between entities is an index, never a name looked up later.
 
-use crate::math::{Aabb, Real, Vec3};
+use crate::math::{Aabb, Real, Solid, Vec3};
 
 pub use super::damping::DampingZone;
 pub use super::motion::{table_top_speed, BodyMotion};
@@ -145,9 +145,10 @@ pub struct Body {
 pub enum BodyKind {
     /// The tank: fluid inside, boundary layers outside its faces.
     Tank,
-    /// A box obstacle such as the column: fluid outside, boundary layers inside its faces.
+    /// An obstacle such as the column (a box) or a pile (a cylinder): fluid outside, boundary
+    /// layers inside its surface.
     Obstacle {
-        shape: Aabb,
+        shape: Solid,
     },
     Gate(Gate),
 }
@@ -212,6 +213,11 @@ pub struct SolverSettings {
     /// α of Monaghan's artificial viscosity in the momentum equation, δ-SPH's dissipation of
     /// the velocity beside the density diffusion (`artificial_viscosity`; 0, none, unless written).
     pub artificial_viscosity: Real,
+    /// α of the same term in the pairs of fluid and wall particles (`wall_artificial_viscosity`;
+    /// the fluid's α unless written): a wall friction, which slows the water's foot on the bed
+    /// and makes a dam-break front lean forward instead of meeting a column as a vertical face
+    /// (docs/validation/impact-peak.md).
+    pub wall_artificial_viscosity: Real,
     /// The time integrator (`integrator`; the seed's predictor–corrector unless written).
     pub integrator: Integrator,
     /// The form of the laminar viscous term (`viscous_term`; the seed's eq. (6) unless written).
@@ -568,7 +574,7 @@ impl Scene {
     }
 
     /// The obstacles, with their ids.
-    pub fn obstacles(&self) -> impl Iterator<Item = (BodyId, &Aabb)> {
+    pub fn obstacles(&self) -> impl Iterator<Item = (BodyId, &Solid)> {
         self.bodies.iter().enumerate().filter_map(|(i, b)| match &b.kind {
             BodyKind::Obstacle { shape } => Some((BodyId(i), shape)),
             _ => None,

@@ -219,6 +219,11 @@ impl<T: PairScalar> ArtificialViscosity<T> {
         ArtificialViscosity { coefficient: T::of(2.0 * ph.artificial_viscosity), eta2: T::of(ph.eta2) }
     }
 
+    /// The term of fluid–wall pairs, with the walls' α.
+    pub fn for_walls(ph: &Physics) -> Self {
+        ArtificialViscosity { coefficient: T::of(2.0 * ph.wall_artificial_viscosity), eta2: T::of(ph.eta2) }
+    }
+
     /// `pi` plus the pair's artificial viscosity.
     #[inline(always)]
     pub fn add(&self, pi: T, v_dot_r: T, rho_a: T, rho_b: T, r2: T) -> T {

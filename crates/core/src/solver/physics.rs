@@ -24,6 +24,8 @@ pub struct Physics {
     pub eta2: Real,
     /// α c0 h of Monaghan's artificial viscosity (0 without it, as in the seed's scheme).
     pub artificial_viscosity: Real,
+    /// α c0 h of the same term in fluid–wall pairs.
+    pub wall_artificial_viscosity: Real,
     pub viscosity: Real,
     pub dimension: u32,
 }
@@ -57,6 +59,7 @@ impl Physics {
             },
             eta2: 0.01 * h * h,
             artificial_viscosity: scene.solver.artificial_viscosity * scene.fluid.sound_speed * h,
+            wall_artificial_viscosity: scene.solver.wall_artificial_viscosity * scene.fluid.sound_speed * h,
             viscosity: mu,
             dimension,
         }

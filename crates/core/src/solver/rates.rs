@@ -177,7 +177,7 @@ fn chunk_wall_rates<K: SmoothingKernel>(
     let terms = PairTerms::<Real>::new(ph);
     let laminar = SceneLaminar::<Real>::new(ph);
     // Zero without density diffusion (the seed's scheme): `pi` is then untouched.
-    let artificial = ArtificialViscosity::<Real>::new(ph);
+    let artificial = ArtificialViscosity::<Real>::for_walls(ph);
     let b = inputs.boundary;
     let traits = inputs.wall_traits;
     let wall_reach = traits.force_range * kernel.h();

@@ -5,7 +5,7 @@ use super::ghost_nodes::ghost_offsets;
 use super::models::{EquationOfState, WallTraits};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
-use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
+use crate::math::{narrow, Real, Solid, Stored, StoredVec3, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
 use crate::scene::{BodyId, BodyKind, Scene, ViscousTerm};
 
@@ -142,14 +142,20 @@ pub fn initial_boundary(
 /// edge a vertex, so a particle flowing over the rim is pushed by its distance to the rim, not
 /// by its (vanishing) distance to the wall's plane: the face distance of eq. (9) goes to zero
 /// just above the rim, where S(q) is at its cap (10²⁴ for s = 8).
+///
+/// A cylinder's particles are faces, whatever their normal: a curved wall is, near each of its
+/// particles, the plane through it normal to its normal (its rims are not treated as edges).
 fn site_of(scene: &Scene, body: BodyId, p: &Vec3, n: &StoredVec3, ph: &Physics) -> WallSite {
+    if let BodyKind::Obstacle { shape: Solid::Cylinder(_) } = &scene.body(body).kind {
+        return WallSite::Face;
+    }
     let site = WallSite::from_normal(n);
     let tol = 1e-6 * ph.spacing;
     let tank_top = scene.tank.shape.max.z;
     let open = scene.tank.open_top;
     let top = match &scene.body(body).kind {
         BodyKind::Tank if open => Some(tank_top),
-        BodyKind::Obstacle { shape } if open && shape.max.z >= tank_top - tol => Some(shape.max.z),
+        BodyKind::Obstacle { shape } if open && shape.bounds().max.z >= tank_top - tol => Some(shape.bounds().max.z),
         // A gate plate's top is free unless it meets a closed lid.
         BodyKind::Gate(g) if g.top < tank_top - tol || open => Some(g.top),
         _ => None,

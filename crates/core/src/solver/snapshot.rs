@@ -105,7 +105,9 @@ impl Simulation {
         b.drho = d.stored()?;
         b.rest = rest_from_slot(&rest, &b.pos, rest_len, obstacles_move)?;
         same("wall densities", b.rho.len(), rho_len)?;
-        b.site = b.normal.iter().map(super::WallSite::from_normal).collect();
+        // The wall sites are the scene's geometry, set at the start (`setup::site_of`) for these
+        // same particles: kept, not read again from the normals, which cannot tell a rim's edge
+        // or a cylinder's face.
         self.time = d.f64()?;
         self.steps = d.u64()?;
         self.dt = d.f64()?;

@@ -4,7 +4,7 @@
 use super::context::Cx;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::{BodyKind, BoundaryLayout, DisplacementLaw, ProbeKind, Scene};
-use sphwave_core::math::Real;
+use sphwave_core::math::{Real, Solid};
 use sphwave_core::probes::{solids_over, still_water_level, stretch_at};
 
 /// Spans of the entities, in the scene's order, to point the findings at.
@@ -72,14 +72,16 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
             );
         }
     }
-    let solids: Vec<(usize, sphwave_core::math::Aabb)> = scene
+    let solids: Vec<(usize, Solid)> = scene
         .bodies
         .iter()
         .enumerate()
         .filter_map(|(i, b)| match &b.kind {
-            // A moving obstacle takes every place of its stroke.
-            BodyKind::Obstacle { shape } => Some((i, b.motion.as_ref().map_or(*shape, |m| m.swept(shape)))),
-            BodyKind::Gate(g) => g.solid(&tank, dp, layout).map(|s| (i, s)),
+            // A moving obstacle takes every place of its stroke (its box's, for a cylinder).
+            BodyKind::Obstacle { shape } => {
+                Some((i, b.motion.as_ref().map_or(*shape, |m| Solid::Box(m.swept(&shape.bounds())))))
+            }
+            BodyKind::Gate(g) => g.solid(&tank, dp, layout).map(|s| (i, Solid::Box(s))),
             BodyKind::Tank => None,
         })
         .collect();
@@ -90,11 +92,11 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
     let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
     for (n, &(i, shape)) in solids.iter().enumerate() {
         let name = &scene.bodies[i].name;
-        if !whole.contains_box(&shape, TOL) {
+        if !whole.contains_box(&shape.bounds(), TOL) {
             let message = format!("`{name}` reaches outside the tank{}", stroke(i));
             cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], message);
         }
-        let thickness = thinnest_side(scene, &shape);
+        let thickness = thinnest_side(scene, &shape.bounds());
         if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && fewer_spacings_than(thickness, 2.0, dp) {
             cx.warn(
                 DiagnosticKind::TooCoarse,
@@ -107,7 +109,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
             );
         }
         for &(j, other) in &solids[..n] {
-            if shape.intersection(&other).is_some() {
+            if shape.overlaps(&other) {
                 cx.diags.push(
                     Diagnostic::error(
                         DiagnosticKind::Overlap,
@@ -125,11 +127,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
     }
     for (i, p) in scene.probes.iter().enumerate() {
         // The obstacle a point lies in (its body index), if any.
-        let solid_at = |at: &sphwave_core::math::Vec3| {
-            scene.obstacles().find(|(_, o)| {
-                at.x > o.min.x && at.x < o.max.x && at.y > o.min.y && at.y < o.max.y && at.z > o.min.z && at.z < o.max.z
-            })
-        };
+        let solid_at = |at: &sphwave_core::math::Vec3| scene.obstacles().find(|(_, o)| o.inside_by(at, 0.0));
         let obstacle_name = |id: usize| scene.bodies[id].name.clone();
         match &p.kind {
             ProbeKind::Velocity { at } | ProbeKind::Pressure { at, .. } => {

@@ -33,6 +33,9 @@ pub struct Manifest {
     /// α of the artificial viscosity, when the scheme has one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub artificial_viscosity: Option<Real>,
+    /// α of the artificial viscosity in fluid–wall pairs, when it differs from the fluid's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wall_artificial_viscosity: Option<Real>,
     /// The integrator (`predictor_corrector`, `symplectic`); the seed's before the choice existed.
     #[serde(default = "seed_integrator")]
     pub integrator: String,
@@ -176,6 +179,8 @@ impl Manifest {
             density_diffusion: scene.solver.diffusion.word().to_string(),
             diffusion_delta: scene.solver.diffusion.delta(),
             artificial_viscosity: Some(scene.solver.artificial_viscosity).filter(|&alpha| alpha > 0.0),
+            wall_artificial_viscosity: Some(scene.solver.wall_artificial_viscosity)
+                .filter(|&alpha| alpha != scene.solver.artificial_viscosity),
             integrator: scene.solver.integrator.word().to_string(),
             viscous_term: scene.solver.viscous_term.word().to_string(),
             sound_speed_m_per_s: scene.fluid.sound_speed,

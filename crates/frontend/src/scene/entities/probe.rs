@@ -100,7 +100,7 @@ fn on_face(
         }
     };
     let body = body_named(cx, on, bodies)?;
-    let BodyKind::Obstacle { shape } = &bodies[body.0].kind else {
+    let BodyKind::Obstacle { shape: solid } = &bodies[body.0].kind else {
         return cx.fail(
             Diagnostic::error(
                 DiagnosticKind::InvalidValue,
@@ -108,6 +108,16 @@ fn on_face(
                 format!("`{}` is not an obstacle: `on` places a probe on an obstacle's face", bodies[body.0].name),
             )
             .with_hint("on the tank's walls or a gate, give the point with `at` alone"),
+        );
+    };
+    let Some(shape) = solid.as_box() else {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                on.span,
+                format!("`{}` is a {}: `on` places a probe on a box's face", bodies[body.0].name, solid.kind()),
+            )
+            .with_hint("give the point in the water beside the surface with `at` alone"),
         );
     };
     if bodies[body.0].motion.is_some() {

@@ -11,8 +11,16 @@ use crate::scene::{DensityDiffusion, Integrator, KernelChoice, ViscousTerm};
 use sphwave_core::units::Dim;
 
 /// The keys of `solver { ... }` this file reads.
-pub const SCHEME_KEYS: [&str; 7] =
-    ["scheme", "kernel", "density_diffusion", "delta", "artificial_viscosity", "integrator", "viscous_term"];
+pub const SCHEME_KEYS: [&str; 8] = [
+    "scheme",
+    "kernel",
+    "density_diffusion",
+    "delta",
+    "artificial_viscosity",
+    "wall_artificial_viscosity",
+    "integrator",
+    "viscous_term",
+];
 
 /// What a scene's step is made of, besides its boundary model.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +29,8 @@ pub struct SchemeChoices {
     pub diffusion: DensityDiffusion,
     /// α of Monaghan's artificial viscosity (0: none).
     pub artificial_viscosity: f64,
+    /// α in the fluid–wall pairs (the fluid's unless written).
+    pub wall_artificial_viscosity: f64,
     pub integrator: Integrator,
     pub viscous_term: ViscousTerm,
 }
@@ -34,6 +44,7 @@ const PRESETS: [(&str, SchemeChoices); 2] = [
             kernel: KernelChoice::CubicSpline,
             diffusion: DensityDiffusion::None,
             artificial_viscosity: 0.0,
+            wall_artificial_viscosity: 0.0,
             integrator: Integrator::PredictorCorrector,
             viscous_term: ViscousTerm::Cleary,
         },
@@ -46,6 +57,7 @@ const PRESETS: [(&str, SchemeChoices); 2] = [
             kernel: KernelChoice::WendlandC2,
             diffusion: DensityDiffusion::Fourtakas { delta: DensityDiffusion::USUAL_DELTA },
             artificial_viscosity: 0.0,
+            wall_artificial_viscosity: 0.0,
             integrator: Integrator::Symplectic,
             // Not yet Morris's (better calibrated: `tests/poiseuille.rs`): the committed
             // delta_sph reports were run with the seed's term.
@@ -115,7 +127,7 @@ pub fn lower_scheme(cx: &mut Cx, f: &Fields) -> Option<SchemeChoices> {
         ok = false;
     }
     if let Some(v) = f.get("artificial_viscosity") {
-        match lower_alpha(cx, v) {
+        match lower_alpha(cx, v, "artificial_viscosity") {
             Some(alpha) if alpha > 0.0 && choices.diffusion == DensityDiffusion::None => {
                 cx.fail::<()>(
                     Diagnostic::error(
@@ -128,7 +140,28 @@ pub fn lower_scheme(cx: &mut Cx, f: &Fields) -> Option<SchemeChoices> {
                 );
                 ok = false;
             }
-            Some(alpha) => choices.artificial_viscosity = alpha,
+            Some(alpha) => {
+                choices.artificial_viscosity = alpha;
+                choices.wall_artificial_viscosity = alpha;
+            }
+            None => ok = false,
+        }
+    }
+    if let Some(v) = f.get("wall_artificial_viscosity") {
+        match lower_alpha(cx, v, "wall_artificial_viscosity") {
+            Some(alpha) if alpha > 0.0 && choices.diffusion == DensityDiffusion::None => {
+                cx.fail::<()>(
+                    Diagnostic::error(
+                        DiagnosticKind::InvalidValue,
+                        v.span,
+                        "`wall_artificial_viscosity` belongs to δ-SPH's artificial viscosity, which this scheme \
+                         does not have (no density diffusion)",
+                    )
+                    .with_hint("add `density_diffusion = fourtakas` (or write `scheme = delta_sph`)"),
+                );
+                ok = false;
+            }
+            Some(alpha) => choices.wall_artificial_viscosity = alpha,
             None => ok = false,
         }
     }
@@ -158,16 +191,12 @@ fn warn_undamped(cx: &mut Cx, f: &Fields) {
 
 /// α: a plain number in [0, 1]. δ-SPH codes use 0.01–0.1 (Marrone et al. 2011: 0.01–0.05;
 /// DualSPHysics's dam breaks: 0.01–0.1); past 1 it is a viscosity no water has.
-fn lower_alpha(cx: &mut Cx, v: &Value) -> Option<f64> {
-    let alpha = cx.quantity(v, "artificial_viscosity", Dim::NONE)?;
+fn lower_alpha(cx: &mut Cx, v: &Value, key: &str) -> Option<f64> {
+    let alpha = cx.quantity(v, key, Dim::NONE)?;
     if !(0.0..=1.0).contains(&alpha) {
         return cx.fail(
-            Diagnostic::error(
-                DiagnosticKind::InvalidValue,
-                v.span,
-                format!("`artificial_viscosity` = {alpha} is not from 0 to 1"),
-            )
-            .with_hint("δ-SPH uses α from 0.01 to 0.1 (write `artificial_viscosity = 0.01`)"),
+            Diagnostic::error(DiagnosticKind::InvalidValue, v.span, format!("`{key}` = {alpha} is not from 0 to 1"))
+                .with_hint(format!("δ-SPH uses α from 0.01 to 0.1 (write `{key} = 0.01`)")),
         );
     }
     Some(alpha)

@@ -61,6 +61,7 @@ pub fn lower_solver(cx: &mut Cx, e: &Entity) -> Option<(SolverSettings, Span)> {
         kernel: scheme?.kernel,
         diffusion: scheme?.diffusion,
         artificial_viscosity: scheme?.artificial_viscosity,
+        wall_artificial_viscosity: scheme?.wall_artificial_viscosity,
         integrator: scheme?.integrator,
         viscous_term: scheme?.viscous_term,
         cfl: cfl?,

@@ -1,11 +1,11 @@
 //! The solids and the probe points as VTK PolyData: the tank's faces (the open top left out) and
-//! each fixed obstacle's six faces, written once when the run starts; each moving gate's plate at
+//! each fixed obstacle's faces (a box's six, a cylinder's facets and ends), written once when the run starts; each moving gate's plate at
 //! its current lift and each moving obstacle's faces where it stands, written with every frame;
 //! each polygon carrying the index of its body; and the points where probes sample.
 
 use vtkio::model::{Attribute, Attributes, ByteOrder, DataSet, PolyDataPiece, Version, VertexNumbers, Vtk};
 
-use sphwave_core::math::{Aabb, Vec3};
+use sphwave_core::math::{Aabb, Cylinder, Solid, Vec3};
 use sphwave_core::probes::SurfaceGauge;
 use sphwave_frontend::scene::{BodyKind, Gate, GateMotion, ProbeKind, Scene};
 
@@ -34,7 +34,7 @@ pub fn solid_surfaces(scene: &Scene) -> Vtk {
     for (index, body) in scene.bodies.iter().enumerate() {
         match &body.kind {
             BodyKind::Tank => box_faces(&mut s, &scene.tank.shape, index, scene.tank.open_top),
-            BodyKind::Obstacle { shape } if body.motion.is_none() => box_faces(&mut s, shape, index, false),
+            BodyKind::Obstacle { shape } if body.motion.is_none() => solid_faces(&mut s, shape, index),
             BodyKind::Obstacle { .. } => {}
             BodyKind::Gate(_) => {}
         }
@@ -56,7 +56,7 @@ pub fn moving_surfaces(scene: &Scene, lifts: &[(usize, f64)], offsets: &[(usize,
             continue;
         }
         let d = offsets.iter().find(|(b, _)| *b == index).map_or(Vec3::zeros(), |(_, d)| *d);
-        box_faces(&mut s, &Aabb { min: shape.min + d, max: shape.max + d }, index, false);
+        solid_faces(&mut s, &shape.translated(&d), index);
     }
     (!s.polygons.is_empty()).then(|| surfaces_data(s))
 }
@@ -103,6 +103,41 @@ pub fn probe_points(scene: &Scene) -> Option<Vtk> {
         },
         ..Default::default()
     }))
+}
+
+fn solid_faces(s: &mut Surfaces, solid: &Solid, body: usize) {
+    match solid {
+        Solid::Box(b) => box_faces(s, b, body, false),
+        Solid::Cylinder(c) => cylinder_faces(s, c, body),
+    }
+}
+
+/// Facets of a cylinder drawn in ParaView: 64 around (a chord error of 0.12 % of the radius).
+const CYLINDER_FACETS: usize = 64;
+
+/// A cylinder's curved side as quads and its two ends as polygons.
+fn cylinder_faces(s: &mut Surfaces, c: &Cylinder, body: usize) {
+    let [u, v] = c.across();
+    let (lo, hi) = c.ends();
+    let rim = |along: f64| -> Vec<Vec3> {
+        (0..CYLINDER_FACETS)
+            .map(|i| {
+                let (sin, cos) = (std::f64::consts::TAU * i as f64 / CYLINDER_FACETS as f64).sin_cos();
+                let mut p = c.base;
+                p[c.axis] = along;
+                p[u] += c.radius * cos;
+                p[v] += c.radius * sin;
+                p
+            })
+            .collect()
+    };
+    let (low, high) = (rim(lo), rim(hi));
+    for i in 0..CYLINDER_FACETS {
+        let j = (i + 1) % CYLINDER_FACETS;
+        s.push(&[low[i], low[j], high[j], high[i]], body);
+    }
+    s.push(&low, body);
+    s.push(&high, body);
 }
 
 /// The six faces of `b` (five without the top), as quads.

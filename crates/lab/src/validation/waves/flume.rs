@@ -54,6 +54,7 @@ impl Flume {
         let BodyKind::Obstacle { shape } = body.kind else {
             return Err(format!("wave maker `{}` is not an obstacle", body.name));
         };
+        let shape = shape.bounds();
         let sign = direction.x.signum();
         let tank = scene.tank.shape;
         let (paddle_face, wall) = if sign > 0.0 { (shape.max.x, tank.max.x) } else { (shape.min.x, tank.min.x) };

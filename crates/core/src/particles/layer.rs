@@ -1,0 +1,54 @@
+//! One layer of one body's boundary particles, whatever the body's shape: the shell of a box
+//! (the tank, a box obstacle, a gate plate) or the tube and discs of a cylinder.
+
+use crate::math::{Real, Vec3};
+
+use super::cylinder_shell::CylinderShell;
+use super::shell::LayerShell;
+
+#[derive(Debug, Clone)]
+pub(crate) enum BodyLayer {
+    Box(LayerShell),
+    Cylinder(CylinderShell),
+}
+
+impl BodyLayer {
+    /// The layer's tag: 0 for the one nearest the wall surface.
+    pub(crate) fn layer(&self) -> u8 {
+        match self {
+            BodyLayer::Box(s) => s.layer,
+            BodyLayer::Cylinder(s) => s.layer,
+        }
+    }
+
+    pub(crate) fn count(&self) -> u64 {
+        match self {
+            BodyLayer::Box(s) => s.count(),
+            BodyLayer::Cylinder(s) => s.count(),
+        }
+    }
+
+    /// Calls `emit(position, unit normal)` for every point of the layer.
+    pub(crate) fn for_each(&self, emit: impl FnMut(Vec3, Vec3)) {
+        match self {
+            BodyLayer::Box(s) => s.for_each(emit),
+            BodyLayer::Cylinder(s) => s.for_each(emit),
+        }
+    }
+
+    /// The same layer for a 2D scene: its points in the plane y = 0.
+    pub(crate) fn in_plane(self) -> Self {
+        match self {
+            BodyLayer::Box(s) => BodyLayer::Box(s.in_plane()),
+            BodyLayer::Cylinder(s) => BodyLayer::Cylinder(s.in_plane()),
+        }
+    }
+
+    /// The same layer without its points outside `[min, max]` along `axis`.
+    pub(crate) fn clipped_along(self, axis: usize, min: Real, max: Real) -> Self {
+        match self {
+            BodyLayer::Box(s) => BodyLayer::Box(s.clipped_along(axis, min, max)),
+            BodyLayer::Cylinder(s) => BodyLayer::Cylinder(s.clipped_along(axis, min, max)),
+        }
+    }
+}
