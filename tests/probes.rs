@@ -259,7 +259,11 @@ fn solids_under_and_over_the_gauge_bound_what_it_measures() {
         });
         for (k, &(bottom, top)) in solids.iter().enumerate() {
             let shape = Aabb::new(Vec3::new(0.02, 0.02, bottom), Vec3::new(0.08, 0.08, top));
-            s.bodies.push(Body { name: format!("solid{k}"), kind: BodyKind::Obstacle { shape }, motion: None });
+            s.bodies.push(Body {
+                name: format!("solid{k}"),
+                kind: BodyKind::Obstacle { shape: sphwave::math::Solid::Box(shape) },
+                motion: None,
+            });
         }
         s
     };

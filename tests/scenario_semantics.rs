@@ -199,7 +199,7 @@ fn arithmetic_in_values_is_evaluated_with_its_units() {
         let scene = checked.scene.unwrap_or_else(|| panic!("{text}: {:?}", checked.diagnostics));
         let column = scene.bodies.iter().find(|b| b.name == "column").unwrap();
         match &column.kind {
-            sphwave::scene::BodyKind::Obstacle { shape } => *shape,
+            sphwave::scene::BodyKind::Obstacle { shape } => shape.bounds(),
             other => panic!("{other:?}"),
         }
     };
@@ -715,4 +715,46 @@ fn a_damping_zone_is_read_and_checked() {
     let got = findings_with_hints(&outside);
     let (line, col) = position_of(&outside, "2 m }");
     assert!(got.iter().any(|(k, l, c, ..)| *k == K::OutsideTank && *l == line && *c == col), "{got:?}");
+}
+
+/// Issue 18: a cylinder obstacle. A pile beside the column is valid; an unknown shape, a shape
+/// written beside a box corner, and a point probe inside the pile are refused where written,
+/// the probe's error naming the pile; a pile touching the column is an overlap.
+#[test]
+fn a_cylinder_pile_is_checked_like_a_box() {
+    let with = |obstacle: &str| BASE.replacen("water reservoir {", &format!("{obstacle}\n\nwater reservoir {{"), 1);
+    let pile =
+        "obstacle pile {\n  shape = cylinder { axis = z  base = (1.3, 0.3, 0) m  radius = 5 cm  length = 0.75 m }\n}";
+    let got = findings(&with(pile), &options());
+    assert!(got.iter().all(|f| f.3 == Severity::Warning), "{got:?}");
+
+    let text = with(&pile.replace("cylinder {", "cylindre {"));
+    let (line, col) = position_of(&text, "cylindre");
+    let got = findings_with_hints(&text);
+    let error = got.iter().find(|f| f.3 == Severity::Error).expect("refused");
+    assert_eq!((error.0, error.1, error.2), (K::InvalidValue, line, col), "{error:?}");
+    assert!(error.5.iter().any(|h| h.contains("cylinder")), "{error:?}");
+
+    let text = with(&pile.replace("  shape", "  min = (1.2, 0.2, 0) m\n  shape"));
+    let (line, col) = position_of(&text, "(1.2, 0.2, 0) m");
+    let got = findings(&text, &options());
+    assert!(
+        got.iter().any(|&(k, l, c, s)| k == K::InvalidValue && (l, c) == (line, col) && s == Severity::Error),
+        "{got:?}"
+    );
+
+    let probe = "probe pressure in_pile {\n  at = (1.31, 0.3, 0.1) m\n  every = 1 ms\n}";
+    let text = with(&format!("{pile}\n\n{probe}"));
+    let got = findings_with_hints(&text);
+    let error = got.iter().find(|f| f.0 == K::ProbeOutside && f.3 == Severity::Error).expect("refused");
+    assert!(error.4.contains("`pile`"), "{error:?}");
+
+    // Its circle reaches the column's face at x = 1.02 from x = 1.06 - 0.05.
+    let touching = pile.replace("(1.3, 0.3, 0)", "(1.06, 0.3, 0)");
+    let got = findings(&with(&touching), &options());
+    assert!(got.iter().any(|f| f.0 == K::Overlap && f.3 == Severity::Error), "{got:?}");
+    // Beside the column's corner, clear of it though the boxes overlap.
+    let corner = pile.replace("(1.3, 0.3, 0)", "(1.06, 0.41, 0)");
+    let got = findings(&with(&corner), &options());
+    assert!(got.iter().all(|f| f.3 == Severity::Warning), "{got:?}");
 }

@@ -116,8 +116,8 @@ mod tests {
             tank: Aabb::new(Vec3::zeros(), Vec3::new(1.0, 0.5, 0.5)),
             tank_body: 0,
             open_top,
-            obstacles: vec![(1, column)],
-            rest: vec![column],
+            obstacles: vec![(1, Solid::Box(column))],
+            rest: vec![Solid::Box(column)],
             depth: 0.005,
         }
     }
