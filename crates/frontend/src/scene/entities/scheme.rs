@@ -126,40 +126,27 @@ pub fn lower_scheme(cx: &mut Cx, f: &Fields) -> Option<SchemeChoices> {
         );
         ok = false;
     }
-    if let Some(v) = f.get("artificial_viscosity") {
-        match lower_alpha(cx, v, "artificial_viscosity") {
+    // The fluid's α is the walls' too unless `wall_artificial_viscosity` is written.
+    for key in ["artificial_viscosity", "wall_artificial_viscosity"] {
+        let Some(v) = f.get(key) else { continue };
+        match lower_alpha(cx, v, key) {
             Some(alpha) if alpha > 0.0 && choices.diffusion == DensityDiffusion::None => {
                 cx.fail::<()>(
                     Diagnostic::error(
                         DiagnosticKind::InvalidValue,
                         v.span,
-                        "`artificial_viscosity` is the momentum half of δ-SPH, which this scheme does not have \
-                         (no density diffusion)",
+                        format!(
+                            "`{key}` belongs to the momentum half of δ-SPH, which this scheme does not have \
+                             (no density diffusion)"
+                        ),
                     )
                     .with_hint("add `density_diffusion = fourtakas` (or write `scheme = delta_sph`)"),
                 );
                 ok = false;
             }
-            Some(alpha) => {
+            Some(alpha) if key == "artificial_viscosity" => {
                 choices.artificial_viscosity = alpha;
                 choices.wall_artificial_viscosity = alpha;
-            }
-            None => ok = false,
-        }
-    }
-    if let Some(v) = f.get("wall_artificial_viscosity") {
-        match lower_alpha(cx, v, "wall_artificial_viscosity") {
-            Some(alpha) if alpha > 0.0 && choices.diffusion == DensityDiffusion::None => {
-                cx.fail::<()>(
-                    Diagnostic::error(
-                        DiagnosticKind::InvalidValue,
-                        v.span,
-                        "`wall_artificial_viscosity` belongs to δ-SPH's artificial viscosity, which this scheme \
-                         does not have (no density diffusion)",
-                    )
-                    .with_hint("add `density_diffusion = fourtakas` (or write `scheme = delta_sph`)"),
-                );
-                ok = false;
             }
             Some(alpha) => choices.wall_artificial_viscosity = alpha,
             None => ok = false,
