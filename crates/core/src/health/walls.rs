@@ -29,11 +29,11 @@ impl WallSurfaces {
             .iter()
             .enumerate()
             .filter_map(|(i, b)| match &b.kind {
-                BodyKind::Obstacle { shape } => Some((i as u32, *shape)),
+                BodyKind::Obstacle { shape } => Some((i as u32, shape.clone())),
                 _ => None,
             })
             .collect();
-        let rest = obstacles.iter().map(|(_, b)| *b).collect();
+        let rest = obstacles.iter().map(|(_, b)| b.clone()).collect();
         WallSurfaces {
             rest,
             tank: scene.tank.shape,
@@ -85,7 +85,7 @@ pub fn nearest_body(
         let shape = match &body.kind {
             BodyKind::Obstacle { shape } => match offsets.iter().find(|(b, _)| *b == i) {
                 Some(&(_, d)) => shape.translated(&d),
-                None => *shape,
+                None => shape.clone(),
             },
             BodyKind::Gate(g) => {
                 let Some(lift) = gate_lifts.iter().find(|(b, _)| *b == i).map(|g| g.1) else { continue };

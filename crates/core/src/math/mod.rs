@@ -35,5 +35,8 @@ mod aabb;
 pub use aabb::Aabb;
 mod cylinder;
 pub use cylinder::Cylinder;
+mod prism;
+pub(crate) use prism::{length as length2, nearest_on_segment, sub as sub2};
+pub use prism::{Prism, PrismError};
 mod solid;
 pub use solid::Solid;

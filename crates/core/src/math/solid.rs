@@ -1,13 +1,14 @@
-//! The shape of an obstacle: a box or a cylinder, and the queries every layer asks of it
+//! The shape of an obstacle: a box, a cylinder or a prism (an extruded polygon), and the queries every layer asks of it
 //! whatever its shape (its bounds, inside or not, how far, moved), so that only the code that
 //! lays particles on a surface has to know which shape it is.
 
-use super::{Aabb, Cylinder, Real, Vec3};
+use super::{Aabb, Cylinder, Prism, Real, Vec3};
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Solid {
     Box(Aabb),
     Cylinder(Cylinder),
+    Prism(Prism),
 }
 
 impl Solid {
@@ -16,6 +17,7 @@ impl Solid {
         match self {
             Solid::Box(b) => *b,
             Solid::Cylinder(c) => c.bounds(),
+            Solid::Prism(p) => p.bounds(),
         }
     }
 
@@ -23,7 +25,7 @@ impl Solid {
     pub fn as_box(&self) -> Option<&Aabb> {
         match self {
             Solid::Box(b) => Some(b),
-            Solid::Cylinder(_) => None,
+            Solid::Cylinder(_) | Solid::Prism(_) => None,
         }
     }
 
@@ -32,6 +34,7 @@ impl Solid {
         match self {
             Solid::Box(_) => "box",
             Solid::Cylinder(_) => "cylinder",
+            Solid::Prism(_) => "polygon",
         }
     }
 
@@ -39,6 +42,7 @@ impl Solid {
         match self {
             Solid::Box(b) => b.volume(),
             Solid::Cylinder(c) => c.volume(),
+            Solid::Prism(p) => p.volume(),
         }
     }
 
@@ -47,6 +51,7 @@ impl Solid {
         match self {
             Solid::Box(b) => Solid::Box(Aabb { min: b.min + d, max: b.max + d }),
             Solid::Cylinder(c) => Solid::Cylinder(c.translated(d)),
+            Solid::Prism(p) => Solid::Prism(p.translated(d)),
         }
     }
 
@@ -55,15 +60,17 @@ impl Solid {
         match self {
             Solid::Box(b) => Solid::Box(b.expanded(d)),
             Solid::Cylinder(c) => Solid::Cylinder(c.expanded(d)),
+            Solid::Prism(p) => Solid::Prism(p.expanded(d)),
         }
     }
 
     /// True when `p` lies inside (half-open: a box's high faces and a cylinder's high end are
-    /// outside).
+    /// outside; a point on a prism's side is outside).
     pub fn contains(&self, p: &Vec3) -> bool {
         match self {
             Solid::Box(b) => b.contains_half_open(p),
             Solid::Cylinder(c) => c.contains(p),
+            Solid::Prism(s) => s.contains(p),
         }
     }
 
@@ -72,6 +79,7 @@ impl Solid {
         match self {
             Solid::Box(b) => (0..3).all(|i| p[i] > b.min[i] + d && p[i] < b.max[i] - d),
             Solid::Cylinder(c) => c.inside_by(p, d),
+            Solid::Prism(s) => s.inside_by(p, d),
         }
     }
 
@@ -81,16 +89,18 @@ impl Solid {
         match self {
             Solid::Box(o) => (x > o.min.x && x < o.max.x && y > o.min.y && y < o.max.y).then_some((o.min.z, o.max.z)),
             Solid::Cylinder(c) => c.vertical_span(x, y),
+            Solid::Prism(p) => p.vertical_span(x, y),
         }
     }
 
     /// Whether two solids share a volume (touching faces do not). Exact for boxes and for
     /// cylinders against boxes and parallel cylinders; two crossing cylinders are taken to
-    /// overlap where their boxes do.
+    /// overlap where their boxes do; a prism against any solid is judged on a 24³ sample of
+    /// the boxes' common part (a shared volume thinner than 1/24 of it may pass unseen).
     pub fn overlaps(&self, other: &Solid) -> bool {
-        if self.bounds().intersection(&other.bounds()).is_none() {
+        let Some(common) = self.bounds().intersection(&other.bounds()) else {
             return false;
-        }
+        };
         match (self, other) {
             (Solid::Box(_), Solid::Box(_)) => true,
             (Solid::Cylinder(c), Solid::Box(b)) | (Solid::Box(b), Solid::Cylinder(c)) => {
@@ -102,6 +112,35 @@ impl Solid {
                 a.from_axis(&b.base).norm() < a.radius + b.radius
             }
             (Solid::Cylinder(_), Solid::Cylinder(_)) => true,
+            (Solid::Prism(_), _) | (_, Solid::Prism(_)) => {
+                const N: usize = 24;
+                let cell = common.size() / N as Real;
+                (0..N * N * N).any(|i| {
+                    let at = Vec3::new((i % N) as Real, ((i / N) % N) as Real, (i / (N * N)) as Real);
+                    let p = common.min + (at + Vec3::repeat(0.5)).component_mul(&cell);
+                    self.contains(&p) && other.contains(&p)
+                })
+            }
+        }
+    }
+
+    /// The point of the surface nearest to `p`, for a point inside or on the surface (a boundary
+    /// particle): an mDBC ghost node mirrors the particle through it. A box's is its nearest
+    /// face's; a cylinder's the side's or an end's; a prism's the outline's at `p`'s y.
+    pub fn nearest_surface_point(&self, p: &Vec3, tolerance: Real) -> Vec3 {
+        match self {
+            Solid::Box(b) => {
+                let gaps = [0, 1, 2].map(|k| [(p[k] - b.min[k]).abs(), (b.max[k] - p[k]).abs()]);
+                let (k, side) = (0..6)
+                    .map(|i| (i / 2, i % 2))
+                    .min_by(|x, y| gaps[x.0][x.1].total_cmp(&gaps[y.0][y.1]))
+                    .unwrap_or((0, 0));
+                let mut q = *p;
+                q[k] = if side == 0 { b.min[k] } else { b.max[k] };
+                q
+            }
+            Solid::Cylinder(c) => c.nearest_surface_point_from_inside(p, tolerance),
+            Solid::Prism(s) => s.nearest_surface_point(p),
         }
     }
 
@@ -110,6 +149,7 @@ impl Solid {
         match self {
             Solid::Box(b) => Vec3::from_fn(|k, _| (b.min[k] - p[k]).max(p[k] - b.max[k]).max(0.0)).norm(),
             Solid::Cylinder(c) => c.distance_outside(p),
+            Solid::Prism(s) => s.distance_outside(p),
         }
     }
 }

@@ -7,7 +7,7 @@ use super::filled::{BodyCount, FillReport, FillWarning, FilledParticles};
 use super::lattice::FluidLattice;
 use super::layer::BodyLayer;
 use super::symmetry_walls::{whole_solid, whole_tank, within_reach};
-use super::wall_shells::{cylinder_shells, gate_shells, obstacle_shells, tank_shells};
+use super::wall_shells::{cylinder_shells, gate_shells, obstacle_shells, prism_shells, tank_shells};
 use super::water_volume::{curved_solids_water_volume, exact_water_volume};
 
 /// A layer tag is a `u8`.
@@ -86,7 +86,7 @@ impl FillPlan {
             // A gate normal to z is not one the model describes; `gate_shells` skips it too.
             .chain(scene.gates().filter(|(_, g)| g.axis <= 1).filter_map(|(_, g)| g.solid(&tank, dp, layout)))
             .collect();
-        let curved: Vec<Solid> = scene.obstacles().map(|(_, s)| *s).filter(|s| s.as_box().is_none()).collect();
+        let curved: Vec<Solid> = scene.obstacles().map(|(_, s)| s.clone()).filter(|s| s.as_box().is_none()).collect();
         let mut plan = FillPlan {
             dp,
             water_volume: exact_water_volume(&tank, &water, &solids)
@@ -126,6 +126,9 @@ impl FillPlan {
                         // A cylinder is written whole in a half scene too (its axis on the plane).
                         Solid::Cylinder(c) => {
                             cylinder_shells(c, &whole.shape, dp, &depths).into_iter().map(BodyLayer::Cylinder).collect()
+                        }
+                        Solid::Prism(p) => {
+                            prism_shells(p, &whole.shape, dp, &depths).into_iter().map(BodyLayer::Prism).collect()
                         }
                     };
                     if shells.len() < layers {

@@ -1,15 +1,18 @@
 //! One layer of one body's boundary particles, whatever the body's shape: the shell of a box
-//! (the tank, a box obstacle, a gate plate) or the tube and discs of a cylinder.
+//! (the tank, a box obstacle, a gate plate), the tube and discs of a cylinder, or a prism's
+//! outline moved in.
 
 use crate::math::{Real, Vec3};
 
 use super::cylinder_shell::CylinderShell;
+use super::prism_shell::PrismShell;
 use super::shell::LayerShell;
 
 #[derive(Debug, Clone)]
 pub(crate) enum BodyLayer {
     Box(LayerShell),
     Cylinder(CylinderShell),
+    Prism(PrismShell),
 }
 
 impl BodyLayer {
@@ -18,6 +21,7 @@ impl BodyLayer {
         match self {
             BodyLayer::Box(s) => s.layer,
             BodyLayer::Cylinder(s) => s.layer,
+            BodyLayer::Prism(s) => s.layer,
         }
     }
 
@@ -25,6 +29,7 @@ impl BodyLayer {
         match self {
             BodyLayer::Box(s) => s.count(),
             BodyLayer::Cylinder(s) => s.count(),
+            BodyLayer::Prism(s) => s.count(),
         }
     }
 
@@ -33,6 +38,7 @@ impl BodyLayer {
         match self {
             BodyLayer::Box(s) => s.for_each(emit),
             BodyLayer::Cylinder(s) => s.for_each(emit),
+            BodyLayer::Prism(s) => s.for_each(emit),
         }
     }
 
@@ -41,6 +47,7 @@ impl BodyLayer {
         match self {
             BodyLayer::Box(s) => BodyLayer::Box(s.in_plane()),
             BodyLayer::Cylinder(s) => BodyLayer::Cylinder(s.in_plane()),
+            BodyLayer::Prism(s) => BodyLayer::Prism(s.in_plane()),
         }
     }
 
@@ -49,6 +56,7 @@ impl BodyLayer {
         match self {
             BodyLayer::Box(s) => BodyLayer::Box(s.clipped_along(axis, min, max)),
             BodyLayer::Cylinder(s) => BodyLayer::Cylinder(s.clipped_along(axis, min, max)),
+            BodyLayer::Prism(s) => BodyLayer::Prism(s.clipped_along(axis, min, max)),
         }
     }
 }

@@ -7,6 +7,7 @@ mod filled;
 mod lattice;
 mod layer;
 mod monotone;
+mod prism_shell;
 mod shell;
 mod symmetry_walls;
 mod wall_shells;

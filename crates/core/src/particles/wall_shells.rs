@@ -1,11 +1,12 @@
 //! Where each body's boundary layers lie: layer k sits `d_k = (first_layer_depth + k) dp` behind
 //! the wall surface, on the side away from the fluid.
 
-use crate::math::{Aabb, Cylinder, Real, Vec3};
+use crate::math::{Aabb, Cylinder, Prism, Real, Vec3};
 use crate::scene::{Gate, GateMotion, Tank};
 
 use super::axis_samples::AxisSamples;
 use super::cylinder_shell::CylinderShell;
+use super::prism_shell::PrismShell;
 use super::shell::{LayerShell, NormalRule};
 
 /// The tank's layers: the surface of the tank grown by `d_k` on every present face. An open top
@@ -71,6 +72,12 @@ pub(crate) fn cylinder_shells(cylinder: &Cylinder, tank: &Aabb, dp: Real, depths
     let caps = (lo > tank.min[a] + tol, hi < tank.max[a] - tol);
     let keep = tank.expanded(tol);
     layers(depths).map_while(|(layer, d)| CylinderShell::new(layer, cylinder, d, caps, dp, keep)).collect()
+}
+
+/// A prism's layers: its outline moved in by `d_k`, without the edges that lie on a tank wall,
+/// clipped to the tank. Layers stop where the outline at that depth is empty.
+pub(crate) fn prism_shells(prism: &Prism, tank: &Aabb, dp: Real, depths: &[Real]) -> Vec<PrismShell> {
+    layers(depths).map_while(|(layer, d)| PrismShell::new(layer, prism, d, dp, tank)).collect()
 }
 
 /// A gate's layers: plates normal to its axis at `position + layer_side d_k`, across the whole

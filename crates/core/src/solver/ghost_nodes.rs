@@ -20,7 +20,7 @@ use super::models::{GhostSamples, WallModel};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState};
 use crate::kernel::{Kernel, SmoothingKernel};
-use crate::math::{narrow, widen, Aabb, Real, Solid, Stored, StoredVec3, Vec3};
+use crate::math::{narrow, widen, Aabb, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::BoundarySet;
 use crate::scene::{BodyKind, Scene};
@@ -313,11 +313,12 @@ pub fn ghost_offsets(scene: &Scene, b: &BoundarySet, first_layer_depth: Real, sp
         .map(|k| {
             let offset = match scene.body(b.body[k]).kind {
                 BodyKind::Tank => tank_ghost_offset(&scene.tank.shape, &b.positions[k]),
-                // Mirrored through the nearest point of the surface: across the curved side
-                // along the radius, across an end along the axis, across both at a rim.
-                BodyKind::Obstacle { shape: Solid::Cylinder(c) } => {
+                // Mirrored through the nearest point of the surface: across a cylinder's curved
+                // side along the radius, across an end along the axis, across both at a rim; a
+                // prism's particle across its nearest edge, or at a corner through the corner.
+                BodyKind::Obstacle { ref shape } if shape.as_box().is_none() => {
                     let p = &b.positions[k];
-                    2.0 * (c.nearest_surface_point_from_inside(p, 1e-6 * spacing) - p)
+                    2.0 * (shape.nearest_surface_point(p, 1e-6 * spacing) - p)
                 }
                 _ => ghost_offset(&b.normals[k], b.layer[k], first_layer_depth, spacing),
             };

@@ -5,7 +5,7 @@ use super::ghost_nodes::ghost_offsets;
 use super::models::{EquationOfState, WallTraits};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
-use crate::math::{narrow, Real, Solid, Stored, StoredVec3, Vec3};
+use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
 use crate::scene::{BodyId, BodyKind, Scene, ViscousTerm};
 
@@ -143,11 +143,14 @@ pub fn initial_boundary(
 /// by its (vanishing) distance to the wall's plane: the face distance of eq. (9) goes to zero
 /// just above the rim, where S(q) is at its cap (10²⁴ for s = 8).
 ///
-/// A cylinder's particles are faces, whatever their normal: a curved wall is, near each of its
-/// particles, the plane through it normal to its normal (its rims are not treated as edges).
+/// A cylinder's and a prism's particles are faces, whatever their normal: a curved or slanted
+/// wall is, near each of its particles, the plane through it normal to its normal (rims and
+/// corners are not treated as edges).
 fn site_of(scene: &Scene, body: BodyId, p: &Vec3, n: &StoredVec3, ph: &Physics) -> WallSite {
-    if let BodyKind::Obstacle { shape: Solid::Cylinder(_) } = &scene.body(body).kind {
-        return WallSite::Face;
+    if let BodyKind::Obstacle { shape } = &scene.body(body).kind {
+        if shape.as_box().is_none() {
+            return WallSite::Face;
+        }
     }
     let site = WallSite::from_normal(n);
     let tol = 1e-6 * ph.spacing;

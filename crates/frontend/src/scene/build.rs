@@ -169,7 +169,7 @@ fn lower_entities(
     let mut bodies_out = vec![Body { name: "tank".into(), kind: BodyKind::Tank, motion: None }];
 
     for e in entities(doc, "obstacle") {
-        if let Some((name, shape, motion)) = bodies::lower_obstacle(cx, e) {
+        if let Some((name, shape, motion)) = bodies::lower_obstacle(cx, e, &tank.shape) {
             let body = Body { name, kind: BodyKind::Obstacle { shape }, motion };
             add_body(cx, &mut bodies_out, &mut spans.bodies, body, e);
         }

@@ -79,7 +79,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         .filter_map(|(i, b)| match &b.kind {
             // A moving obstacle takes every place of its stroke (its box's, for a cylinder).
             BodyKind::Obstacle { shape } => {
-                Some((i, b.motion.as_ref().map_or(*shape, |m| Solid::Box(m.swept(&shape.bounds())))))
+                Some((i, b.motion.as_ref().map_or(shape.clone(), |m| Solid::Box(m.swept(&shape.bounds())))))
             }
             BodyKind::Gate(g) => g.solid(&tank, dp, layout).map(|s| (i, Solid::Box(s))),
             BodyKind::Tank => None,
@@ -90,7 +90,8 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
     let stroke = |i: usize| if moving(i) { " over its motion" } else { "" };
     // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
     let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
-    for (n, &(i, shape)) in solids.iter().enumerate() {
+    for (n, (i, shape)) in solids.iter().enumerate() {
+        let i = *i;
         let name = &scene.bodies[i].name;
         if !whole.contains_box(&shape.bounds(), TOL) {
             let message = format!("`{name}` reaches outside the tank{}", stroke(i));
@@ -108,7 +109,8 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
                 ),
             );
         }
-        for &(j, other) in &solids[..n] {
+        for (j, other) in &solids[..n] {
+            let j = *j;
             if shape.overlaps(&other) {
                 cx.diags.push(
                     Diagnostic::error(

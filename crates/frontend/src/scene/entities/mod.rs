@@ -10,6 +10,7 @@ pub mod output;
 pub mod plugin;
 pub mod probe;
 pub mod scheme;
+pub mod shapes;
 pub mod solver;
 pub mod symmetry;
 pub mod table;

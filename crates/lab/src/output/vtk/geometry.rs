@@ -1,11 +1,12 @@
 //! The solids and the probe points as VTK PolyData: the tank's faces (the open top left out) and
-//! each fixed obstacle's faces (a box's six, a cylinder's facets and ends), written once when the run starts; each moving gate's plate at
+//! each fixed obstacle's faces (a box's six, a cylinder's facets and ends, a prism's sides and
+//! ends), written once when the run starts; each moving gate's plate at
 //! its current lift and each moving obstacle's faces where it stands, written with every frame;
 //! each polygon carrying the index of its body; and the points where probes sample.
 
 use vtkio::model::{Attribute, Attributes, ByteOrder, DataSet, PolyDataPiece, Version, VertexNumbers, Vtk};
 
-use sphwave_core::math::{Aabb, Cylinder, Solid, Vec3};
+use sphwave_core::math::{Aabb, Cylinder, Prism, Solid, Vec3};
 use sphwave_core::probes::SurfaceGauge;
 use sphwave_frontend::scene::{BodyKind, Gate, GateMotion, ProbeKind, Scene};
 
@@ -109,6 +110,27 @@ fn solid_faces(s: &mut Surfaces, solid: &Solid, body: usize) {
     match solid {
         Solid::Box(b) => box_faces(s, b, body, false),
         Solid::Cylinder(c) => cylinder_faces(s, c, body),
+        Solid::Prism(p) => prism_faces(s, p, body),
+    }
+}
+
+/// A prism's sides as quads, one per edge of its profile, and its two ends as polygons.
+fn prism_faces(s: &mut Surfaces, p: &Prism, body: usize) {
+    let (y0, y1) = p.y_extent();
+    for (a, b) in p.edges() {
+        s.push(
+            &[
+                Vec3::new(a[0], y0, a[1]),
+                Vec3::new(b[0], y0, b[1]),
+                Vec3::new(b[0], y1, b[1]),
+                Vec3::new(a[0], y1, a[1]),
+            ],
+            body,
+        );
+    }
+    for y in [y0, y1] {
+        let end: Vec<Vec3> = p.corners().iter().map(|c| Vec3::new(c[0], y, c[1])).collect();
+        s.push(&end, body);
     }
 }
 

@@ -51,7 +51,7 @@ impl Flume {
         if (direction.x.abs() - 1.0).abs() > 1e-9 {
             return Err(format!("wave maker `{}` does not move along x: a flume is scored along x", body.name));
         }
-        let BodyKind::Obstacle { shape } = body.kind else {
+        let BodyKind::Obstacle { shape } = &body.kind else {
             return Err(format!("wave maker `{}` is not an obstacle", body.name));
         };
         let shape = shape.bounds();

@@ -1,0 +1,97 @@
+//! `shape = ...` of an obstacle: a cylinder (a pile, a pipe, a 2D circle) or a polygon (a slope,
+//! a seawall's profile, any 2D outline) extruded across the tank.
+
+use crate::scenario::syntax::{Value, ValueKind};
+use crate::scenario::{Diagnostic, DiagnosticKind};
+use crate::scene::context::Cx;
+use crate::scene::fields::Fields;
+use crate::scene::values::{describe, wrong_type};
+use sphwave_core::math::{Aabb, Cylinder, Prism, PrismError, Solid};
+use sphwave_core::units::Dim;
+
+const SHAPES: [&str; 2] = ["cylinder", "polygon"];
+
+/// The solid of `shape = cylinder { .. }` or `shape = polygon { .. }` in `what`, inside `tank`.
+pub fn lower_shape(cx: &mut Cx, v: &Value, what: &str, tank: &Aabb) -> Option<Solid> {
+    let example = if cx.dimension.is_plane() {
+        "shape = cylinder { center = (0.5, 0.1) m  radius = 5 cm }"
+    } else {
+        "shape = cylinder { axis = z  base = (0.96, 0.31, 0) m  radius = 6 cm  length = 0.75 m }"
+    };
+    let ValueKind::Word { word, settings } = &v.kind else {
+        return cx.fail(wrong_type(v.span, "shape", &format!("a shape such as `{example}`"), describe(&v.kind)));
+    };
+    if !SHAPES.contains(&word.text.as_str()) {
+        let hint = crate::scenario::did_you_mean(&word.text, SHAPES)
+            .unwrap_or_else(|| format!("choose one of: {} (`{example}`)", SHAPES.join(", ")));
+        return cx.fail(
+            Diagnostic::error(DiagnosticKind::InvalidValue, word.span, format!("`{}` is not a shape", word.text))
+                .with_hint(hint),
+        );
+    }
+    let empty = Default::default();
+    let block = settings.as_ref().unwrap_or(&empty);
+    let context = format!("the {} of {what}", word.text);
+    if word.text == "polygon" {
+        let f = Fields::new(cx, block, context, word.span, &["points"]);
+        let points = f.require(cx, "points", POLYGON_EXAMPLE)?;
+        return lower_polygon(cx, points, tank);
+    }
+    if cx.dimension.is_plane() {
+        let f = Fields::new(cx, block, context, word.span, &["center", "radius"]);
+        let center = f.require(cx, "center", "center = (0.5, 0.1) m");
+        let radius = f.require(cx, "radius", "radius = 5 cm");
+        let center = cx.vec3(center?, "center", Dim::LENGTH);
+        let radius = cx.positive(radius?, "radius", Dim::LENGTH)?;
+        let mut base = center?;
+        base.y = -cx.slab_half_width;
+        return Some(Solid::Cylinder(Cylinder { axis: 1, base, radius, length: 2.0 * cx.slab_half_width }));
+    }
+    let f = Fields::new(cx, block, context, word.span, &["axis", "base", "radius", "length"]);
+    let axis = f.require(cx, "axis", "axis = z");
+    let base = f.require(cx, "base", "base = (0.96, 0.31, 0) m");
+    let radius = f.require(cx, "radius", "radius = 6 cm");
+    let length = f.require(cx, "length", "length = 0.75 m");
+    let axis = cx.choice(axis?, "axis", &["x", "y", "z"]);
+    let base = cx.vec3(base?, "base", Dim::LENGTH);
+    let radius = cx.positive(radius?, "radius", Dim::LENGTH);
+    let length = cx.positive(length?, "length", Dim::LENGTH)?;
+    let axis = axis?;
+    let axis = ["x", "y", "z"].iter().position(|a| *a == axis)?;
+    Some(Solid::Cylinder(Cylinder { axis, base: base?, radius: radius?, length }))
+}
+
+const POLYGON_EXAMPLE: &str = "points = [(1.0, 0) m, (1.5, 0) m, (1.5, 0.25) m]";
+
+/// `points = [(x, z) m, ...]`: the corners of a profile in the x–z plane, in either turning
+/// sense; in 3D the prism spans the tank across y, in 2D it is the outline itself.
+fn lower_polygon(cx: &mut Cx, points: &Value, tank: &Aabb) -> Option<Solid> {
+    let ValueKind::List(items) = &points.kind else {
+        let want = format!("a list of (x, z) corners such as `{POLYGON_EXAMPLE}`");
+        return cx.fail(wrong_type(points.span, "points", &want, describe(&points.kind)));
+    };
+    let mut corners = Vec::with_capacity(items.len());
+    for item in items {
+        let xz = cx.vector(item, "points", &[Dim::LENGTH, Dim::LENGTH])?;
+        corners.push([xz[0], xz[1]]);
+    }
+    match Prism::new(corners, (tank.min.y, tank.max.y)) {
+        Ok(p) => Some(Solid::Prism(p)),
+        Err(why) => {
+            let hint = match why {
+                PrismError::TooFewCorners(_) => "list three corners or more, each `(x, z) m`",
+                PrismError::EdgesCross(..) => "list the corners in order around the outline",
+                PrismError::RepeatedCorner(_) => "leave out the repeated corner (the outline closes by itself)",
+                PrismError::NoArea => "give corners that enclose an area",
+            };
+            cx.fail(
+                Diagnostic::error(
+                    DiagnosticKind::InvalidValue,
+                    points.span,
+                    format!("the polygon is not valid: {why}"),
+                )
+                .with_hint(hint),
+            )
+        }
+    }
+}
