@@ -7,6 +7,7 @@ use std::path::Path;
 use sphwave::frontend::check_scenario;
 use sphwave::plugin::HostCatalog;
 use sphwave::scenario::{DiagnosticKind as K, Severity};
+use sphwave::scene::inputs::InputFiles;
 use sphwave::scene::{BodyId, BuildOptions, Face, GateMotion, Override, ParamValue, ProbeKind};
 
 const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
@@ -346,10 +347,16 @@ fn variants_reproduce_the_seed_table() {
 
 #[test]
 fn every_shipped_scenario_is_valid() {
-    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios")).unwrap() {
+    let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"));
+    // The files a scenario names (an STL body) are read from beside it.
+    let options = BuildOptions { inputs: InputFiles::Beside(dir.to_path_buf()), ..options() };
+    for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "wave") {
+            continue;
+        }
         let bytes = std::fs::read(&path).unwrap();
-        let c = check_scenario(&path.display().to_string(), &bytes, &options(), &catalog());
+        let c = check_scenario(&path.display().to_string(), &bytes, &options, &catalog());
         assert!(c.scene.is_some(), "{}: {:?}", path.display(), c.diagnostics);
     }
 }

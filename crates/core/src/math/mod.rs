@@ -35,6 +35,10 @@ mod aabb;
 pub use aabb::Aabb;
 mod cylinder;
 pub use cylinder::Cylinder;
+mod mesh_solid;
+#[cfg(test)]
+pub(crate) use mesh_solid::box_mesh;
+pub use mesh_solid::{MeshError, MeshSolid, SurfacePart};
 mod prism;
 pub(crate) use prism::{length as length2, nearest_on_segment, sub as sub2};
 pub use prism::{Prism, PrismError};

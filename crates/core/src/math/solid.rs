@@ -1,14 +1,16 @@
-//! The shape of an obstacle: a box, a cylinder or a prism (an extruded polygon), and the queries every layer asks of it
+//! The shape of an obstacle: a box, a cylinder, a prism (an extruded polygon) or a closed
+//! triangle mesh, and the queries every layer asks of it
 //! whatever its shape (its bounds, inside or not, how far, moved), so that only the code that
 //! lays particles on a surface has to know which shape it is.
 
-use super::{Aabb, Cylinder, Prism, Real, Vec3};
+use super::{Aabb, Cylinder, MeshSolid, Prism, Real, Vec3};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Solid {
     Box(Aabb),
     Cylinder(Cylinder),
     Prism(Prism),
+    Mesh(MeshSolid),
 }
 
 impl Solid {
@@ -18,6 +20,7 @@ impl Solid {
             Solid::Box(b) => *b,
             Solid::Cylinder(c) => c.bounds(),
             Solid::Prism(p) => p.bounds(),
+            Solid::Mesh(m) => m.bounds(),
         }
     }
 
@@ -25,7 +28,7 @@ impl Solid {
     pub fn as_box(&self) -> Option<&Aabb> {
         match self {
             Solid::Box(b) => Some(b),
-            Solid::Cylinder(_) | Solid::Prism(_) => None,
+            Solid::Cylinder(_) | Solid::Prism(_) | Solid::Mesh(_) => None,
         }
     }
 
@@ -35,6 +38,7 @@ impl Solid {
             Solid::Box(_) => "box",
             Solid::Cylinder(_) => "cylinder",
             Solid::Prism(_) => "polygon",
+            Solid::Mesh(_) => "mesh",
         }
     }
 
@@ -43,6 +47,7 @@ impl Solid {
             Solid::Box(b) => b.volume(),
             Solid::Cylinder(c) => c.volume(),
             Solid::Prism(p) => p.volume(),
+            Solid::Mesh(m) => m.volume(),
         }
     }
 
@@ -52,6 +57,7 @@ impl Solid {
             Solid::Box(b) => Solid::Box(Aabb { min: b.min + d, max: b.max + d }),
             Solid::Cylinder(c) => Solid::Cylinder(c.translated(d)),
             Solid::Prism(p) => Solid::Prism(p.translated(d)),
+            Solid::Mesh(m) => Solid::Mesh(m.translated(d)),
         }
     }
 
@@ -61,6 +67,7 @@ impl Solid {
             Solid::Box(b) => Solid::Box(b.expanded(d)),
             Solid::Cylinder(c) => Solid::Cylinder(c.expanded(d)),
             Solid::Prism(p) => Solid::Prism(p.expanded(d)),
+            Solid::Mesh(m) => Solid::Mesh(m.expanded(d)),
         }
     }
 
@@ -71,6 +78,7 @@ impl Solid {
             Solid::Box(b) => b.contains_half_open(p),
             Solid::Cylinder(c) => c.contains(p),
             Solid::Prism(s) => s.contains(p),
+            Solid::Mesh(m) => m.contains(p),
         }
     }
 
@@ -80,6 +88,7 @@ impl Solid {
             Solid::Box(b) => (0..3).all(|i| p[i] > b.min[i] + d && p[i] < b.max[i] - d),
             Solid::Cylinder(c) => c.inside_by(p, d),
             Solid::Prism(s) => s.inside_by(p, d),
+            Solid::Mesh(m) => m.inside_by(p, d),
         }
     }
 
@@ -90,12 +99,13 @@ impl Solid {
             Solid::Box(o) => (x > o.min.x && x < o.max.x && y > o.min.y && y < o.max.y).then_some((o.min.z, o.max.z)),
             Solid::Cylinder(c) => c.vertical_span(x, y),
             Solid::Prism(p) => p.vertical_span(x, y),
+            Solid::Mesh(m) => m.vertical_span(x, y),
         }
     }
 
     /// Whether two solids share a volume (touching faces do not). Exact for boxes and for
     /// cylinders against boxes and parallel cylinders; two crossing cylinders are taken to
-    /// overlap where their boxes do; a prism against any solid is judged on a 24³ sample of
+    /// overlap where their boxes do; a prism or a mesh against any solid is judged on a 24³ sample of
     /// the boxes' common part (a shared volume thinner than 1/24 of it may pass unseen).
     pub fn overlaps(&self, other: &Solid) -> bool {
         let Some(common) = self.bounds().intersection(&other.bounds()) else {
@@ -112,7 +122,7 @@ impl Solid {
                 a.from_axis(&b.base).norm() < a.radius + b.radius
             }
             (Solid::Cylinder(_), Solid::Cylinder(_)) => true,
-            (Solid::Prism(_), _) | (_, Solid::Prism(_)) => {
+            (Solid::Prism(_) | Solid::Mesh(_), _) | (_, Solid::Prism(_) | Solid::Mesh(_)) => {
                 const N: usize = 24;
                 let cell = common.size() / N as Real;
                 (0..N * N * N).any(|i| {
@@ -126,7 +136,8 @@ impl Solid {
 
     /// The point of the surface nearest to `p`, for a point inside or on the surface (a boundary
     /// particle): an mDBC ghost node mirrors the particle through it. A box's is its nearest
-    /// face's; a cylinder's the side's or an end's; a prism's the outline's at `p`'s y.
+    /// face's; a cylinder's the side's or an end's; a prism's the outline's at `p`'s y; a mesh's its
+    /// nearest triangle's.
     pub fn nearest_surface_point(&self, p: &Vec3, tolerance: Real) -> Vec3 {
         match self {
             Solid::Box(b) => {
@@ -141,6 +152,7 @@ impl Solid {
             }
             Solid::Cylinder(c) => c.nearest_surface_point_from_inside(p, tolerance),
             Solid::Prism(s) => s.nearest_surface_point(p),
+            Solid::Mesh(m) => m.nearest_surface_point(p),
         }
     }
 
@@ -150,6 +162,7 @@ impl Solid {
             Solid::Box(b) => Vec3::from_fn(|k, _| (b.min[k] - p[k]).max(p[k] - b.max[k]).max(0.0)).norm(),
             Solid::Cylinder(c) => c.distance_outside(p),
             Solid::Prism(s) => s.distance_outside(p),
+            Solid::Mesh(m) => m.distance_outside(p),
         }
     }
 }

@@ -6,6 +6,7 @@ use crate::scene::{BodyId, BodyKind, BoundaryLayout, Scene};
 use super::filled::{BodyCount, FillReport, FillWarning, FilledParticles};
 use super::lattice::FluidLattice;
 use super::layer::BodyLayer;
+use super::mesh_shell::mesh_shells;
 use super::symmetry_walls::{whole_solid, whole_tank, within_reach};
 use super::wall_shells::{cylinder_shells, gate_shells, obstacle_shells, prism_shells, tank_shells};
 use super::water_volume::{curved_solids_water_volume, exact_water_volume};
@@ -129,6 +130,9 @@ impl FillPlan {
                         }
                         Solid::Prism(p) => {
                             prism_shells(p, &whole.shape, dp, &depths).into_iter().map(BodyLayer::Prism).collect()
+                        }
+                        Solid::Mesh(m) => {
+                            mesh_shells(m, &whole.shape, dp, &depths).into_iter().map(BodyLayer::Mesh).collect()
                         }
                     };
                     if shells.len() < layers {

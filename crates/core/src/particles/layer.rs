@@ -1,10 +1,11 @@
 //! One layer of one body's boundary particles, whatever the body's shape: the shell of a box
-//! (the tank, a box obstacle, a gate plate), the tube and discs of a cylinder, or a prism's
-//! outline moved in.
+//! (the tank, a box obstacle, a gate plate), the tube and discs of a cylinder, a prism's
+//! outline moved in, or a mesh's lattice points set to their layer's depth.
 
 use crate::math::{Real, Vec3};
 
 use super::cylinder_shell::CylinderShell;
+use super::mesh_shell::MeshShell;
 use super::prism_shell::PrismShell;
 use super::shell::LayerShell;
 
@@ -13,6 +14,7 @@ pub(crate) enum BodyLayer {
     Box(LayerShell),
     Cylinder(CylinderShell),
     Prism(PrismShell),
+    Mesh(MeshShell),
 }
 
 impl BodyLayer {
@@ -22,6 +24,7 @@ impl BodyLayer {
             BodyLayer::Box(s) => s.layer,
             BodyLayer::Cylinder(s) => s.layer,
             BodyLayer::Prism(s) => s.layer,
+            BodyLayer::Mesh(s) => s.layer,
         }
     }
 
@@ -30,6 +33,7 @@ impl BodyLayer {
             BodyLayer::Box(s) => s.count(),
             BodyLayer::Cylinder(s) => s.count(),
             BodyLayer::Prism(s) => s.count(),
+            BodyLayer::Mesh(s) => s.count(),
         }
     }
 
@@ -39,6 +43,7 @@ impl BodyLayer {
             BodyLayer::Box(s) => s.for_each(emit),
             BodyLayer::Cylinder(s) => s.for_each(emit),
             BodyLayer::Prism(s) => s.for_each(emit),
+            BodyLayer::Mesh(s) => s.for_each(emit),
         }
     }
 
@@ -48,6 +53,8 @@ impl BodyLayer {
             BodyLayer::Box(s) => BodyLayer::Box(s.in_plane()),
             BodyLayer::Cylinder(s) => BodyLayer::Cylinder(s.in_plane()),
             BodyLayer::Prism(s) => BodyLayer::Prism(s.in_plane()),
+            // A mesh is a 3D body: the language refuses one in a 2D scene.
+            BodyLayer::Mesh(s) => BodyLayer::Mesh(s),
         }
     }
 
@@ -57,6 +64,7 @@ impl BodyLayer {
             BodyLayer::Box(s) => BodyLayer::Box(s.clipped_along(axis, min, max)),
             BodyLayer::Cylinder(s) => BodyLayer::Cylinder(s.clipped_along(axis, min, max)),
             BodyLayer::Prism(s) => BodyLayer::Prism(s.clipped_along(axis, min, max)),
+            BodyLayer::Mesh(s) => BodyLayer::Mesh(s.clipped_along(axis, min, max)),
         }
     }
 }

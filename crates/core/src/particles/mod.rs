@@ -6,6 +6,7 @@ mod fill;
 mod filled;
 mod lattice;
 mod layer;
+mod mesh_shell;
 mod monotone;
 mod prism_shell;
 mod shell;

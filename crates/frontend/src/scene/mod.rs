@@ -10,6 +10,7 @@ mod fields;
 pub mod inputs;
 mod params;
 mod plugin_blocks;
+mod stl;
 mod values;
 
 pub use build::{build, BuildOptions, BuildOutcome};

@@ -1,15 +1,18 @@
-//! `shape = ...` of an obstacle: a cylinder (a pile, a pipe, a 2D circle) or a polygon (a slope,
-//! a seawall's profile, any 2D outline) extruded across the tank.
+//! `shape = ...` of an obstacle: a cylinder (a pile, a pipe, a 2D circle), a polygon (a slope,
+//! a seawall's profile, any 2D outline) extruded across the tank, or a closed triangle mesh
+//! from an STL file.
 
 use crate::scenario::syntax::{Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
+use crate::scene::inputs::InputFile;
+use crate::scene::stl::{read_stl_solid, Placement};
 use crate::scene::values::{describe, wrong_type};
-use sphwave_core::math::{Aabb, Cylinder, Prism, PrismError, Solid};
-use sphwave_core::units::Dim;
+use sphwave_core::math::{Aabb, Cylinder, Prism, PrismError, Solid, Vec3};
+use sphwave_core::units::{parse_unit, Dim};
 
-const SHAPES: [&str; 2] = ["cylinder", "polygon"];
+const SHAPES: [&str; 3] = ["cylinder", "polygon", "mesh"];
 
 /// The solid of `shape = cylinder { .. }` or `shape = polygon { .. }` in `what`, inside `tank`.
 pub fn lower_shape(cx: &mut Cx, v: &Value, what: &str, tank: &Aabb) -> Option<Solid> {
@@ -36,6 +39,16 @@ pub fn lower_shape(cx: &mut Cx, v: &Value, what: &str, tank: &Aabb) -> Option<So
         let f = Fields::new(cx, block, context, word.span, &["points"]);
         let points = f.require(cx, "points", POLYGON_EXAMPLE)?;
         return lower_polygon(cx, points, tank);
+    }
+    if word.text == "mesh" {
+        if cx.dimension.is_plane() {
+            return cx.fail(
+                Diagnostic::error(DiagnosticKind::InvalidValue, word.span, "a mesh is a 3D body; this scene is 2D")
+                    .with_hint(format!("give the outline as `shape = polygon {{ {POLYGON_EXAMPLE} }}`")),
+            );
+        }
+        let f = Fields::new(cx, block, context, word.span, &["file", "units", "rotate", "translate"]);
+        return lower_mesh(cx, &f);
     }
     if cx.dimension.is_plane() {
         let f = Fields::new(cx, block, context, word.span, &["center", "radius"]);
@@ -94,4 +107,61 @@ fn lower_polygon(cx: &mut Cx, points: &Value, tank: &Aabb) -> Option<Solid> {
             )
         }
     }
+}
+
+const MESH_EXAMPLE: &str = r#"file = "column.stl"  units = mm"#;
+
+/// `mesh { file = "x.stl"  units = mm  [rotate = (0, 0, 30) deg]  [translate = (..) m] }`: the
+/// body an STL file encloses, its coordinates in `units`, turned about x, then y, then z
+/// through the file's origin, then moved; the file's name relative to the scenario.
+fn lower_mesh(cx: &mut Cx, f: &Fields) -> Option<Solid> {
+    let file = f.require(cx, "file", MESH_EXAMPLE);
+    let units = f.require(cx, "units", "units = mm");
+    let (file, units) = (file?, units?);
+    let ValueKind::Text(written) = &file.kind else {
+        return cx.fail(wrong_type(file.span, "file", "a file name in quotes", describe(&file.kind)));
+    };
+    let unit = match &units.kind {
+        ValueKind::Word { word, settings: None } => match parse_unit(&word.text) {
+            Ok((factor, Dim::LENGTH)) => factor,
+            _ => {
+                let message = format!("`{}` is not a unit of length", word.text);
+                return cx.fail(
+                    Diagnostic::error(DiagnosticKind::InvalidValue, units.span, message)
+                        .with_hint("the unit the file's coordinates are in: `units = m`, `mm` or `cm`"),
+                );
+            }
+        },
+        other => return cx.fail(wrong_type(units.span, "units", "a unit of length such as `mm`", describe(other))),
+    };
+    let rotate = match f.get("rotate") {
+        Some(v) => cx.vec3(v, "rotate", Dim::NONE)?,
+        None => Vec3::zeros(),
+    };
+    let translate = match f.get("translate") {
+        Some(v) => cx.vec3(v, "translate", Dim::LENGTH)?,
+        None => Vec3::zeros(),
+    };
+    let bytes = match cx.inputs.read(written) {
+        Ok(bytes) => bytes,
+        Err(why) => {
+            return cx.fail(
+                Diagnostic::error(DiagnosticKind::InvalidValue, file.span, format!("cannot use `{written}`: {why}"))
+                    .with_hint("the file's name is relative to the scenario's folder"),
+            )
+        }
+    };
+    let solid = match read_stl_solid(&bytes, &Placement { unit, rotate, translate }) {
+        Ok(solid) => solid,
+        Err(why) => {
+            return cx.fail(
+                Diagnostic::error(DiagnosticKind::InvalidValue, file.span, format!("`{written}`: {why}"))
+                    .with_hint("export the body as one closed surface (in a CAD tool: a solid, not its faces)"),
+            )
+        }
+    };
+    if !cx.inputs_read.iter().any(|i| i.written == *written) {
+        cx.inputs_read.push(InputFile { written: written.clone(), bytes });
+    }
+    Some(Solid::Mesh(solid))
 }

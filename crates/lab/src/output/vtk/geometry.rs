@@ -1,6 +1,6 @@
 //! The solids and the probe points as VTK PolyData: the tank's faces (the open top left out) and
 //! each fixed obstacle's faces (a box's six, a cylinder's facets and ends, a prism's sides and
-//! ends), written once when the run starts; each moving gate's plate at
+//! ends, a mesh's triangles), written once when the run starts; each moving gate's plate at
 //! its current lift and each moving obstacle's faces where it stands, written with every frame;
 //! each polygon carrying the index of its body; and the points where probes sample.
 
@@ -111,6 +111,7 @@ fn solid_faces(s: &mut Surfaces, solid: &Solid, body: usize) {
         Solid::Box(b) => box_faces(s, b, body, false),
         Solid::Cylinder(c) => cylinder_faces(s, c, body),
         Solid::Prism(p) => prism_faces(s, p, body),
+        Solid::Mesh(m) => m.triangles().for_each(|t| s.push(&t, body)),
     }
 }
 

@@ -1,0 +1,133 @@
+//! Issue 18's polygon and mesh obstacles in the language: an STL column is the box column's
+//! scene (same fluid, the column where the box is), and what is wrong with a polygon or an STL
+//! file is refused where it is written, saying what is wrong.
+
+use std::path::{Path, PathBuf};
+
+use sphwave::frontend::check_scenario;
+use sphwave::plugin::HostCatalog;
+use sphwave::scenario::DiagnosticKind as K;
+use sphwave::scene::inputs::InputFiles;
+use sphwave::scene::{BodyKind, BuildOptions};
+
+const BASE: &str = include_str!("../scenarios/spheric_test1.wave");
+const STL_SCENE: &str = include_str!("../scenarios/spheric_test1_stl.wave");
+const COLUMN_STL: &str = include_str!("../scenarios/meshes/column.stl");
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("meshes")).unwrap();
+    dir
+}
+
+/// Every error of `text` read beside `dir`: (kind, line, column, message).
+fn errors_in(dir: &Path, text: &str) -> Vec<(K, usize, usize, String)> {
+    let options = BuildOptions { name: "t".into(), inputs: InputFiles::Beside(dir.into()), ..Default::default() };
+    let c = check_scenario("t.wave", text.as_bytes(), &options, &HostCatalog::from_env());
+    c.diagnostics
+        .iter()
+        .filter(|d| d.severity == sphwave::scenario::Severity::Error)
+        .map(|d| {
+            let (l, col) = c.source.line_col(d.span.start);
+            (d.kind, l, col, d.message.clone())
+        })
+        .collect()
+}
+
+fn position_of(text: &str, marker: &str) -> (usize, usize) {
+    let at = text.find(marker).unwrap_or_else(|| panic!("marker `{marker}` not in the text"));
+    sphwave::scenario::SourceFile::new("x", text).line_col(at)
+}
+
+#[test]
+fn the_stl_column_stands_where_the_box_column_does_with_the_same_fluid() {
+    let dir = scratch("mesh-same-scene");
+    std::fs::write(dir.join("meshes/column.stl"), COLUMN_STL).unwrap();
+    let options = BuildOptions { name: "t".into(), inputs: InputFiles::Beside(dir.clone()), ..Default::default() };
+    let catalog = HostCatalog::from_env();
+    let scene_of = |text: &str| {
+        let c = check_scenario("t.wave", text.as_bytes(), &options, &catalog);
+        let (scene, layout) = (c.scene.expect("valid"), c.layout.expect("layout"));
+        (scene, layout)
+    };
+    let (boxed, box_layout) = scene_of(BASE);
+    let (meshed, mesh_layout) = scene_of(STL_SCENE);
+    let column = |s: &sphwave::scene::Scene| match &s.bodies[1].kind {
+        BodyKind::Obstacle { shape } => shape.clone(),
+        other => panic!("{other:?}"),
+    };
+    let (b, m) = (column(&boxed).bounds(), column(&meshed).bounds());
+    assert!((b.min - m.min).norm() < 1e-9 && (b.max - m.max).norm() < 1e-9, "{b:?} against {m:?}");
+    assert!((column(&meshed).volume() - column(&boxed).volume()).abs() < 1e-12);
+    let fill_box = sphwave::particles::fill(&boxed, &box_layout);
+    let fill_mesh = sphwave::particles::fill(&meshed, &mesh_layout);
+    // The same lattice points, in another order (the box is cut from the lattice as it is laid,
+    // the mesh's points are left out after).
+    let sorted = |mut v: Vec<sphwave::math::Vec3>| {
+        v.sort_by(|a, b| (a.z, a.y, a.x).partial_cmp(&(b.z, b.y, b.x)).unwrap());
+        v
+    };
+    let (a, b) = (sorted(fill_box.fluid.positions), sorted(fill_mesh.fluid.positions));
+    assert!(a == b, "{} fluid particles with the box, {} with the mesh", a.len(), b.len());
+}
+
+#[test]
+fn an_stl_file_with_a_hole_is_refused_naming_the_file_and_the_edge() {
+    let dir = scratch("mesh-hole");
+    // The column without its last facet (7 lines: facet, loop, 3 vertices, endloop, endfacet).
+    let lines: Vec<&str> = COLUMN_STL.lines().collect();
+    let n = lines.len();
+    let holed = [&lines[..n - 8], &lines[n - 1..]].concat().join("\n");
+    std::fs::write(dir.join("meshes/column.stl"), holed).unwrap();
+    let errors = errors_in(&dir, STL_SCENE);
+    let (line, col) = position_of(STL_SCENE, "\"meshes/column.stl\"");
+    let e = errors.iter().find(|e| e.0 == K::InvalidValue).unwrap_or_else(|| panic!("{errors:?}"));
+    assert_eq!((e.1, e.2), (line, col), "{e:?}");
+    assert!(e.3.contains("meshes/column.stl") && e.3.contains("does not enclose a volume"), "{}", e.3);
+
+    let missing = errors_in(&scratch("mesh-missing"), STL_SCENE);
+    assert!(missing.iter().any(|e| e.3.contains("cannot use `meshes/column.stl`")), "{missing:?}");
+}
+
+#[test]
+fn a_mesh_needs_a_length_unit_and_three_dimensions() {
+    let dir = scratch("mesh-units");
+    std::fs::write(dir.join("meshes/column.stl"), COLUMN_STL).unwrap();
+    let text = STL_SCENE.replace("units = mm", "units = s");
+    let errors = errors_in(&dir, &text);
+    let (line, col) = position_of(&text, "s  translate");
+    assert!(errors.iter().any(|e| (e.1, e.2) == (line, col) && e.3.contains("not a unit of length")), "{errors:?}");
+
+    let plane = "dimension 2\nfluid water { density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 20 m/s }\n\
+                 tank { min = (0, 0) m  max = (1, 0.5) m }\nwater w { min = (0, 0) m  max = (0.3, 0.2) m }\n\
+                 obstacle body { shape = mesh { file = \"meshes/column.stl\"  units = mm } }\n\
+                 solver { spacing = 10 mm  end_time = 1 s  gravity = (0, -9.81) m/s^2  boundary = dynamic }\n";
+    let errors = errors_in(&dir, plane);
+    let (line, col) = position_of(plane, "mesh {");
+    assert!(errors.iter().any(|e| (e.1, e.2) == (line, col) && e.3.contains("3D body")), "{errors:?}");
+}
+
+#[test]
+fn a_polygon_that_crosses_itself_or_has_no_area_is_refused_where_its_points_are() {
+    let dir = scratch("polygon");
+    let with = |points: &str| {
+        BASE.replacen(
+            "water reservoir {",
+            &format!("obstacle wall {{\n  shape = polygon {{ points = {points} }}\n}}\n\nwater reservoir {{"),
+            1,
+        )
+    };
+    let fine = with("[(1.3, 0) m, (1.6, 0) m, (1.6, 0.15) m]");
+    assert!(errors_in(&dir, &fine).is_empty(), "{:?}", errors_in(&dir, &fine));
+    for (points, says) in [
+        ("[(1.3, 0) m, (1.6, 0.2) m, (1.6, 0) m, (1.3, 0.2) m]", "crosses itself"),
+        ("[(1.3, 0) m, (1.4, 0.1) m, (1.5, 0.2) m]", "no area"),
+        ("[(1.3, 0) m, (1.6, 0) m]", "at least 3 corners"),
+    ] {
+        let text = with(points);
+        let (line, col) = position_of(&text, points);
+        let errors = errors_in(&dir, &text);
+        assert!(errors.iter().any(|e| (e.1, e.2) == (line, col) && e.3.contains(says)), "{points}: {errors:?}");
+    }
+}
