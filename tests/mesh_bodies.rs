@@ -131,3 +131,79 @@ fn a_polygon_that_crosses_itself_or_has_no_area_is_refused_where_its_points_are(
         assert!(errors.iter().any(|e| (e.1, e.2) == (line, col) && e.3.contains(says)), "{points}: {errors:?}");
     }
 }
+
+/// An ASCII STL of a cylinder along z, `facets` around, base centre (0, 0, 0): the facets' corners
+/// on the circle, so the chord error is r (1 − cos(π / facets)).
+fn cylinder_stl(radius: f64, length: f64, facets: usize) -> String {
+    let corner = |k: usize, z: f64| {
+        let a = std::f64::consts::TAU * k as f64 / facets as f64;
+        format!("{} {} {z}", radius * a.cos(), radius * a.sin())
+    };
+    let mut out = String::from("solid pile\n");
+    let mut facet = |corners: [String; 3]| {
+        out += "facet normal 0 0 0\nouter loop\n";
+        for c in corners {
+            out += &format!("vertex {c}\n");
+        }
+        out += "endloop\nendfacet\n";
+    };
+    for k in 0..facets {
+        let j = (k + 1) % facets;
+        facet([corner(k, 0.0), corner(j, 0.0), corner(j, length)]);
+        facet([corner(k, 0.0), corner(j, length), corner(k, length)]);
+        facet(["0 0 0".into(), corner(j, 0.0), corner(k, 0.0)]);
+        facet([format!("0 0 {length}"), corner(k, length), corner(j, length)]);
+    }
+    out + "endsolid pile\n"
+}
+
+#[test]
+fn an_stl_pile_with_a_chord_error_under_a_tenth_spacing_lines_the_fluid_as_the_cylinder_does() {
+    let dir = scratch("mesh-pile");
+    let text = include_str!("../scenarios/still_tank_pile.wave");
+    // r = 5 cm, Δp = 10 mm: 48 facets leave a chord error of 0.107 mm, Δp / 93.
+    let (radius, facets, dp) = (0.05, 48, 0.01);
+    let chord = radius * (1.0 - (std::f64::consts::PI / facets as f64).cos());
+    assert!(chord < dp / 10.0);
+    std::fs::write(dir.join("pile.stl"), cylinder_stl(radius, 0.3, facets)).unwrap();
+    let meshed = text.replace(
+        "shape = cylinder { axis = z  base = (0.15, 0.15, 0) m  radius = 5 cm  length = 0.3 m }",
+        "shape = mesh { file = \"pile.stl\"  units = m  translate = (0.15, 0.15, 0) m }",
+    );
+    assert_ne!(meshed, text);
+    let options = BuildOptions { name: "t".into(), inputs: InputFiles::Beside(dir.clone()), ..Default::default() };
+    let catalog = HostCatalog::from_env();
+    let filled = |text: &str| {
+        let c = check_scenario("t.wave", text.as_bytes(), &options, &catalog);
+        let (Some(scene), Some(layout)) = (c.scene, c.layout) else { panic!("{:?}", c.diagnostics) };
+        let f = sphwave::particles::fill(&scene, &layout);
+        let pile: Vec<(sphwave::math::Vec3, u8)> = (0..f.boundary.positions.len())
+            .filter(|&k| f.boundary.body[k].0 == 1)
+            .map(|k| (f.boundary.positions[k], f.boundary.layer[k]))
+            .collect();
+        (f.fluid.positions.len(), pile)
+    };
+    let (fluid_cylinder, pile_cylinder) = filled(text);
+    let (fluid_mesh, pile_mesh) = filled(&meshed);
+    println!(
+        "fluid {fluid_cylinder} / {fluid_mesh}, pile particles {} / {} (cylinder / mesh)",
+        pile_cylinder.len(),
+        pile_mesh.len()
+    );
+    // The fluid differs at most by the lattice points between the circle grown by Δp/4 and the
+    // polygon grown by Δp/4: a ring one chord error wide.
+    let ring = std::f64::consts::TAU * (radius + 0.25 * dp) * chord * 0.2 / dp.powi(3);
+    assert!((fluid_cylinder as f64 - fluid_mesh as f64).abs() <= ring.ceil() + 2.0, "{fluid_cylinder} / {fluid_mesh}");
+    // Every layer of the mesh's particles lies at its depth behind the circle, within the chord
+    // error, where the pile's side is (away from its ends).
+    let layers = pile_cylinder.iter().map(|p| p.1).max().unwrap();
+    assert_eq!(pile_mesh.iter().map(|p| p.1).max().unwrap(), layers);
+    for (p, layer) in &pile_mesh {
+        if p.z < 2.0 * dp || p.z > 0.3 - 2.0 * dp {
+            continue;
+        }
+        let depth = radius - (p.x - 0.15).hypot(p.y - 0.15);
+        let want = (0.5 + *layer as f64) * dp;
+        assert!((depth - want).abs() <= chord + 1e-9, "{p:?} (layer {layer}) is {depth} m in, not {want}");
+    }
+}

@@ -22,8 +22,15 @@ pub fn read_stl_solid(bytes: &[u8], placement: &Placement) -> Result<MeshSolid, 
     let vertices = mesh
         .vertices
         .iter()
-        .map(|v| turn * Vec3::new(v[0] as Real, v[1] as Real, v[2] as Real) * placement.unit + placement.translate)
+        .map(|v| turn * Vec3::new(decimal(v[0]), decimal(v[1]), decimal(v[2])) * placement.unit + placement.translate)
         .collect();
     let triangles = mesh.faces.iter().map(|f| f.vertices.map(|i| u32::try_from(i).unwrap_or(u32::MAX))).collect();
     MeshSolid::new(vertices, triangles).map_err(|e| e.to_string())
+}
+
+/// An STL coordinate (an f32) as the shortest decimal that reads back as it: the value the file
+/// was written with. `0.3` is stored as 0.300000011920929, which widened as it stands would put a
+/// body's face 1.2·10⁻⁸ m past a tank wall at 0.3 m.
+fn decimal(v: f32) -> Real {
+    v.to_string().parse().unwrap_or(v as Real)
 }
