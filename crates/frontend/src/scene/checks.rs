@@ -111,7 +111,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         }
         for (j, other) in &solids[..n] {
             let j = *j;
-            if shape.overlaps(&other) {
+            if shape.overlaps(other) {
                 cx.diags.push(
                     Diagnostic::error(
                         DiagnosticKind::Overlap,
