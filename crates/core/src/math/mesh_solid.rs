@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use parry3d_f64::math::Point;
-use parry3d_f64::query::{PointQueryWithLocation, Ray, RayCast};
+use parry3d_f64::query::{PointQuery, PointQueryWithLocation, Ray, RayCast};
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 
 use super::{Aabb, Real, Vec3};
@@ -180,6 +180,25 @@ impl SurfacePart {
         let nearest = projection.point.coords + self.offset;
         let normal = self.mesh.triangle(triangle).normal().map_or_else(Vec3::zeros, |n| n.into_inner());
         (nearest, (nearest - p).norm(), normal)
+    }
+
+    /// The distinct outward unit normals of the triangles within `reach` of `p`: one for a point
+    /// before a face, two by an edge, three or more by a corner.
+    pub fn normals_within(&self, p: &Vec3, reach: Real) -> Vec<Vec3> {
+        let local = Point::from(p - self.offset);
+        let around = parry3d_f64::bounding_volume::Aabb::new(local - Vec3::repeat(reach), local + Vec3::repeat(reach));
+        let mut normals: Vec<Vec3> = Vec::new();
+        for id in self.mesh.bvh().intersect_aabb(&around) {
+            let triangle = self.mesh.triangle(id);
+            if triangle.distance_to_local_point(&local, true) > reach {
+                continue;
+            }
+            let Some(n) = triangle.normal().map(|n| n.into_inner()) else { continue };
+            if !normals.iter().any(|m| m.dot(&n) > 1.0 - 1e-9) {
+                normals.push(n);
+            }
+        }
+        normals
     }
 }
 

@@ -65,7 +65,8 @@ pub(crate) fn mesh_shells(mesh: &MeshSolid, tank: &Aabb, dp: Real, depths: &[Rea
 /// `p` set `depth` deep: moved from its nearest surface point `depth` along the way in. A
 /// point on an edge, set in from one face, can stand on the other (a lattice point on the
 /// column's top edge, set in from its side, is on its top): it is set in again from there, up
-/// to three times, and its normal is the mean of the faces it was set in from.
+/// to three times. Its normal is the mean of the faces it then stands `depth` from: one face's
+/// before a face, the diagonal on an edge of the shrunk surface (as a box's corner particles).
 fn settled(surface: &SurfacePart, p: Vec3, first: (Vec3, Real, Vec3), depth: Real, tol: Real) -> (Vec3, Vec3) {
     let (mut q, mut sum) = (p, Vec3::zeros());
     let (mut nearest, mut gap, mut face_normal) = first;
@@ -78,7 +79,12 @@ fn settled(surface: &SurfacePart, p: Vec3, first: (Vec3, Real, Vec3), depth: Rea
             break;
         }
     }
-    (q, sum.try_normalize(1e-12).unwrap_or(face_normal))
+    let faces = surface.normals_within(&q, depth + 1e-6 * depth.max(tol));
+    let normal = match faces.len() {
+        0 | 1 => sum.try_normalize(1e-12).unwrap_or(face_normal),
+        _ => faces.iter().sum::<Vec3>().try_normalize(1e-12).unwrap_or(face_normal),
+    };
+    (q, normal)
 }
 
 impl MeshShell {

@@ -5,7 +5,7 @@ use super::ghost_nodes::ghost_offsets;
 use super::models::{EquationOfState, WallTraits};
 use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
-use crate::math::{narrow, Real, Stored, StoredVec3, Vec3};
+use crate::math::{narrow, Real, Solid, Stored, StoredVec3, SurfacePart, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
 use crate::scene::{BodyId, BodyKind, Scene, ViscousTerm};
 
@@ -108,6 +108,15 @@ pub fn initial_boundary(
     };
     let pos: Vec<StoredVec3> = b.positions.iter().map(narrow).collect();
     let normal: Vec<StoredVec3> = b.normals.iter().map(narrow).collect();
+    // A mesh body's surface off the tank walls, for the faces each of its particles stands by.
+    let surfaces: Vec<Option<SurfacePart>> = scene
+        .bodies
+        .iter()
+        .map(|body| match &body.kind {
+            BodyKind::Obstacle { shape: Solid::Mesh(m) } => m.surface_off_walls(&scene.tank.shape, 1e-9 * ph.spacing),
+            _ => None,
+        })
+        .collect();
     Ok(BoundaryState {
         rest: if scene.walls_move() { pos.clone() } else { Vec::new() },
         pos,
@@ -117,7 +126,7 @@ pub fn initial_boundary(
             .iter()
             .zip(&normal)
             .zip(&b.body)
-            .map(|((p, n), body)| site_of(scene, *body, p, n, ph))
+            .map(|((p, n), body)| site_of(scene, *body, p, n, ph, &surfaces))
             .collect(),
         normal,
         body: b.body.iter().map(|id| id.0 as u32).collect(),
@@ -145,9 +154,21 @@ pub fn initial_boundary(
 ///
 /// A cylinder's and a prism's particles are faces, whatever their normal: a curved or slanted
 /// wall is, near each of its particles, the plane through it normal to its normal (rims and
-/// corners are not treated as edges).
-fn site_of(scene: &Scene, body: BodyId, p: &Vec3, n: &StoredVec3, ph: &Physics) -> WallSite {
+/// corners are not treated as edges). A mesh's particle is a face unless it stands by two faces
+/// that meet along a coordinate axis (an edge along that axis, as a box's corner particle) or by
+/// three or more faces normal to the axes (a vertex).
+fn site_of(
+    scene: &Scene,
+    body: BodyId,
+    p: &Vec3,
+    n: &StoredVec3,
+    ph: &Physics,
+    surfaces: &[Option<SurfacePart>],
+) -> WallSite {
     if let BodyKind::Obstacle { shape } = &scene.body(body).kind {
+        if let (Solid::Mesh(_), Some(surface)) = (shape, &surfaces[body.0]) {
+            return mesh_site(surface, p, ph.spacing);
+        }
         if shape.as_box().is_none() {
             return WallSite::Face;
         }
@@ -171,5 +192,20 @@ fn site_of(scene: &Scene, body: BodyId, p: &Vec3, n: &StoredVec3, ph: &Physics) 
         WallSite::Face if n.y.abs() > 0.0 => WallSite::Edge(0),
         WallSite::Edge(2) => WallSite::Vertex,
         other => other,
+    }
+}
+
+/// The site of a mesh body's particle at `p` from the faces at its depth (see [`site_of`]).
+fn mesh_site(surface: &SurfacePart, p: &Vec3, spacing: Real) -> WallSite {
+    let (_, depth, _) = surface.nearest(p);
+    let faces = surface.normals_within(p, depth + 1e-6 * spacing);
+    let on_axis = |v: &Vec3| (0..3).find(|&a| v[a].abs() > 1.0 - 1e-9);
+    match faces.as_slice() {
+        [a, b] => match a.cross(b).try_normalize(1e-12).as_ref().and_then(on_axis) {
+            Some(axis) => WallSite::Edge(axis as u8),
+            None => WallSite::Face,
+        },
+        [_, _, _, ..] if faces.iter().all(|f| on_axis(f).is_some()) => WallSite::Vertex,
+        _ => WallSite::Face,
     }
 }

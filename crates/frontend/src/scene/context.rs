@@ -47,6 +47,24 @@ impl<'a> Cx<'a> {
         self.diags.push(Diagnostic::warning(kind, span, message));
     }
 
+    /// The bytes of the file the scenario names as `written` (at `span`), recorded among the
+    /// files read so that a run folder keeps a copy; `None`, with the reason reported, when it
+    /// cannot be read.
+    pub fn read_input(&mut self, written: &str, span: Span) -> Option<Vec<u8>> {
+        match self.inputs.read(written) {
+            Ok(bytes) => {
+                if !self.inputs_read.iter().any(|i| i.written == written) {
+                    self.inputs_read.push(InputFile { written: written.to_string(), bytes: bytes.clone() });
+                }
+                Some(bytes)
+            }
+            Err(why) => self.fail(
+                Diagnostic::error(DiagnosticKind::InvalidValue, span, format!("cannot use `{written}`: {why}"))
+                    .with_hint("the file's name is relative to the scenario's folder"),
+            ),
+        }
+    }
+
     /// An example point for a hint, in the scene's dimension: `(x, z) m` in 2D.
     pub fn example_point(&self, p: [f64; 3]) -> String {
         self.dimension.write_point(p)

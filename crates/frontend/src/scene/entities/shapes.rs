@@ -6,7 +6,6 @@ use crate::scenario::syntax::{Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::inputs::InputFile;
 use crate::scene::stl::{read_stl_solid, Placement};
 use crate::scene::values::{describe, wrong_type};
 use sphwave_core::math::{Aabb, Cylinder, Prism, PrismError, Solid, Vec3};
@@ -142,15 +141,7 @@ fn lower_mesh(cx: &mut Cx, f: &Fields) -> Option<Solid> {
         Some(v) => cx.vec3(v, "translate", Dim::LENGTH)?,
         None => Vec3::zeros(),
     };
-    let bytes = match cx.inputs.read(written) {
-        Ok(bytes) => bytes,
-        Err(why) => {
-            return cx.fail(
-                Diagnostic::error(DiagnosticKind::InvalidValue, file.span, format!("cannot use `{written}`: {why}"))
-                    .with_hint("the file's name is relative to the scenario's folder"),
-            )
-        }
-    };
+    let bytes = cx.read_input(written, file.span)?;
     let solid = match read_stl_solid(&bytes, &Placement { unit, rotate, translate }) {
         Ok(solid) => solid,
         Err(why) => {
@@ -160,8 +151,5 @@ fn lower_mesh(cx: &mut Cx, f: &Fields) -> Option<Solid> {
             )
         }
     };
-    if !cx.inputs_read.iter().any(|i| i.written == *written) {
-        cx.inputs_read.push(InputFile { written: written.clone(), bytes });
-    }
     Some(Solid::Mesh(solid))
 }

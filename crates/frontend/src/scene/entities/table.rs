@@ -6,7 +6,7 @@ use crate::scenario::syntax::{Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::inputs::{read_table, InputFile};
+use crate::scene::inputs::read_table;
 use crate::scene::values::{describe, wrong_type};
 use sphwave_core::math::Real;
 use sphwave_core::units::{parse_unit, Dim};
@@ -94,15 +94,7 @@ fn file_rows(cx: &mut Cx, f: &Fields, file: &Value, of: &TableOf) -> Option<Vec<
         );
     };
     let (time_unit, value_unit) = column_units(cx, units_v)?;
-    let bytes = match cx.inputs.read(written) {
-        Ok(bytes) => bytes,
-        Err(why) => {
-            return cx.fail(
-                Diagnostic::error(DiagnosticKind::InvalidValue, file.span, format!("cannot use `{written}`: {why}"))
-                    .with_hint("the file's name is relative to the scenario's folder"),
-            )
-        }
-    };
+    let bytes = cx.read_input(written, file.span)?;
     let rows = match read_table(&bytes, time_unit, value_unit) {
         Ok(rows) => rows,
         Err(why) => {
@@ -117,9 +109,6 @@ fn file_rows(cx: &mut Cx, f: &Fields, file: &Value, of: &TableOf) -> Option<Vec<
             let message = format!("`{written}`, row {} of numbers: {why}", k + 1);
             return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, file.span, message));
         }
-    }
-    if !cx.inputs_read.iter().any(|i| i.written == *written) {
-        cx.inputs_read.push(InputFile { written: written.clone(), bytes });
     }
     Some(rows)
 }
