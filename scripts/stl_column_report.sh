@@ -40,11 +40,18 @@ for ((k = 0; k < ${#jobs[@]}; k += 2)); do
 done
 for dir in "$out"/*/; do
   dir="${dir%/}"
-  "$exe" score "$dir" --json > "$dir.score.json"
+  [ -f "$dir.score.json" ] || "$exe" score "$dir" --json > "$dir.score.json"
 done
-python3 - "$out" "$dp" > docs/validation/stl-column.md <<'PY'
+python3 - "$out" "$dp" docs/validation/stl-column.md <<'PY'
 import json, statistics, sys, glob, os
-out, dp = sys.argv[1], sys.argv[2]
+out, dp, report = sys.argv[1], sys.argv[2], sys.argv[3]
+# The hand-written reading at the end of the report (from "## Reading") is kept.
+kept = ""
+if os.path.exists(report):
+    old = open(report).read()
+    kept = old[old.index("## Reading"):] if "## Reading" in old else ""
+lines = []
+print = lambda *a: lines.append(" ".join(str(x) for x in a))
 keys = [("plateau_N", "plateau [N]"), ("peak_N", "peak [N]"), ("impulse_1.2_Ns", "impulse 1.2 s [N s]"),
         ("impulse_2.0_Ns", "impulse 2.0 s [N s]")]
 runs = {}
@@ -75,6 +82,7 @@ for (analytic, title), boundary in [(p, b) for p in pairs for b in sorted({b for
         mb, ms = statistics.mean(b), statistics.mean(s)
         hb, hs = (max(b) - min(b)) / 2, (max(s) - min(s)) / 2
         print(f"| {label} | {mb:.3f} ± {hb:.3f} | {ms:.3f} ± {hs:.3f} | {100 * (ms / mb - 1):+.2f} % |")
-    print(f"\n{len(box)} box runs, {len(stl)} STL runs.\n")
+    print(f"\n{len(box)} analytic runs, {len(stl)} STL runs.\n")
+open(report, "w").write("\n".join(lines) + "\n" + kept)
 PY
 echo "wrote docs/validation/stl-column.md"
