@@ -40,7 +40,7 @@ mod mesh_solid;
 pub(crate) use mesh_solid::box_mesh;
 pub use mesh_solid::{MeshError, MeshSolid, SurfacePart};
 mod prism;
-pub(crate) use prism::{length as length2, nearest_on_segment, sub as sub2};
+pub(crate) use prism::{length2, nearest_on_segment, sub2};
 pub use prism::{Prism, PrismError};
 mod solid;
 pub use solid::Solid;

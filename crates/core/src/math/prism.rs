@@ -113,7 +113,7 @@ impl Prism {
 
     /// The profile's area times the width (the growth adds a band along the outline).
     pub fn volume(&self) -> Real {
-        let perimeter: Real = self.edges().map(|(a, b)| length(sub(b, a))).sum();
+        let perimeter: Real = self.edges().map(|(a, b)| length2(sub2(b, a))).sum();
         let g = self.grown;
         (signed_area(&self.corners) + perimeter * g + std::f64::consts::PI * g * g) * (self.y.1 - self.y.0)
     }
@@ -130,7 +130,8 @@ impl Prism {
     /// The distance from (x, z) to the outline, negative inside, less the growth.
     pub fn signed_distance(&self, x: Real, z: Real) -> Real {
         let p = [x, z];
-        let d = self.edges().map(|(a, b)| length(sub(p, nearest_on_segment(p, a, b)))).fold(Real::INFINITY, Real::min);
+        let d =
+            self.edges().map(|(a, b)| length2(sub2(p, nearest_on_segment(p, a, b)))).fold(Real::INFINITY, Real::min);
         let inside = self.profile_contains(p);
         (if inside { -d } else { d }) - self.grown
     }
@@ -171,7 +172,7 @@ impl Prism {
         let best = self
             .edges()
             .map(|(a, b)| nearest_on_segment(q, a, b))
-            .min_by(|m, n| length(sub(q, *m)).total_cmp(&length(sub(q, *n))))
+            .min_by(|m, n| length2(sub2(q, *m)).total_cmp(&length2(sub2(q, *n))))
             .unwrap_or(q);
         Vec3::new(best[0], p.y, best[1])
     }
@@ -190,17 +191,19 @@ impl Prism {
     }
 }
 
-pub(crate) fn sub(a: [Real; 2], b: [Real; 2]) -> [Real; 2] {
+/// a − b for points (x, z) of a profile.
+pub(crate) fn sub2(a: [Real; 2], b: [Real; 2]) -> [Real; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
 
-pub(crate) fn length(v: [Real; 2]) -> Real {
+/// The length of an (x, z) vector.
+pub(crate) fn length2(v: [Real; 2]) -> Real {
     v[0].hypot(v[1])
 }
 
 /// The point of segment a–b nearest to p.
 pub(crate) fn nearest_on_segment(p: [Real; 2], a: [Real; 2], b: [Real; 2]) -> [Real; 2] {
-    let (ab, ap) = (sub(b, a), sub(p, a));
+    let (ab, ap) = (sub2(b, a), sub2(p, a));
     let l2 = ab[0] * ab[0] + ab[1] * ab[1];
     let t = if l2 > 0.0 { ((ap[0] * ab[0] + ap[1] * ab[1]) / l2).clamp(0.0, 1.0) } else { 0.0 };
     [a[0] + t * ab[0], a[1] + t * ab[1]]
@@ -216,7 +219,7 @@ fn segments_meet(a: [Real; 2], b: [Real; 2], c: [Real; 2], d: [Real; 2]) -> bool
     if ((d1 > 0.0) != (d2 > 0.0) && d1 != 0.0 && d2 != 0.0) && ((d3 > 0.0) != (d4 > 0.0) && d3 != 0.0 && d4 != 0.0) {
         return true;
     }
-    let on = |p: [Real; 2], a: [Real; 2], b: [Real; 2]| length(sub(p, nearest_on_segment(p, a, b))) == 0.0;
+    let on = |p: [Real; 2], a: [Real; 2], b: [Real; 2]| length2(sub2(p, nearest_on_segment(p, a, b))) == 0.0;
     on(a, c, d) || on(b, c, d) || on(c, a, b) || on(d, a, b)
 }
 

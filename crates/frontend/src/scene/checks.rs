@@ -90,8 +90,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
     let stroke = |i: usize| if moving(i) { " over its motion" } else { "" };
     // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
     let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
-    for (n, (i, shape)) in solids.iter().enumerate() {
-        let i = *i;
+    for (n, &(i, ref shape)) in solids.iter().enumerate() {
         let name = &scene.bodies[i].name;
         if !whole.contains_box(&shape.bounds(), TOL) {
             let message = format!("`{name}` reaches outside the tank{}", stroke(i));
@@ -109,8 +108,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
                 ),
             );
         }
-        for (j, other) in &solids[..n] {
-            let j = *j;
+        for &(j, ref other) in &solids[..n] {
             if shape.overlaps(other) {
                 cx.diags.push(
                     Diagnostic::error(
