@@ -149,3 +149,67 @@ fn the_symplectic_integrator_without_density_diffusion_lets_sound_waves_grow() {
     assert!(calm < 0.03, "the seed's scheme: |v|rms {calm}");
     assert!(failed || loud > 20.0 * calm, "|v|rms {loud} against {calm}");
 }
+
+/// A 2D dam break, 5 mm, δ-SPH with the fluid's α = 0.01, onto a low block: the solver's wall α
+/// `solver_alpha`, and the tank's and the block's own where given (`wall_artificial_viscosity` in
+/// their blocks).
+fn dam_break_on_block(solver_alpha: f64, tank_alpha: Option<f64>, block_alpha: Option<f64>) -> String {
+    let own = |alpha: Option<f64>| alpha.map_or(String::new(), |a| format!("wall_artificial_viscosity = {a}"));
+    format!(
+        r#"
+dimension 2
+fluid water {{ density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 10 x max_speed  eos = tait }}
+plugin dynamic {{ layers = 4 }}
+tank {{ min = (0, 0) m  max = (0.4, 0.2) m  top = open  {} }}
+obstacle block {{ min = (0.3, 0) m  max = (0.34, 0.04) m  {} }}
+water column {{ min = (0, 0) m  max = (0.1, 0.1) m }}
+solver {{ scheme = delta_sph  artificial_viscosity = 0.01  wall_artificial_viscosity = {solver_alpha}
+          spacing = 5 mm  end_time = 1 s  gravity = (0, -9.81) m/s^2  boundary = dynamic }}
+"#,
+        own(tank_alpha),
+        own(block_alpha)
+    )
+}
+
+/// The x of the fluid's leading particle.
+fn front(sim: &Simulation) -> f64 {
+    sim.fluid.pos.iter().map(|p| p.x).fold(f64::MIN, f64::max)
+}
+
+/// Each run to `until`: the front at each step, and the block's horizontal force at each step.
+fn front_and_block_force(text: &str, until: f64) -> (Vec<f64>, Vec<f64>) {
+    let (scene, mut sim) = simulation(text, &[]);
+    let block = scene.bodies.iter().position(|b| b.name == "block").expect("the block");
+    let (mut fronts, mut forces) = (Vec::new(), Vec::new());
+    while sim.time < until {
+        sim.step().unwrap_or_else(|e| panic!("{e:?}"));
+        fronts.push(front(&sim));
+        forces.push(sim.body_forces[block].x);
+    }
+    (fronts, forces)
+}
+
+#[test]
+fn each_body_takes_its_own_wall_friction_and_the_others_keep_the_solvers() {
+    // Every wall at α = 0.3 through the solver, or through each body's own key: the same run, bit
+    // for bit (the per-body table routes each pair to its wall's α, and nothing else changes).
+    let until = 0.25;
+    let all = front_and_block_force(&dam_break_on_block(0.3, None, None), until);
+    let by_body = front_and_block_force(&dam_break_on_block(0.01, Some(0.3), Some(0.3)), until);
+    assert_eq!(all, by_body);
+    // The block's friction alone: until the water reaches the block (x = 0.3 m less the kernel's
+    // reach) the run is the frictionless one bit for bit; the floor's friction slows the front.
+    let block_only = front_and_block_force(&dam_break_on_block(0.01, None, Some(0.3)), until);
+    let none = front_and_block_force(&dam_break_on_block(0.01, None, None), until);
+    let reach = 0.3 - 0.02 - 0.01;
+    let before = none.0.iter().position(|&x| x > reach).expect("the front reaches the block");
+    assert_eq!(block_only.0[..before], none.0[..before]);
+    assert!(block_only.1[before..].iter().zip(&none.1[before..]).any(|(a, b)| a != b), "the block's α acts");
+    let at = before - 1;
+    println!(
+        "front at step {at}: no wall friction {:.4} m, the block's alone {:.4} m, every wall's {:.4} m",
+        none.0[at], block_only.0[at], all.0[at]
+    );
+    // Measured: 0.2698 m without, 0.2660 m with the floor's α = 0.3 (3.8 mm, 2 % of the travel).
+    assert!(all.0[at] < none.0[at] - 0.001, "the floor's α = 0.3 holds the front back by more than a millimetre");
+}

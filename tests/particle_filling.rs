@@ -19,7 +19,7 @@ fn plugin(name: &str) -> PluginChoice {
 
 /// A scene with just the geometry the fill reads: the tank is body 0, then `solids` in order.
 fn scene(dp: Real, tank: Aabb, open_top: bool, water: &[(Aabb, bool)], solids: Vec<BodyKind>) -> Scene {
-    let body = |i: usize, kind: BodyKind| Body { name: format!("body{i}"), kind, motion: None };
+    let body = |i: usize, kind: BodyKind| Body::new(format!("body{i}"), kind, None);
     let bodies = [BodyKind::Tank].into_iter().chain(solids).enumerate();
     let water = water.iter().enumerate().map(|(i, &(region, is_bed))| {
         let name = format!("water{i}");

@@ -46,12 +46,8 @@ fn scene(probes: Vec<Probe>, csv: bool) -> Scene {
         },
         tank: Tank { body: BodyId(0), shape: tank, open_top: true, periodic_x: false },
         bodies: vec![
-            Body { name: "tank".into(), kind: BodyKind::Tank, motion: None },
-            Body {
-                name: "column".into(),
-                kind: BodyKind::Obstacle { shape: sphwave::math::Solid::Box(column) },
-                motion: None,
-            },
+            Body::new("tank", BodyKind::Tank, None),
+            Body::new("column", BodyKind::Obstacle { shape: sphwave::math::Solid::Box(column) }, None),
         ],
         water: vec![],
         symmetry: vec![],
@@ -259,11 +255,11 @@ fn solids_under_and_over_the_gauge_bound_what_it_measures() {
         });
         for (k, &(bottom, top)) in solids.iter().enumerate() {
             let shape = Aabb::new(Vec3::new(0.02, 0.02, bottom), Vec3::new(0.08, 0.08, top));
-            s.bodies.push(Body {
-                name: format!("solid{k}"),
-                kind: BodyKind::Obstacle { shape: sphwave::math::Solid::Box(shape) },
-                motion: None,
-            });
+            s.bodies.push(Body::new(
+                format!("solid{k}"),
+                BodyKind::Obstacle { shape: sphwave::math::Solid::Box(shape) },
+                None,
+            ));
         }
         s
     };

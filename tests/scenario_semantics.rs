@@ -765,3 +765,30 @@ fn a_cylinder_pile_is_checked_like_a_box() {
     let got = findings(&with(&corner), &options());
     assert!(got.iter().all(|f| f.3 == Severity::Warning), "{got:?}");
 }
+
+#[test]
+fn a_bodys_own_wall_friction_is_read_and_needs_a_diffusion() {
+    let column_with = |text: &str| {
+        BASE.replacen("  max = (1.02, 0.37, 0.75) m\n", &format!("  max = (1.02, 0.37, 0.75) m\n{text}\n"), 1)
+    };
+    let line = "  wall_artificial_viscosity = 0.5";
+    // The seed's scheme has no artificial viscosity: refused at the value, with the way out.
+    let found = findings_with_hints(&column_with(line));
+    let (kind, at, _, _, message, hints) = found.iter().find(|f| f.3 == Severity::Error).expect("an error").clone();
+    assert_eq!((kind, at), (K::InvalidValue, position_of(&column_with(line), "wall_artificial_viscosity = 0.5").0));
+    assert!(message.contains("obstacle `column`") && message.contains("δ-SPH"), "{message}");
+    assert!(hints.iter().any(|h| h.contains("scheme = delta_sph")), "{hints:?}");
+    // With δ-SPH: the column's α, the tank's left to the solver's.
+    let modern = column_with(line).replacen("param scheme = seed", "param scheme = delta_sph", 1);
+    let checked = check_scenario("case.wave", modern.as_bytes(), &options(), &catalog());
+    let scene = checked.scene.unwrap_or_else(|| panic!("{:?}", checked.diagnostics));
+    let alpha_of = |name: &str| scene.bodies.iter().find(|b| b.name == name).unwrap().wall_artificial_viscosity;
+    assert_eq!((alpha_of("column"), alpha_of("tank")), (Some(0.5), None));
+    // Out of range, as the solver's.
+    let found = findings_with_hints(&column_with("  wall_artificial_viscosity = 2").replacen(
+        "param scheme = seed",
+        "param scheme = delta_sph",
+        1,
+    ));
+    assert!(found.iter().any(|f| f.3 == Severity::Error && f.4.contains("not from 0 to 1")), "{found:?}");
+}

@@ -87,6 +87,11 @@ pub fn print_summary(scene: &Scene, layout: &BoundaryLayout, file: &str) {
     if s.wall_artificial_viscosity != s.artificial_viscosity {
         diffusion += &format!(", at the walls alpha = {}", s.wall_artificial_viscosity);
     }
+    for body in &scene.bodies {
+        if let Some(alpha) = body.wall_artificial_viscosity {
+            diffusion += &format!(", at `{}` alpha = {alpha}", body.name);
+        }
+    }
     println!(
         "scheme    kernel {}, density diffusion {diffusion}, integrator {}, viscous term {}, boundary {}",
         s.kernel.word(),

@@ -139,6 +139,18 @@ pub struct Body {
     /// An obstacle's prescribed motion (`motion = sine { .. }`); `None` for a body at rest. A
     /// gate's lift is its own (`Gate::motion`).
     pub motion: Option<BodyMotion>,
+    /// α of the artificial viscosity in the pairs of fluid and this body's wall particles
+    /// (`wall_artificial_viscosity` in its block); `None`: the solver's
+    /// (`Solver::wall_artificial_viscosity`). Friction where a structure meets the flow, without
+    /// the same friction on every wall.
+    pub wall_artificial_viscosity: Option<Real>,
+}
+
+impl Body {
+    /// A body whose wall pairs take the solver's α.
+    pub fn new(name: impl Into<String>, kind: BodyKind, motion: Option<BodyMotion>) -> Self {
+        Body { name: name.into(), kind, motion, wall_artificial_viscosity: None }
+    }
 }
 
 #[derive(Debug, Clone)]

@@ -308,7 +308,6 @@ mod tests {
             viscous_coefficient: 5.0 * 2.0 * 0.01,
             eta2: 0.01 * h * h,
             artificial_viscosity: 0.0,
-            wall_artificial_viscosity: 0.0,
             viscosity: 0.01,
             dimension: 3,
         };

@@ -219,9 +219,9 @@ impl<T: PairScalar> ArtificialViscosity<T> {
         ArtificialViscosity { coefficient: T::of(2.0 * ph.artificial_viscosity), eta2: T::of(ph.eta2) }
     }
 
-    /// The term of fluid–wall pairs, with the walls' α.
-    pub fn for_walls(ph: &Physics) -> Self {
-        ArtificialViscosity { coefficient: T::of(2.0 * ph.wall_artificial_viscosity), eta2: T::of(ph.eta2) }
+    /// The term of the pairs of fluid and one body's wall particles, with that body's α c0 h.
+    pub fn for_walls(alpha_c0_h: Real, ph: &Physics) -> Self {
+        ArtificialViscosity { coefficient: T::of(2.0 * alpha_c0_h), eta2: T::of(ph.eta2) }
     }
 
     /// `pi` plus the pair's artificial viscosity.

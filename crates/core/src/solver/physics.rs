@@ -24,8 +24,6 @@ pub struct Physics {
     pub eta2: Real,
     /// α c0 h of Monaghan's artificial viscosity (0 without it, as in the seed's scheme).
     pub artificial_viscosity: Real,
-    /// α c0 h of the same term in fluid–wall pairs.
-    pub wall_artificial_viscosity: Real,
     pub viscosity: Real,
     pub dimension: u32,
 }
@@ -37,6 +35,16 @@ pub fn xi(dimension: u32) -> Real {
 }
 
 impl Physics {
+    /// α c0 h of the artificial viscosity in the pairs of fluid and each body's wall particles,
+    /// by body: the body's own α where its block writes one, else the solver's.
+    pub fn wall_artificial_viscosity(scene: &Scene) -> Vec<Real> {
+        let (c0, h) = (scene.fluid.sound_speed, scene.solver.smoothing_length);
+        let default = scene.solver.wall_artificial_viscosity;
+        // α c0 h in that order: the fluid's α c0 h is rounded so, and the same α must give the
+        // same coefficient to the last bit.
+        scene.bodies.iter().map(|b| b.wall_artificial_viscosity.unwrap_or(default) * c0 * h).collect()
+    }
+
     pub fn from_scene(scene: &Scene, dimension: u32) -> Self {
         let h = scene.solver.smoothing_length;
         let dp = scene.solver.spacing;
@@ -59,7 +67,6 @@ impl Physics {
             },
             eta2: 0.01 * h * h,
             artificial_viscosity: scene.solver.artificial_viscosity * scene.fluid.sound_speed * h,
-            wall_artificial_viscosity: scene.solver.wall_artificial_viscosity * scene.fluid.sound_speed * h,
             viscosity: mu,
             dimension,
         }

@@ -74,6 +74,9 @@ pub struct RateInputs<'a> {
     pub wall: &'a dyn WallModel,
     pub wall_traits: WallTraits,
     pub body_count: usize,
+    /// The artificial viscosity of the pairs of fluid and each body's wall particles, by body
+    /// (zero in the seed's scheme: `pi` is then untouched).
+    pub wall_friction: &'a [ArtificialViscosity<Real>],
 }
 
 /// Fill `fluid.acc` and `fluid.drho` from the predicted state, and `wall_continuity` (one list
@@ -176,8 +179,6 @@ fn chunk_wall_rates<K: SmoothingKernel>(
     let m = ph.mass;
     let terms = PairTerms::<Real>::new(ph);
     let laminar = SceneLaminar::<Real>::new(ph);
-    // Zero without density diffusion (the seed's scheme): `pi` is then untouched.
-    let artificial = ArtificialViscosity::<Real>::for_walls(ph);
     let b = inputs.boundary;
     let traits = inputs.wall_traits;
     let wall_reach = traits.force_range * kernel.h();
@@ -214,7 +215,8 @@ fn chunk_wall_rates<K: SmoothingKernel>(
                 let vak = va - widen(&b.pair_velocity(k));
                 let v_dot_r = vak.dot(&rak);
                 let rho_k = b.density(k);
-                let pi = artificial.add(laminar.along_r(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);
+                let friction = &inputs.wall_friction[b.body[k] as usize];
+                let pi = friction.add(laminar.along_r(v_dot_r, rho_a, rho_k, r2), v_dot_r, rho_a, rho_k, r2);
                 let mut coef = pi;
                 if traits.joins_sums {
                     let term = terms.continuity(v_dot_r, g);

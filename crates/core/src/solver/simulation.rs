@@ -13,6 +13,7 @@ use super::halo::Halo;
 use super::images::{add_boundary_image_terms, add_fluid_image_terms, return_crossed, ImagePlane};
 use super::integrate::{halves, Half};
 use super::models::{EquationOfState, WallModel, WallTraits};
+use super::pair_terms::ArtificialViscosity;
 use super::periodic::PeriodicAxis;
 use super::physics::Physics;
 use super::rates::{boundary_continuity, fluid_rates, RateInputs, RateSummary, WallContinuity};
@@ -68,6 +69,8 @@ pub struct Simulation {
     damping: Vec<DampingZone>,
     cfl: Real,
     pub(super) body_count: usize,
+    /// The artificial viscosity of the fluid pairs with each body's wall particles, by body.
+    wall_friction: Vec<ArtificialViscosity<Real>>,
     /// Simulated time of the end-of-step state.
     pub time: Real,
     pub steps: u64,
@@ -131,6 +134,10 @@ impl Simulation {
                 velocity: Vec3::zeros(),
             })
             .collect();
+        let wall_friction = Physics::wall_artificial_viscosity(scene)
+            .into_iter()
+            .map(|alpha_c0_h| ArtificialViscosity::for_walls(alpha_c0_h, &physics))
+            .collect();
         let mut sim = Simulation {
             fluid_grid: CellGrid::new(&fluid_grid_domain(scene, &domain, cell), cell),
             boundary_grid: CellGrid::new(&domain, cell),
@@ -148,6 +155,7 @@ impl Simulation {
             damping: scene.damping.clone(),
             cfl: scene.solver.cfl,
             body_count: scene.bodies.len(),
+            wall_friction,
             time: 0.0,
             steps: 0,
             dt: 0.0,
@@ -301,6 +309,7 @@ impl Simulation {
             wall: self.wall.as_ref(),
             wall_traits: self.wall_traits,
             body_count: self.body_count,
+            wall_friction: &self.wall_friction,
         };
         let summary = fluid_rates(&mut self.fluid, &inputs, &mut self.wall_continuity);
         let summary = summary.map(|s| self.add_image_terms(s));

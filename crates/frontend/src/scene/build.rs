@@ -164,13 +164,15 @@ fn lower_entities(
         cx.slab_half_width = 0.5 * s.spacing;
         cx.gravity = s.gravity.norm();
     }
-    let tank = tank::lower_tank(cx, tank_e?)?;
+    let diffusion = solver.as_ref().map(|(s, _)| s.diffusion);
+    let (tank, tank_wall_alpha) = tank::lower_tank(cx, tank_e?, diffusion)?;
     let mut spans = EntitySpans { bodies: vec![tank_e?.keyword.span], ..Default::default() };
-    let mut bodies_out = vec![Body { name: "tank".into(), kind: BodyKind::Tank, motion: None }];
+    let mut tank_body = Body::new("tank", BodyKind::Tank, None);
+    tank_body.wall_artificial_viscosity = tank_wall_alpha;
+    let mut bodies_out = vec![tank_body];
 
     for e in entities(doc, "obstacle") {
-        if let Some((name, shape, motion)) = bodies::lower_obstacle(cx, e, &tank.shape) {
-            let body = Body { name, kind: BodyKind::Obstacle { shape }, motion };
+        if let Some(body) = bodies::lower_obstacle(cx, e, &tank.shape, diffusion) {
             add_body(cx, &mut bodies_out, &mut spans.bodies, body, e);
         }
     }
@@ -195,7 +197,7 @@ fn lower_entities(
     }
     for e in entities(doc, "gate") {
         if let Some((name, g)) = gate::lower_gate(cx, e, &tank.shape, &water) {
-            add_body(cx, &mut bodies_out, &mut spans.bodies, Body { name, kind: BodyKind::Gate(g), motion: None }, e);
+            add_body(cx, &mut bodies_out, &mut spans.bodies, Body::new(name, BodyKind::Gate(g), None), e);
         }
     }
 

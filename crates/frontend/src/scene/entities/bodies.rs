@@ -1,13 +1,14 @@
 //! Obstacles and water volumes: named boxes, and obstacles of another shape (`shapes.rs`).
 
 use super::motion::lower_body_motion;
+use super::scheme::lower_body_wall_alpha;
 use super::shapes::lower_shape;
 use super::tank::lower_box;
 use crate::scenario::syntax::{Entity, Ident};
 use crate::scenario::{Diagnostic, DiagnosticKind};
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::{BodyMotion, WaterVolume};
+use crate::scene::{Body, BodyKind, DensityDiffusion, WaterVolume};
 use sphwave_core::math::{Aabb, Solid, Vec3};
 use sphwave_core::units::Dim;
 
@@ -31,12 +32,19 @@ pub fn name_label<'a>(cx: &mut Cx, e: &'a Entity, example: &str) -> Option<&'a I
     }
 }
 
-/// `obstacle NAME { min max [motion] }`: a rigid box, such as the column, at rest or moved as
-/// its `motion` says (a piston paddle); or `obstacle NAME { shape = cylinder { .. } [motion] }`.
-pub fn lower_obstacle(cx: &mut Cx, e: &Entity, tank: &Aabb) -> Option<(String, Solid, Option<BodyMotion>)> {
+/// `obstacle NAME { min max [motion] [wall_artificial_viscosity] }`: a rigid box, such as the
+/// column, at rest or moved as its `motion` says (a piston paddle); or `obstacle NAME { shape =
+/// cylinder { .. } [motion] }`. `diffusion` is the solver's, against which its own α is checked.
+pub fn lower_obstacle(cx: &mut Cx, e: &Entity, tank: &Aabb, diffusion: Option<DensityDiffusion>) -> Option<Body> {
     let name = name_label(cx, e, "obstacle column { min = (..) m  max = (..) m }")?;
     let what = format!("obstacle `{}`", name.text);
-    let f = Fields::new(cx, &e.body, what.clone(), name.span, &["min", "max", "shape", "motion"]);
+    let f = Fields::new(
+        cx,
+        &e.body,
+        what.clone(),
+        name.span,
+        &["min", "max", "shape", "motion", "wall_artificial_viscosity"],
+    );
     let shape = match f.get("shape") {
         Some(v) => {
             if let Some(corner) = f.get("min").or(f.get("max")) {
@@ -57,7 +65,10 @@ pub fn lower_obstacle(cx: &mut Cx, e: &Entity, tank: &Aabb) -> Option<(String, S
         Some(v) => Some(lower_body_motion(cx, v, &what)?),
         None => None,
     };
-    Some((name.text.clone(), shape, motion))
+    let wall_alpha = lower_body_wall_alpha(cx, &f, diffusion)?;
+    let mut body = Body::new(name.text.clone(), BodyKind::Obstacle { shape }, motion);
+    body.wall_artificial_viscosity = wall_alpha;
+    Some(body)
 }
 
 /// `water NAME { min max }` (a block) or `water NAME { depth }` (a bed over the whole floor).

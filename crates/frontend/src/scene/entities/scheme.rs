@@ -178,6 +178,30 @@ fn warn_undamped(cx: &mut Cx, f: &Fields) {
 
 /// α: a plain number in [0, 1]. δ-SPH codes use 0.01–0.1 (Marrone et al. 2011: 0.01–0.05;
 /// DualSPHysics's dam breaks: 0.01–0.1); past 1 it is a viscosity no water has.
+/// A body's own `wall_artificial_viscosity`, the α of the fluid pairs with its wall particles:
+/// `Some(None)` where it is not written, `None` after an error. `diffusion` is the solver's
+/// (`None` when the solver block failed: nothing to check against).
+pub fn lower_body_wall_alpha(cx: &mut Cx, f: &Fields, diffusion: Option<DensityDiffusion>) -> Option<Option<f64>> {
+    let key = "wall_artificial_viscosity";
+    let Some(v) = f.get(key) else { return Some(None) };
+    let alpha = lower_alpha(cx, v, key)?;
+    if alpha > 0.0 && diffusion == Some(DensityDiffusion::None) {
+        return cx.fail(
+            Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                v.span,
+                format!(
+                    "{}'s `{key}` belongs to the momentum half of δ-SPH, which this scheme does not have \
+                     (no density diffusion)",
+                    f.what()
+                ),
+            )
+            .with_hint("write `scheme = delta_sph` (or `density_diffusion = fourtakas`) in `solver`, or remove it"),
+        );
+    }
+    Some(Some(alpha))
+}
+
 fn lower_alpha(cx: &mut Cx, v: &Value, key: &str) -> Option<f64> {
     let alpha = cx.quantity(v, key, Dim::NONE)?;
     if !(0.0..=1.0).contains(&alpha) {

@@ -1,19 +1,27 @@
 //! `tank { ... }` lowered into the scene's tank: its box and whether its top is open.
 
+use super::scheme::lower_body_wall_alpha;
 use crate::scenario::syntax::Entity;
 use crate::scenario::DiagnosticKind;
 use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
-use crate::scene::{BodyId, Tank};
+use crate::scene::{BodyId, DensityDiffusion, Tank};
 use sphwave_core::math::Aabb;
 use sphwave_core::units::Dim;
 
-/// `tank { min = (..) m  max = (..) m  top = open|closed  periodic = x }`.
-pub fn lower_tank(cx: &mut Cx, e: &Entity) -> Option<Tank> {
+/// `tank { min = (..) m  max = (..) m  top = open|closed  periodic = x  [wall_artificial_viscosity] }`:
+/// the tank and its walls' own α (`None`: the solver's).
+pub fn lower_tank(cx: &mut Cx, e: &Entity, diffusion: Option<DensityDiffusion>) -> Option<(Tank, Option<f64>)> {
     if let Some(extra) = e.labels.first() {
         cx.error(DiagnosticKind::UnexpectedToken, extra.span, "a tank takes no name: it is always called `tank`");
     }
-    let f = Fields::new(cx, &e.body, "the tank", e.keyword.span, &["min", "max", "top", "periodic"]);
+    let f = Fields::new(
+        cx,
+        &e.body,
+        "the tank",
+        e.keyword.span,
+        &["min", "max", "top", "periodic", "wall_artificial_viscosity"],
+    );
     let shape = lower_box(cx, &f)?;
     let open_top = match f.get("top") {
         Some(v) => cx.choice(v, "top", &["open", "closed"])? == "open",
@@ -23,7 +31,8 @@ pub fn lower_tank(cx: &mut Cx, e: &Entity) -> Option<Tank> {
         Some(v) => cx.choice(v, "periodic", &["x"])? == "x",
         None => false,
     };
-    Some(Tank { body: BodyId(0), shape, open_top, periodic_x })
+    let wall_alpha = lower_body_wall_alpha(cx, &f, diffusion)?;
+    Some((Tank { body: BodyId(0), shape, open_top, periodic_x }, wall_alpha))
 }
 
 /// `min` and `max` corners of a box, each a vector of lengths, with a positive size.
