@@ -105,6 +105,8 @@ const VOCABULARY: &[&str] = &[
     "shape = polygon { points = [(1.0, 0) m, (1.5, 0) m, (1.5, 0.25) m] }",
     "shape = polygon { points = [(0, 0) m, (1, 1) m, (1, 0) m, (0, 1) m] }",
     "polygon",
+    "shape = box { center = (0.96, 0.31, 0.375) m  size = (0.2, 0.12, 0.75) m  rotate = (0, 0, 30) deg }",
+    "shape = box { center = (0.6, 0.1) m  size = (0.2, 0) m  rotate = 30 deg }",
     "points",
     "shape = mesh { file = \"meshes/column.stl\"  units = mm  translate = (0.9, 0.25, 0) m }",
     "shape = mesh { file = \"missing.stl\"  units = mm  rotate = (0, 0, 30) deg }",

@@ -207,3 +207,73 @@ fn an_stl_pile_with_a_chord_error_under_a_tenth_spacing_lines_the_fluid_as_the_c
         assert!((depth - want).abs() <= chord + 1e-9, "{p:?} (layer {layer}) is {depth} m in, not {want}");
     }
 }
+
+#[test]
+fn a_turned_box_is_the_box_when_unturned_and_a_quarter_turn_swaps_its_sides() {
+    let catalog = HostCatalog::from_env();
+    let options = BuildOptions { name: "t".into(), ..Default::default() };
+    let built = |text: &str| {
+        let c = check_scenario("t.wave", text.as_bytes(), &options, &catalog);
+        let (scene, layout) = (c.scene.unwrap_or_else(|| panic!("{:?}", c.diagnostics)), c.layout.expect("layout"));
+        let fill = sphwave::particles::fill(&scene, &layout);
+        let shape = match &scene.bodies[1].kind {
+            BodyKind::Obstacle { shape } => shape.clone(),
+            other => panic!("{other:?}"),
+        };
+        let mut fluid = fill.fluid.positions;
+        fluid.sort_by(|a, b| (a.z, a.y, a.x).partial_cmp(&(b.z, b.y, b.x)).unwrap());
+        (shape, fluid)
+    };
+    // Test 1's column (0.12 × 0.12, centre (0.96, 0.31)) made 0.20 m long in x.
+    let column = |shape: &str| BASE.replacen("  min = (0.90, 0.25, 0) m\n  max = (1.02, 0.37, 0.75) m", shape, 1);
+    let plain = built(&column("  min = (0.86, 0.25, 0) m\n  max = (1.06, 0.37, 0.75) m"));
+    let unturned = built(&column(
+        "  shape = box { center = (0.96, 0.31, 0.375) m  size = (0.2, 0.12, 0.75) m  rotate = (0, 0, 0) deg }",
+    ));
+    assert!(matches!(unturned.0, sphwave::math::Solid::Box(_)), "{:?}", unturned.0);
+    assert!(unturned.1 == plain.1, "the unturned box is the plain box's scene");
+    // A quarter turn about z: 0.12 long in x, 0.20 in y, the same volume, and the lattice points
+    // of the plain box of those sides left out (to rounding: cos 90° is 6e-17 in f64).
+    let swapped = built(&column("  min = (0.90, 0.21, 0) m\n  max = (1.02, 0.41, 0.75) m"));
+    let quarter = built(&column(
+        "  shape = box { center = (0.96, 0.31, 0.375) m  size = (0.2, 0.12, 0.75) m  rotate = (0, 0, 90) deg }",
+    ));
+    let (b, q) = (swapped.0.bounds(), quarter.0.bounds());
+    assert!((b.min - q.min).norm() < 1e-12 && (b.max - q.max).norm() < 1e-12, "{b:?} against {q:?}");
+    assert!((quarter.0.volume() - 0.2 * 0.12 * 0.75).abs() < 1e-12, "{}", quarter.0.volume());
+    assert!(quarter.1 == swapped.1, "{} fluid particles turned, {} as a box", quarter.1.len(), swapped.1.len());
+    // 30°: the mesh contains its centre and the points just inside its turned corner, not those
+    // just outside.
+    let turned = built(&column(
+        "  shape = box { center = (0.96, 0.31, 0.375) m  size = (0.2, 0.12, 0.75) m  rotate = (0, 0, 30) deg }",
+    ));
+    let (s, c) = (0.5_f64, 0.75_f64.sqrt());
+    let corner =
+        |k: f64| sphwave::math::Vec3::new(0.96 + k * (c * 0.1 - s * 0.06), 0.31 + k * (s * 0.1 + c * 0.06), 0.3);
+    assert!(turned.0.contains(&corner(0.0)) && turned.0.contains(&corner(0.99)) && !turned.0.contains(&corner(1.01)));
+}
+
+#[test]
+fn a_turned_box_in_2d_is_its_four_corners_and_a_zero_side_is_refused() {
+    let plane = |shape: &str| {
+        format!(
+            "dimension 2\nfluid water {{ density = 1000 kg/m^3  viscosity = 0.001 Pa*s  sound_speed = 20 m/s }}\n\
+             tank {{ min = (0, 0) m  max = (1, 0.5) m }}\nobstacle wall {{ shape = {shape} }}\n\
+             water pool {{ min = (0, 0) m  max = (0.3, 0.2) m }}\n\
+             solver {{ spacing = 10 mm  end_time = 0.1 s  gravity = (0, -9.81) m/s^2  boundary = dynamic }}\n"
+        )
+    };
+    let text = plane("box { center = (0.6, 0.1) m  size = (0.2, 0.1) m  rotate = 30 deg }");
+    let c = check_scenario("t.wave", text.as_bytes(), &BuildOptions::default(), &HostCatalog::from_env());
+    let scene = c.scene.unwrap_or_else(|| panic!("{:?}", c.diagnostics));
+    let BodyKind::Obstacle { shape } = &scene.bodies[1].kind else { panic!() };
+    // Counter-clockwise by 30° as drawn (x right, z up): the +x end rises.
+    let (s, co) = (0.5_f64, 0.75_f64.sqrt());
+    let end = |sign: f64| sphwave::math::Vec3::new(0.6 + sign * co * 0.099, 0.0, 0.1 + sign * s * 0.099);
+    assert!(shape.contains(&end(1.0)) && shape.contains(&end(-1.0)));
+    assert!(!shape.contains(&sphwave::math::Vec3::new(0.6 + co * 0.099, 0.0, 0.1 - s * 0.099)));
+    assert!((shape.volume() - 0.2 * 0.1 * 0.01).abs() < 1e-12, "area × the slab's spacing: {}", shape.volume());
+    let bad = plane("box { center = (0.6, 0.1) m  size = (0.2, 0) m  rotate = 30 deg }");
+    let found = errors_in(Path::new("."), &bad);
+    assert!(found.iter().any(|f| f.0 == K::InvalidValue && f.1 == 4 && f.3.contains("longer than 0")), "{found:?}");
+}

@@ -1,6 +1,6 @@
-//! `shape = ...` of an obstacle: a cylinder (a pile, a pipe, a 2D circle), a polygon (a slope,
-//! a seawall's profile, any 2D outline) extruded across the tank, or a closed triangle mesh
-//! from an STL file.
+//! `shape = ...` of an obstacle: a box turned about its centre, a cylinder (a pile, a pipe, a 2D
+//! circle), a polygon (a slope, a seawall's profile, any 2D outline) extruded across the tank, or
+//! a closed triangle mesh from an STL file.
 
 use crate::scenario::syntax::{Value, ValueKind};
 use crate::scenario::{Diagnostic, DiagnosticKind};
@@ -8,10 +8,11 @@ use crate::scene::context::Cx;
 use crate::scene::fields::Fields;
 use crate::scene::stl::{read_stl_solid, Placement};
 use crate::scene::values::{describe, wrong_type};
-use sphwave_core::math::{Aabb, Cylinder, Prism, PrismError, Solid, Vec3};
+use nalgebra::Rotation3;
+use sphwave_core::math::{Aabb, Cylinder, MeshSolid, Prism, PrismError, Real, Solid, Vec3};
 use sphwave_core::units::{parse_unit, Dim};
 
-const SHAPES: [&str; 3] = ["cylinder", "polygon", "mesh"];
+const SHAPES: [&str; 4] = ["box", "cylinder", "polygon", "mesh"];
 
 /// The solid of `shape = cylinder { .. }` or `shape = polygon { .. }` in `what`, inside `tank`.
 pub fn lower_shape(cx: &mut Cx, v: &Value, what: &str, tank: &Aabb) -> Option<Solid> {
@@ -34,6 +35,10 @@ pub fn lower_shape(cx: &mut Cx, v: &Value, what: &str, tank: &Aabb) -> Option<So
     let empty = Default::default();
     let block = settings.as_ref().unwrap_or(&empty);
     let context = format!("the {} of {what}", word.text);
+    if word.text == "box" {
+        let f = Fields::new(cx, block, context, word.span, &["center", "size", "rotate"]);
+        return lower_turned_box(cx, &f, tank);
+    }
     if word.text == "polygon" {
         let f = Fields::new(cx, block, context, word.span, &["points"]);
         let points = f.require(cx, "points", POLYGON_EXAMPLE)?;
@@ -71,6 +76,82 @@ pub fn lower_shape(cx: &mut Cx, v: &Value, what: &str, tank: &Aabb) -> Option<So
     let axis = axis?;
     let axis = ["x", "y", "z"].iter().position(|a| *a == axis)?;
     Some(Solid::Cylinder(Cylinder { axis, base: base?, radius: radius?, length }))
+}
+
+/// `box { center = (..) m  size = (..) m  rotate = .. deg }`: a box of `size` turned about its
+/// centre. In 3D `rotate = (rx, ry, rz) deg` turns it about x, then y, then z (as a mesh's
+/// `rotate`) and the box becomes a 12-triangle mesh; in 2D `rotate = 30 deg` turns it
+/// counter-clockwise as drawn with x to the right and z up, and the box becomes a 4-corner polygon.
+/// Unturned, it is the plain box of `min`/`max`, with its exact boundary layers.
+fn lower_turned_box(cx: &mut Cx, f: &Fields, tank: &Aabb) -> Option<Solid> {
+    let plane = cx.dimension.is_plane();
+    let (center_example, size_example, rotate_example) = if plane {
+        ("center = (1.2, 0.1) m", "size = (0.3, 0.1) m", "rotate = 30 deg")
+    } else {
+        ("center = (1.2, 0.3, 0.1) m", "size = (0.3, 0.2, 0.1) m", "rotate = (0, 0, 30) deg")
+    };
+    let center = f.require(cx, "center", center_example);
+    let size = f.require(cx, "size", size_example);
+    let rotate = f.require(cx, "rotate", rotate_example);
+    let center = cx.vec3(center?, "center", Dim::LENGTH);
+    let size_v = size?;
+    let size = cx.vec3(size_v, "size", Dim::LENGTH);
+    let (rotate_v, center) = (rotate?, center?);
+    let mut size = size?;
+    if plane {
+        size.y = 2.0 * cx.slab_half_width;
+    }
+    if (0..3).any(|i| size[i] <= 0.0) {
+        return cx.fail(
+            Diagnostic::error(DiagnosticKind::InvalidValue, size_v.span, "every side of the box must be longer than 0")
+                .with_hint(size_example),
+        );
+    }
+    let half = size / 2.0;
+    if plane {
+        let angle = cx.quantity(rotate_v, "rotate", Dim::NONE)?;
+        if angle == 0.0 {
+            return Some(Solid::Box(Aabb::new(center - half, center + half)));
+        }
+        let (sin, cos) = angle.sin_cos();
+        let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(sx, sz): (Real, Real)| {
+            let (dx, dz) = (sx * half.x, sz * half.z);
+            [center.x + cos * dx - sin * dz, center.z + sin * dx + cos * dz]
+        });
+        return match Prism::new(corners.to_vec(), (tank.min.y, tank.max.y)) {
+            Ok(prism) => Some(Solid::Prism(prism)),
+            Err(why) => cx.fail(Diagnostic::error(
+                DiagnosticKind::InvalidValue,
+                rotate_v.span,
+                format!("the turned box: {why}"),
+            )),
+        };
+    }
+    let angles = cx.vec3(rotate_v, "rotate", Dim::NONE)?;
+    if angles == Vec3::zeros() {
+        return Some(Solid::Box(Aabb::new(center - half, center + half)));
+    }
+    let turn = Rotation3::from_euler_angles(angles.x, angles.y, angles.z);
+    let vertices = (0..8)
+        .map(|k| {
+            let corner = Vec3::new(
+                if k & 1 == 0 { -half.x } else { half.x },
+                if k & 2 == 0 { -half.y } else { half.y },
+                if k & 4 == 0 { -half.z } else { half.z },
+            );
+            center + turn * corner
+        })
+        .collect();
+    // Two triangles a face, each turning counter-clockwise seen from outside (MeshSolid checks the
+    // orientation and turns a mesh that faces in).
+    let faces: [[u32; 4]; 6] = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+    let triangles = faces.iter().flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]]).collect();
+    match MeshSolid::new(vertices, triangles) {
+        Ok(mesh) => Some(Solid::Mesh(mesh)),
+        Err(why) => {
+            cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, rotate_v.span, format!("the turned box: {why}")))
+        }
+    }
 }
 
 const POLYGON_EXAMPLE: &str = "points = [(1.0, 0) m, (1.5, 0) m, (1.5, 0.25) m]";
