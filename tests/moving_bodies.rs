@@ -17,6 +17,11 @@ const DP: Real = 0.02;
 /// A 2D tank 1.5 m long; the piston is a plate 4 cm thick standing at x = 0.02-0.06 m, moved
 /// along x; the water fills the rest of the tank to `DEPTH`.
 fn piston_tank(boundary: &str, motion: &str) -> String {
+    piston_tank_shaped(boundary, motion, "min = (0.02, 0) m  max = (0.06, 0.8) m")
+}
+
+/// The same tank, the piston's shape written as `shape` (its `min`/`max`, or a `shape = ..`).
+fn piston_tank_shaped(boundary: &str, motion: &str, shape: &str) -> String {
     format!(
         r#"
 dimension 2
@@ -24,7 +29,7 @@ fluid water {{ density = 1000 kg/m^3  viscosity = 0.05 Pa*s  sound_speed = 10 x 
 plugin dynamic {{ layers = 3 }}
 plugin mdbc {{ layers = 4 }}
 tank {{ min = (0, 0) m  max = (1.5, 0.8) m  top = open }}
-obstacle piston {{ min = (0.02, 0) m  max = (0.06, 0.8) m  motion = {motion} }}
+obstacle piston {{ {shape}  motion = {motion} }}
 water still {{ min = (0.06, 0) m  max = (1.5, {DEPTH}) m }}
 solver {{ spacing = {DP} m  end_time = 3 s  gravity = (0, -9.81) m/s^2  boundary = {boundary} }}
 probe force on_piston {{ body = piston  every = 10 ms }}
@@ -38,7 +43,11 @@ const SLOW: &str = "sine { amplitude = 1 cm  period = 10 s  direction = x }";
 /// the gauge's time-mean level); and at every step no fluid particle behind the piston's back
 /// face.
 fn slow_piston_holds_the_water_back(boundary: &str) -> Real {
-    let (scene, mut sim) = simulation(&piston_tank(boundary, SLOW), &[]);
+    slow_piston_of_shape_holds_the_water_back(boundary, "min = (0.02, 0) m  max = (0.06, 0.8) m")
+}
+
+fn slow_piston_of_shape_holds_the_water_back(boundary: &str, shape: &str) -> Real {
+    let (scene, mut sim) = simulation(&piston_tank_shaped(boundary, SLOW, shape), &[]);
     let piston = scene.bodies.iter().position(|b| b.name == "piston").unwrap();
     let gauge = SurfaceGauge::in_scene(&scene, 0.75, 0.0);
     let (mut sum, mut level, mut samples) = (0.0, 0.0, 0);
@@ -71,6 +80,16 @@ fn slow_piston_holds_the_water_back(boundary: &str) -> Real {
 fn a_slow_piston_is_pushed_by_the_waters_weight_mdbc() {
     let off = slow_piston_holds_the_water_back("mdbc");
     assert!(off.abs() < 0.03, "mdbc: {:+.2} % off rho g d^2/2", 100.0 * off);
+}
+
+/// The piston as a polygon (the same rectangle, laid out as an outline: `particles/prism_shell.rs`,
+/// moved through `Solid::translated`): the same balance, and no particle behind it (measured
+/// −2.14 % against the box's −1.38 %).
+#[test]
+fn a_slow_polygon_piston_is_pushed_by_the_waters_weight_mdbc() {
+    let shape = "shape = polygon { points = [(0.02, 0) m, (0.06, 0) m, (0.06, 0.8) m, (0.02, 0.8) m] }";
+    let off = slow_piston_of_shape_holds_the_water_back("mdbc", shape);
+    assert!(off.abs() < 0.03, "mdbc, polygon piston: {:+.2} % off rho g d^2/2", 100.0 * off);
 }
 
 /// The dynamic wall's force on a wall in still water is high, and more so at a finer spacing
