@@ -266,8 +266,7 @@ fn bounds_of(vertices: &[Vec3]) -> Aabb {
 }
 
 /// The closed surface of the box `b`: 8 corners, 12 triangles facing outwards.
-#[cfg(test)]
-pub(crate) fn box_mesh(b: &Aabb) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+pub fn box_mesh(b: &Aabb) -> (Vec<Vec3>, Vec<[u32; 3]>) {
     let corner = |i: u32| {
         Vec3::new(
             if i & 1 == 0 { b.min.x } else { b.max.x },

@@ -36,9 +36,7 @@ pub use aabb::Aabb;
 mod cylinder;
 pub use cylinder::Cylinder;
 mod mesh_solid;
-#[cfg(test)]
-pub(crate) use mesh_solid::box_mesh;
-pub use mesh_solid::{MeshError, MeshSolid, SurfacePart};
+pub use mesh_solid::{box_mesh, MeshError, MeshSolid, SurfacePart};
 mod prism;
 pub(crate) use prism::{length2, nearest_on_segment, sub2};
 pub use prism::{Prism, PrismError};

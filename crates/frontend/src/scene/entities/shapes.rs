@@ -9,7 +9,7 @@ use crate::scene::fields::Fields;
 use crate::scene::stl::{read_stl_solid, Placement};
 use crate::scene::values::{describe, wrong_type};
 use nalgebra::Rotation3;
-use sphwave_core::math::{Aabb, Cylinder, MeshSolid, Prism, PrismError, Real, Solid, Vec3};
+use sphwave_core::math::{box_mesh, Aabb, Cylinder, MeshSolid, Prism, PrismError, Real, Solid, Vec3};
 use sphwave_core::units::{parse_unit, Dim};
 
 const SHAPES: [&str; 4] = ["box", "cylinder", "polygon", "mesh"];
@@ -132,20 +132,9 @@ fn lower_turned_box(cx: &mut Cx, f: &Fields, tank: &Aabb) -> Option<Solid> {
         return Some(Solid::Box(Aabb::new(center - half, center + half)));
     }
     let turn = Rotation3::from_euler_angles(angles.x, angles.y, angles.z);
-    let vertices = (0..8)
-        .map(|k| {
-            let corner = Vec3::new(
-                if k & 1 == 0 { -half.x } else { half.x },
-                if k & 2 == 0 { -half.y } else { half.y },
-                if k & 4 == 0 { -half.z } else { half.z },
-            );
-            center + turn * corner
-        })
-        .collect();
-    // Two triangles a face, each turning counter-clockwise seen from outside (MeshSolid checks the
-    // orientation and turns a mesh that faces in).
-    let faces: [[u32; 4]; 6] = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
-    let triangles = faces.iter().flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]]).collect();
+    // The box about the origin, turned, then moved to its centre.
+    let (corners, triangles) = box_mesh(&Aabb::new(-half, half));
+    let vertices = corners.iter().map(|c| center + turn * c).collect();
     match MeshSolid::new(vertices, triangles) {
         Ok(mesh) => Some(Solid::Mesh(mesh)),
         Err(why) => {
