@@ -10,6 +10,7 @@ mod common;
 use common::scenes::simulation;
 use sphwave::math::{widen, Real};
 use sphwave::probes::SurfaceGauge;
+use sphwave::scene::BodyPose;
 
 const DEPTH: Real = 0.5;
 const DP: Real = 0.02;
@@ -129,9 +130,9 @@ fn the_pistons_wall_particles_stand_at_their_rest_position_plus_the_displacement
     for _ in 0..200 {
         sim.step().expect("a step");
     }
-    let offsets = sim.obstacle_offsets();
-    assert_eq!(offsets.len(), 1);
-    let d = offsets[0].1;
+    let poses = sim.obstacle_poses();
+    assert_eq!(poses.len(), 1);
+    let BodyPose::Shifted { offset: d, .. } = poses[0].1 else { panic!("a piston is shifted: {poses:?}") };
     assert!(d.x.abs() > 1e-3 && d.y == 0.0 && d.z == 0.0, "displaced along x only: {d:?}");
     let (lo2, hi2) = piston_x_extent(&sim);
     let ulp = 4.0 * Real::from(f32::EPSILON);
@@ -142,6 +143,123 @@ fn the_pistons_wall_particles_stand_at_their_rest_position_plus_the_displacement
     );
     let v = widen(&sim.boundary.body_vel[1]);
     assert!(v.x != 0.0 && v.y == 0.0 && v.z == 0.0, "the body's velocity is along x: {v:?}");
+}
+
+/// A flap hinged on the floor at (0.06, 0), its face, turned by a 2° sine: every wall particle
+/// of the flap stands where one rotation of its rest position puts it, computed here in f64
+/// by hand (x' = h_x + Δx cos θ + Δz sin θ, z' = h_z − Δx sin θ + Δz cos θ), within one unit in
+/// the last place of its stored (f32) coordinates, after 400 steps; its normal is the rest
+/// normal turned, its velocity ω × (x − hinge); the tank's particles have not moved.
+#[test]
+fn a_flaps_wall_particles_follow_the_rotation_of_their_rest_pose_to_one_ulp() {
+    let (hx, hz) = (0.06, 0.0);
+    let motion = format!("sine {{ amplitude = 2 deg  period = 1 s  hinge = ({hx}, {hz}) m  ramp = 0.2 s }}");
+    for boundary in ["mdbc", "dynamic", "repulsive"] {
+        let (scene, mut sim) = simulation(&piston_tank(boundary, &motion), &[]);
+        let flap = scene.bodies.iter().position(|b| b.name == "piston").unwrap() as u32;
+        let flap_of = |sim: &sphwave::solver::Simulation| -> Vec<usize> {
+            (0..sim.boundary.pos.len()).filter(|&k| sim.boundary.body[k] == flap).collect()
+        };
+        let tank_before: Vec<_> = (0..sim.boundary.pos.len())
+            .filter(|&k| sim.boundary.body[k] != flap)
+            .map(|k| sim.boundary.pos[k])
+            .collect();
+        assert!(!flap_of(&sim).is_empty());
+        for _ in 0..400 {
+            sim.step().unwrap_or_else(|e| panic!("{boundary}: {e:?}"));
+        }
+        let poses = sim.obstacle_poses();
+        let BodyPose::Turned(turn) = poses[0].1 else { panic!("a flap turns: {poses:?}") };
+        assert!(turn.angle.abs() > 0.005, "{boundary}: the flap has turned ({} rad)", turn.angle);
+        let (sin, cos) = turn.angle.sin_cos();
+        let b = &sim.boundary;
+        let mut worst: Real = 0.0;
+        for k in flap_of(&sim) {
+            let rest = widen(&b.rest[k]);
+            let (dx, dz) = (rest.x - hx, rest.z - hz);
+            let exact = [hx + dx * cos + dz * sin, rest.y, hz - dx * sin + dz * cos];
+            for (axis, &want) in exact.iter().enumerate() {
+                let stored = b.pos[k][axis];
+                let ulp = Real::from(f32::EPSILON) * (want as f32).abs().max(f32::MIN_POSITIVE) as Real;
+                let off = (Real::from(stored) - want).abs();
+                assert!(off <= ulp, "{boundary}: particle {k} axis {axis}: {stored} vs {want} ({:.2} ulp)", off / ulp);
+                worst = worst.max(off / ulp);
+            }
+            let n0 = widen(&b.rest_normal[k]);
+            let n = widen(&b.normal[k]);
+            let turned = [n0.x * cos + n0.z * sin, n0.y, -n0.x * sin + n0.z * cos];
+            assert!((0..3).all(|a| (n[a] - turned[a]).abs() < 1e-6), "{boundary}: normal {n} vs {turned:?}");
+            let v = widen(&b.velocity(k));
+            let arm = widen(&b.pos[k]) - sphwave::math::Vec3::new(hx, 0.0, hz);
+            let want = sphwave::math::Vec3::new(turn.rate * arm.z, 0.0, -turn.rate * arm.x);
+            assert!((v - want).norm() < 1e-5 * (1.0 + want.norm()), "{boundary}: velocity {v} vs {want}");
+        }
+        let tank_after: Vec<_> = (0..b.pos.len()).filter(|&k| b.body[k] != flap).map(|k| b.pos[k]).collect();
+        let sorted = |mut v: Vec<sphwave::math::StoredVec3>| {
+            v.sort_by(|p, q| p.as_slice().partial_cmp(q.as_slice()).unwrap());
+            v
+        };
+        assert_eq!(sorted(tank_before.clone()), sorted(tank_after), "{boundary}: the tank's particles stay");
+        println!("{boundary}: the flap at {:.4} rad; worst coordinate {worst:.3} ulp off the f64 rotation", turn.angle);
+    }
+}
+
+/// A turned flap's state goes through a checkpoint: a simulation restored from one taken mid-turn
+/// steps on as the saved one does, to the last bit (positions, normals, wall velocities and the
+/// body's force), for each wall model.
+#[test]
+fn a_turning_flap_checkpoints_and_resumes_to_the_last_bit() {
+    use sphwave::checkpoint::{Decoder, Encoder};
+    let motion = "sine { amplitude = 2 deg  period = 0.5 s  hinge = (0.06, 0) m }";
+    for boundary in ["mdbc", "dynamic", "repulsive"] {
+        let text = piston_tank(boundary, motion);
+        let (_, mut sim) = simulation(&text, &[]);
+        for _ in 0..150 {
+            sim.step().unwrap();
+        }
+        let mut e = Encoder::default();
+        sim.save(&mut e);
+        let bytes = e.into_bytes();
+        let (_, mut resumed) = simulation(&text, &[]);
+        resumed.restore(&mut Decoder::new(&bytes)).unwrap_or_else(|e| panic!("{boundary}: {e}"));
+        for _ in 0..150 {
+            sim.step().unwrap();
+            resumed.step().unwrap();
+        }
+        let (a, b) = (&sim.boundary, &resumed.boundary);
+        assert_eq!(a.pos, b.pos, "{boundary}: wall positions");
+        assert_eq!(a.normal, b.normal, "{boundary}: wall normals");
+        assert_eq!(a.particle_vel, b.particle_vel, "{boundary}: wall velocities");
+        assert_eq!(sim.fluid.pos, resumed.fluid.pos, "{boundary}: fluid positions");
+        assert_eq!(sim.body_forces, resumed.body_forces, "{boundary}: forces");
+        assert!(!a.particle_vel.is_empty() && a.particle_vel.iter().any(|v| v.x != 0.0));
+    }
+}
+
+/// The shipped flap flume runs, shortened to 3.5 m at its own 20 mm: the flap turns, moves the
+/// water in front of it, and the water stays in front of it (none half a spacing behind the
+/// face line). At 40 mm the piston's flume and the flap's alike lose a particle under the
+/// paddle's foot at 0.17 s (mDBC that coarse), before either has moved much.
+#[test]
+fn the_flap_flume_scenario_runs_its_first_second() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/flap_flume_2d.wave")).unwrap();
+    let (scene, mut sim) = simulation(&text, &["length=3.5m", "zone=1m", "end=1s"]);
+    let gauge = SurfaceGauge::in_scene(&scene, 2.0, 0.0);
+    let paddle = scene.bodies.iter().position(|b| b.name == "flap").unwrap();
+    let mut top_speed: Real = 0.0;
+    while sim.time < 1.0 {
+        sim.step().unwrap_or_else(|e| panic!("{e:?}"));
+        top_speed = sim.fluid.vel.iter().map(|v| widen(v).norm()).fold(top_speed, Real::max);
+        let BodyPose::Turned(turn) = sim.obstacle_poses()[0].1 else { panic!("the flap turns") };
+        // The face line x = 0.45 + z tan θ; nothing behind it but the flap.
+        let behind: Vec<_> = sim.fluid.pos.iter().filter(|p| p.x < 0.45 + p.z * turn.angle.tan() - 0.01).collect();
+        assert!(behind.is_empty(), "fluid particles behind the flap at t = {:.3} s: {behind:?}", sim.time);
+    }
+    let level = gauge.height(&sim.view());
+    assert!((level - 0.5).abs() < 0.05, "the gauge at 2 m reads {level} m");
+    assert!(top_speed > 0.01 && top_speed < 1.0, "the flap moves the water, gently: {top_speed} m/s");
+    let BodyPose::Turned(turn) = sim.obstacle_poses()[0].1 else { panic!("the flap turns") };
+    assert!(turn.angle != 0.0 && paddle == 1);
 }
 
 /// The shipped flume runs: its paddle moves the water at the paddle and the gauges stay wet.
@@ -156,7 +274,8 @@ fn the_piston_flume_scenario_runs_its_first_half_second() {
     let level = gauge.height(&sim.view());
     assert!((level - 0.5).abs() < 0.05, "the gauge at 2 m reads {level} m");
     let paddle = scene.bodies.iter().position(|b| b.name == "paddle").unwrap();
-    assert!(sim.obstacle_offsets().iter().any(|&(b, d)| b == paddle && d.x > 0.0), "the ramped paddle has moved");
+    let moved = |pose: &BodyPose| matches!(pose, BodyPose::Shifted { offset, .. } if offset.x > 0.0);
+    assert!(sim.obstacle_poses().iter().any(|(b, pose)| *b == paddle && moved(pose)), "the ramped paddle has moved");
 }
 
 /// A damping zone over the far half of a 2D dam break's tank takes the surge's energy: at

@@ -643,7 +643,7 @@ fn a_moving_obstacle_is_checked_over_its_whole_motion() {
     let checked = check_scenario("s", fine.as_bytes(), &options(), &catalog());
     let scene = checked.scene.expect("valid");
     let motion = scene.bodies.iter().find(|b| b.name == "column").and_then(|b| b.motion.clone()).expect("a motion");
-    assert_eq!(motion.direction, sphwave::math::Vec3::new(0.0, 1.0, 0.0));
+    assert_eq!(motion.path, sphwave::scene::MotionPath::Along(sphwave::math::Vec3::new(0.0, 1.0, 0.0)));
     // By 30 cm it would leave through the tank's side: refused, with the reason.
     let out = moved("sine { amplitude = 30 cm  period = 1 s  direction = y }");
     let got = check_scenario("s", out.as_bytes(), &options(), &catalog());

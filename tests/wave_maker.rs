@@ -20,7 +20,7 @@ fn paddle_displacement(scene: &Scene, t: f64) -> f64 {
     let paddle = scene.bodies.iter().find(|b| b.name == "paddle").unwrap();
     let motion = paddle.motion.as_ref().unwrap();
     assert!(matches!(motion.law, DisplacementLaw::Wave(_)), "{:?}", motion.law);
-    motion.at(t).0.x
+    motion.at(t).place(&sphwave::math::Vec3::zeros()).x
 }
 
 /// k of w^2 = g k tanh(k d) by bisection, and Biesel's piston H / S from it.

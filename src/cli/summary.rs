@@ -3,8 +3,8 @@
 use crate::particles::{fill, FillReport};
 use crate::probes::SurfaceGauge;
 use crate::scene::{
-    BodyKind, BodyMotion, BoundaryLayout, DisplacementLaw, Filter, GateMotion, ParamSource, ParamValue, PluginChoice,
-    PluginValue, ProbeKind, Scene, SoundSpeedRule,
+    BodyKind, BodyMotion, BoundaryLayout, DisplacementLaw, Filter, GateMotion, MotionPath, Paddle, ParamSource,
+    ParamValue, PluginChoice, PluginValue, ProbeKind, Scene, SoundSpeedRule,
 };
 use crate::solver::{expected_time_step, BoundaryState, FluidState};
 
@@ -18,20 +18,35 @@ const SEED_TOTALS: [(f64, &str, usize); 4] = [
 
 /// A moving obstacle's motion in words; a wave maker with the wave theory gives for its target.
 fn describe_motion(m: &BodyMotion) -> String {
-    let d = m.direction;
-    let along = format!("along ({:.3}, {:.3}, {:.3})", d.x, d.y, d.z);
+    let (path, unit) = match m.path {
+        MotionPath::Along(d) => (format!("along ({:.3}, {:.3}, {:.3})", d.x, d.y, d.z), "m"),
+        MotionPath::About { hinge: h, axis: a } => (
+            format!(
+                "turning about ({:.3}, {:.3}, {:.3}) through ({:.4}, {:.4}, {:.4}) m",
+                a.x, a.y, a.z, h.x, h.y, h.z
+            ),
+            "rad",
+        ),
+    };
     match &m.law {
         DisplacementLaw::Sine { amplitude, period, phase, ramp } => {
-            format!("sine {along}, amplitude {amplitude} m, period {period} s, phase {phase} rad, ramp {ramp} s")
+            format!("sine {path}, amplitude {amplitude} {unit}, period {period} s, phase {phase} rad, ramp {ramp} s")
         }
-        DisplacementLaw::Table(rows) => format!("a table of {} rows {along}", rows.len()),
+        DisplacementLaw::Table(rows) => format!("a table of {} rows ({unit}) {path}", rows.len()),
         DisplacementLaw::Wave(w) => {
             let t = &w.target;
+            let (kind, ratio, angle) = match w.paddle {
+                Paddle::Piston => ("piston", t.piston_height_to_stroke(), String::new()),
+                Paddle::Flap => (
+                    "flap",
+                    t.flap_height_to_stroke(),
+                    format!(", angle amplitude {:.5} rad ({:.3} deg)", w.amplitude(), w.amplitude().to_degrees()),
+                ),
+            };
             format!(
-                "piston wave maker {along}: {}; stroke S = {:.4} m (Biesel H/S = {:.3}), ramp {} s",
+                "{kind} wave maker {path}: {}; stroke S = {:.4} m at the still-water level (Biesel H/S = {ratio:.3}){angle}, ramp {} s",
                 t.describe(),
-                t.piston_stroke(),
-                t.piston_height_to_stroke(),
+                w.stroke(),
                 w.ramp
             )
         }

@@ -68,11 +68,23 @@ impl Encoder {
 pub struct Decoder<'a> {
     bytes: &'a [u8],
     at: usize,
+    /// The file format the bytes were written in (`FORMAT_VERSION` unless told).
+    format: u32,
 }
 
 impl<'a> Decoder<'a> {
     pub fn new(bytes: &'a [u8]) -> Self {
-        Decoder { bytes, at: 0 }
+        Decoder { bytes, at: 0, format: super::FORMAT_VERSION }
+    }
+
+    /// Bytes written in an older `format` that this sphwave still reads.
+    pub fn of_format(bytes: &'a [u8], format: u32) -> Self {
+        Decoder { bytes, at: 0, format }
+    }
+
+    /// The format the bytes were written in: a part that grew reads what that format holds.
+    pub fn format(&self) -> u32 {
+        self.format
     }
 
     /// Whether everything was read.

@@ -12,8 +12,12 @@ use crate::files::hash::fnv1a64;
 use crate::files::write_atomically;
 
 const MAGIC: &[u8] = b"SPHWAVE CHECKPOINT\n";
-/// Bumped whenever the payload's layout changes.
-pub const FORMAT_VERSION: u32 = 1;
+/// Bumped whenever the payload's layout changes. 2: the wall sites of a scene whose walls move
+/// (their order changes as the walls are re-sorted; format 1 left them in the fresh order, which
+/// mismatched a repulsive wall's re-sorted particles on resume).
+pub const FORMAT_VERSION: u32 = 2;
+/// The oldest format this sphwave still reads.
+pub const OLDEST_FORMAT: u32 = 1;
 /// The file's name in a run folder.
 pub const FILE_NAME: &str = "checkpoint.bin";
 
@@ -57,11 +61,16 @@ pub fn write(path: &Path, header: &Header, payload: &[u8]) -> Result<(), String>
 
 /// The header and payload of the checkpoint at `path`, or why it cannot be used.
 pub fn read(path: &Path) -> Result<(Header, Vec<u8>), String> {
+    read_with_format(path).map(|(header, payload, _)| (header, payload))
+}
+
+/// [`read`], with the format the payload was written in (read it with `Decoder::of_format`).
+pub fn read_with_format(path: &Path) -> Result<(Header, Vec<u8>, u32), String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     parse(&bytes).map_err(|why| format!("{} is not a usable checkpoint: {why}", path.display()))
 }
 
-fn parse(bytes: &[u8]) -> Result<(Header, Vec<u8>), String> {
+fn parse(bytes: &[u8]) -> Result<(Header, Vec<u8>, u32), String> {
     if !bytes.starts_with(MAGIC) {
         return Err("it is not a sphwave checkpoint".into());
     }
@@ -75,8 +84,8 @@ fn parse(bytes: &[u8]) -> Result<(Header, Vec<u8>), String> {
     let mut at = MAGIC.len();
     let version = u32::from_le_bytes(body[at..at + 4].try_into().expect("4 bytes"));
     at += 4;
-    if version != FORMAT_VERSION {
-        return Err(format!("it has format {version}, this sphwave reads format {FORMAT_VERSION}"));
+    if !(OLDEST_FORMAT..=FORMAT_VERSION).contains(&version) {
+        return Err(format!("it has format {version}, this sphwave reads formats {OLDEST_FORMAT} to {FORMAT_VERSION}"));
     }
     let mut take = |what: &str| -> Result<&[u8], String> {
         let len = body.get(at..at + 8).ok_or(format!("its {what} is missing"))?;
@@ -88,7 +97,7 @@ fn parse(bytes: &[u8]) -> Result<(Header, Vec<u8>), String> {
     let header: Header =
         serde_json::from_slice(take("header")?).map_err(|e| format!("its header is unreadable: {e}"))?;
     let payload = take("payload")?.to_vec();
-    Ok((header, payload))
+    Ok((header, payload, version))
 }
 
 #[cfg(test)]

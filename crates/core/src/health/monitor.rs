@@ -199,7 +199,7 @@ impl HealthMonitor {
     }
 
     fn judge(&mut self, sim: &Simulation) -> Result<Vec<Warning>, Box<Failure>> {
-        self.walls.follow(&sim.obstacle_offsets());
+        self.walls.follow(&sim.obstacle_poses());
         let (watching, logging) = (self.watches_departure(), self.limits.log);
         let surface = if watching || logging { self.columns.surface(&sim.fluid.pos) } else { Vec::new() };
         let c = self.census_on(sim, if watching { &surface } else { &[] });
@@ -207,7 +207,9 @@ impl HealthMonitor {
             self.bulk_density_error =
                 Some(bulk_density_error(&sim.fluid, &self.columns, &surface, self.rho0, &mut self.errors));
         }
-        // Power the moving bodies put into the fluid: −(force of the fluid on the body) · v.
+        // Power the moving bodies put into the fluid: −(force of the fluid on the body) · v. A
+        // body that turns has no one velocity (its `body_vel` is zero) and its torque is not
+        // summed, so its work is left out: the flap's wave energy counts as drift.
         let power: Real = sim.moving_bodies().map(|b| -sim.body_forces[b].dot(&widen(&sim.boundary.body_vel[b]))).sum();
         self.work_in += power * sim.last_dt();
         let energy = self.mass * (c.kinetic + c.potential) + self.excluded_energy;
@@ -393,7 +395,7 @@ impl HealthMonitor {
         let nearest = named.first().map(|&i| {
             let p = sim.fluid.pos[i];
             let finite = if p.iter().all(|x| x.is_finite()) { p } else { Vec3::zeros() };
-            nearest_body(&self.scene, &sim.gate_lifts(), &sim.obstacle_offsets(), &finite)
+            nearest_body(&self.scene, &sim.gate_lifts(), &sim.obstacle_poses(), &finite)
         });
         Box::new(Failure {
             monitor,

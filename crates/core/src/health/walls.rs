@@ -6,7 +6,7 @@
 //! of SPHERIC Test 1 runs under and past it), so "behind" is not defined by position alone.
 
 use crate::math::{Aabb, Real, Solid, Vec3};
-use crate::scene::{BodyKind, BoundaryLayout, Scene};
+use crate::scene::{BodyKind, BodyPose, BoundaryLayout, Scene};
 
 /// The wall surfaces of a scene that the monitor checks particles against.
 #[derive(Debug, Clone)]
@@ -18,6 +18,9 @@ pub struct WallSurfaces {
     obstacles: Vec<(u32, Solid)>,
     /// The obstacles' shapes at t = 0, which moving obstacles are displaced from.
     rest: Vec<Solid>,
+    /// The pose of each obstacle that turns (by the index of `obstacles`; `None` for the others):
+    /// its shape stays the rest one, points are taken back to it.
+    turned: Vec<Option<BodyPose>>,
     /// How far behind a surface a particle may be before it counts as through [m].
     depth: Real,
 }
@@ -36,6 +39,7 @@ impl WallSurfaces {
         let rest = obstacles.iter().map(|(_, b)| b.clone()).collect();
         WallSurfaces {
             rest,
+            turned: vec![None; obstacles.len()],
             tank: scene.tank.shape,
             tank_body: scene.tank.body.0 as u32,
             open_top: scene.tank.open_top,
@@ -44,11 +48,14 @@ impl WallSurfaces {
         }
     }
 
-    /// Put the moving obstacles where they now stand: (body index, displacement from t = 0).
-    pub fn follow(&mut self, offsets: &[(usize, Vec3)]) {
-        for &(body, d) in offsets {
+    /// Put the moving obstacles where they now stand: (body index, pose).
+    pub fn follow(&mut self, poses: &[(usize, BodyPose)]) {
+        for &(body, pose) in poses {
             if let Some(k) = self.obstacles.iter().position(|(b, _)| *b as usize == body) {
-                self.obstacles[k].1 = self.rest[k].translated(&d);
+                match pose {
+                    BodyPose::Shifted { offset, .. } => self.obstacles[k].1 = self.rest[k].translated(&offset),
+                    BodyPose::Turned(_) => self.turned[k] = Some(pose),
+                }
             }
         }
     }
@@ -60,18 +67,22 @@ impl WallSurfaces {
         if below_or_beside || (!self.open_top && p.z > hi.z + d) {
             return Some(self.tank_body);
         }
-        self.obstacles.iter().find(|(_, b)| b.inside_by(p, d)).map(|(body, _)| *body)
+        // A turned obstacle is its rest shape with the point taken back to the rest pose.
+        let inside = |k: usize, b: &Solid| match &self.turned[k] {
+            Some(pose) => b.inside_by(&pose.unplace(p), d),
+            None => b.inside_by(p, d),
+        };
+        self.obstacles.iter().enumerate().find(|(k, (_, b))| inside(*k, b)).map(|(_, (body, _))| *body)
     }
 }
 
 /// The body nearest to `p` and the distance to its surface [m], for a report's "where": the
 /// tank's nearest face from inside, an obstacle's or a gate's box from outside (0 inside).
-/// Moving bodies stand where `gate_lifts` and `offsets` (each moving obstacle's displacement)
-/// put them.
+/// Moving bodies stand where `gate_lifts` and `poses` (each moving obstacle's) put them.
 pub fn nearest_body(
     scene: &Scene,
     gate_lifts: &[(usize, Real)],
-    offsets: &[(usize, Vec3)],
+    poses: &[(usize, BodyPose)],
     p: &Vec3,
 ) -> (String, Real) {
     let tank = scene.tank.shape;
@@ -82,9 +93,16 @@ pub fn nearest_body(
     let tank_distance = faces.into_iter().fold(Real::INFINITY, Real::min).abs();
     let mut best = (scene.body(scene.tank.body).name.clone(), tank_distance);
     for (i, body) in scene.bodies.iter().enumerate() {
+        // A turned obstacle: its rest shape, and the point taken back to the rest pose (a
+        // rotation keeps distances).
+        let mut at = *p;
         let shape = match &body.kind {
-            BodyKind::Obstacle { shape } => match offsets.iter().find(|(b, _)| *b == i) {
-                Some(&(_, d)) => shape.translated(&d),
+            BodyKind::Obstacle { shape } => match poses.iter().find(|(b, _)| *b == i) {
+                Some((_, BodyPose::Shifted { offset, .. })) => shape.translated(offset),
+                Some((_, pose)) => {
+                    at = pose.unplace(p);
+                    shape.clone()
+                }
                 None => shape.clone(),
             },
             BodyKind::Gate(g) => {
@@ -98,7 +116,7 @@ pub fn nearest_body(
             }
             BodyKind::Tank => continue,
         };
-        let outside = shape.distance_outside(p);
+        let outside = shape.distance_outside(&at);
         if outside < best.1 {
             best = (body.name.clone(), outside);
         }
@@ -118,6 +136,7 @@ mod tests {
             open_top,
             obstacles: vec![(1, Solid::Box(column))],
             rest: vec![Solid::Box(column)],
+            turned: vec![None],
             depth: 0.005,
         }
     }
@@ -127,9 +146,22 @@ mod tests {
         let mut w = walls(true);
         let p = Vec3::new(0.45, 0.25, 0.25);
         assert_eq!(w.crossed(&p), Some(1));
-        w.follow(&[(1, Vec3::new(0.2, 0.0, 0.0))]);
+        w.follow(&[(1, BodyPose::Shifted { offset: Vec3::new(0.2, 0.0, 0.0), velocity: Vec3::zeros() })]);
         assert_eq!(w.crossed(&p), None);
         assert_eq!(w.crossed(&Vec3::new(0.65, 0.25, 0.25)), Some(1));
+    }
+
+    #[test]
+    fn a_turned_obstacle_is_watched_where_it_stands() {
+        let mut w = walls(true);
+        // The column (x 0.4-0.5, z 0-0.5) tipped by 0.5 rad towards +x about its foot's
+        // face line (0.5, y, 0): its top now leans over x = 0.5 + 0.5 sin 0.5 = 0.74.
+        let tipped = crate::scene::Turn::new(Vec3::new(0.5, 0.0, 0.0), Vec3::y(), 0.5, 0.0);
+        w.follow(&[(1, BodyPose::Turned(tipped))]);
+        assert_eq!(w.crossed(&Vec3::new(0.45, 0.25, 0.45)), None, "where its top stood");
+        let inside_top = tipped.place(&Vec3::new(0.45, 0.25, 0.45));
+        assert!(inside_top.x > 0.6, "{inside_top}");
+        assert_eq!(w.crossed(&inside_top), Some(1), "where its top now stands");
     }
 
     #[test]

@@ -12,4 +12,4 @@ mod wave_maker;
 pub use layout::{PluginCatalog, PluginRole, SettingsVerdict};
 pub use model::*;
 pub use motion::{table_at, DisplacementLaw};
-pub use wave_maker::{PistonWave, TargetWave};
+pub use wave_maker::{Paddle, TargetWave, WaveMaker};

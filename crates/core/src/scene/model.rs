@@ -4,7 +4,7 @@
 use crate::math::{Aabb, Real, Solid, Vec3};
 
 pub use super::damping::DampingZone;
-pub use super::motion::{table_top_speed, BodyMotion};
+pub use super::motion::{table_top_speed, BodyMotion, BodyPose, MotionPath, Turn};
 pub use super::space::{Dimension, SymmetryPlane};
 
 /// Index of a solid body (tank, obstacle or gate) in [`Scene::bodies`].
@@ -578,6 +578,12 @@ impl Scene {
     /// Whether an obstacle moves: its particles then need their rest positions.
     pub fn obstacles_move(&self) -> bool {
         self.bodies.iter().any(|b| b.motion.is_some())
+    }
+
+    /// Whether a body turns about a hinge: its particles then need their rest normals (and
+    /// ghost offsets) and a velocity each, which differs along the body.
+    pub fn bodies_turn(&self) -> bool {
+        self.bodies.iter().any(|b| b.motion.as_ref().is_some_and(|m| matches!(m.path, MotionPath::About { .. })))
     }
 
     /// Whether any body's particles move during the run.

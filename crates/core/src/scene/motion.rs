@@ -1,18 +1,33 @@
-//! Prescribed rigid motions of bodies: an obstacle's `motion = sine { .. }` or `table { .. }`,
-//! a translation along a fixed direction. The box a scenario writes is the body's pose at
-//! t = 0; a motion is the displacement from it.
+//! Prescribed rigid motions of bodies: an obstacle's `motion = sine { .. }`, `table { .. }` or
+//! `wave { .. }`, a translation along a fixed direction or a rotation about a fixed hinge line.
+//! The shape a scenario writes is the body's pose at t = 0; a motion is the displacement (or
+//! the turn) from it.
 
 use std::f64::consts::PI;
 
+use nalgebra::{Rotation3, Unit};
+
 use crate::math::{Aabb, Real, Vec3};
 
-use super::wave_maker::PistonWave;
+use super::wave_maker::WaveMaker;
 
-/// A body translated along `direction` (a unit vector) by `law`'s displacement.
+/// A body moved along its `path` by `law`'s value: metres along a direction, or radians about
+/// a hinge.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyMotion {
-    pub direction: Vec3,
+    pub path: MotionPath,
     pub law: DisplacementLaw,
+}
+
+/// How a body moves with its law's value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MotionPath {
+    /// Translated along this unit vector by the value [m].
+    Along(Vec3),
+    /// Turned by the value [rad] about the line through `hinge` along the unit vector `axis`,
+    /// by the right-hand rule (a flap hinged on the floor with `axis` = +y tips its top
+    /// towards +x for a positive angle).
+    About { hinge: Vec3, axis: Vec3 },
 }
 
 /// Displacement [m] along a direction against time.
@@ -25,9 +40,9 @@ pub enum DisplacementLaw {
     /// (time [s], displacement [m]) rows, linear in between, held before the first row and
     /// after the last; less the displacement at t = 0.
     Table(Vec<(Real, Real)>),
-    /// A piston paddle making a target wave: the sine of amplitude S / 2 that Biesel's transfer
-    /// function gives (phase 0), ramped as `Sine`'s.
-    Wave(PistonWave),
+    /// A paddle making a target wave: the sine that Biesel's transfer function gives for a
+    /// piston (amplitude S / 2 [m]) or a flap (its angle [rad]), phase 0, ramped as `Sine`'s.
+    Wave(WaveMaker),
 }
 
 impl DisplacementLaw {
@@ -76,17 +91,138 @@ impl DisplacementLaw {
 }
 
 impl BodyMotion {
-    /// (displacement, velocity) of the body at `t`.
-    pub fn at(&self, t: Real) -> (Vec3, Vec3) {
-        let (s, v) = self.law.at(t);
-        (self.direction * s, self.direction * v)
+    /// Where the body stands at `t`, and how fast it moves.
+    pub fn at(&self, t: Real) -> BodyPose {
+        let (s, rate) = self.law.at(t);
+        match self.path {
+            MotionPath::Along(direction) => BodyPose::Shifted { offset: direction * s, velocity: direction * rate },
+            MotionPath::About { hinge, axis } => BodyPose::Turned(Turn::new(hinge, axis, s, rate)),
+        }
     }
 
-    /// Every place `shape` takes over the motion, as one box.
+    /// The pose at rest, as the scenario writes the body.
+    pub fn rest(&self) -> BodyPose {
+        match self.path {
+            MotionPath::Along(_) => BodyPose::Shifted { offset: Vec3::zeros(), velocity: Vec3::zeros() },
+            MotionPath::About { hinge, axis } => BodyPose::Turned(Turn::new(hinge, axis, 0.0, 0.0)),
+        }
+    }
+
+    /// The direction a positive value of the law pushes the water: the translation's, or for a
+    /// rotation that of a point above the hinge, axis × z (a flap hinged on the floor).
+    pub fn push_direction(&self) -> Vec3 {
+        match self.path {
+            MotionPath::Along(direction) => direction,
+            MotionPath::About { axis, .. } => axis.cross(&Vec3::z()),
+        }
+    }
+
+    /// Every place the box `shape` takes over the motion, as one box. A turned box's corners
+    /// sweep arcs: their bounds are taken at 64 angles over the law's range, widened by the
+    /// most an arc can bulge between two of them (r (1 − cos(Δθ/2)), r the farthest corner's
+    /// distance from the hinge).
     pub fn swept(&self, shape: &Aabb) -> Aabb {
         let (lo, hi) = self.law.extent();
-        let (a, b) = (self.direction * lo, self.direction * hi);
-        Aabb { min: shape.min + a.inf(&b), max: shape.max + a.sup(&b) }
+        match self.path {
+            MotionPath::Along(direction) => {
+                let (a, b) = (direction * lo, direction * hi);
+                Aabb { min: shape.min + a.inf(&b), max: shape.max + a.sup(&b) }
+            }
+            MotionPath::About { hinge, axis } => {
+                const STEPS: usize = 64;
+                let corners: Vec<Vec3> = (0..8)
+                    .map(|i| {
+                        let pick = |bit: usize, a: Real, b: Real| if i & bit == 0 { a } else { b };
+                        Vec3::new(
+                            pick(1, shape.min.x, shape.max.x),
+                            pick(2, shape.min.y, shape.max.y),
+                            pick(4, shape.min.z, shape.max.z),
+                        )
+                    })
+                    .collect();
+                let reach = corners.iter().map(|c| (c - hinge).norm()).fold(0.0, Real::max);
+                let bulge = reach * (1.0 - (0.5 * (hi - lo) / STEPS as Real).cos());
+                let mut out = Aabb { min: Vec3::repeat(Real::INFINITY), max: Vec3::repeat(Real::NEG_INFINITY) };
+                for step in 0..=STEPS {
+                    let turn = Turn::new(hinge, axis, lo + (hi - lo) * step as Real / STEPS as Real, 0.0);
+                    for c in &corners {
+                        let p = turn.place(c);
+                        (out.min, out.max) = (out.min.inf(&p), out.max.sup(&p));
+                    }
+                }
+                Aabb { min: out.min - Vec3::repeat(bulge), max: out.max + Vec3::repeat(bulge) }
+            }
+        }
+    }
+}
+
+/// A moving body's pose at one time: how its rest pose maps to where it stands, and its
+/// velocity field.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BodyPose {
+    /// Moved by `offset` [m] from the rest pose, every point at `velocity` [m/s].
+    Shifted { offset: Vec3, velocity: Vec3 },
+    /// Turned about a hinge line.
+    Turned(Turn),
+}
+
+impl BodyPose {
+    /// Where the point `rest` of the body at rest now stands.
+    pub fn place(&self, rest: &Vec3) -> Vec3 {
+        match self {
+            BodyPose::Shifted { offset, .. } => rest + offset,
+            BodyPose::Turned(turn) => turn.place(rest),
+        }
+    }
+
+    /// Where the point `p` of the body stood at rest: the inverse of [`BodyPose::place`].
+    pub fn unplace(&self, p: &Vec3) -> Vec3 {
+        match self {
+            BodyPose::Shifted { offset, .. } => p - offset,
+            BodyPose::Turned(turn) => turn.hinge + turn.rotation.inverse() * (p - turn.hinge),
+        }
+    }
+
+    /// The velocity of the body's point that stands at `p`.
+    pub fn velocity_at(&self, p: &Vec3) -> Vec3 {
+        match self {
+            BodyPose::Shifted { velocity, .. } => *velocity,
+            BodyPose::Turned(turn) => turn.velocity_at(p),
+        }
+    }
+}
+
+/// A body turned by `angle` [rad] about the line through `hinge` along the unit `axis`, turning
+/// at `rate` [rad/s]. Every point is placed from its rest position by one rotation, computed in
+/// `Real` (f64) from the angle, so nothing accumulates over the steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Turn {
+    pub hinge: Vec3,
+    pub axis: Vec3,
+    pub angle: Real,
+    pub rate: Real,
+    pub rotation: Rotation3<Real>,
+}
+
+impl Turn {
+    pub fn new(hinge: Vec3, axis: Vec3, angle: Real, rate: Real) -> Self {
+        let rotation = Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle);
+        Turn { hinge, axis, angle, rate, rotation }
+    }
+
+    /// hinge + R (rest − hinge).
+    pub fn place(&self, rest: &Vec3) -> Vec3 {
+        self.hinge + self.rotation * (rest - self.hinge)
+    }
+
+    /// A direction of the body at rest (a normal, an offset) as the body now points it: R v.
+    pub fn turn(&self, v: &Vec3) -> Vec3 {
+        self.rotation * v
+    }
+
+    /// ω × (p − hinge), ω = rate · axis.
+    pub fn velocity_at(&self, p: &Vec3) -> Vec3 {
+        (self.axis * self.rate).cross(&(p - self.hinge))
     }
 }
 
@@ -161,7 +297,7 @@ mod tests {
     #[test]
     fn a_wave_maker_moves_as_the_sine_of_half_its_biesel_stroke() {
         let target = crate::scene::TargetWave { height: 0.03, period: 1.2, depth: 0.5, gravity: 9.81 };
-        let wave = DisplacementLaw::Wave(PistonWave::new(target, 2.4));
+        let wave = DisplacementLaw::Wave(WaveMaker::piston(target, 2.4));
         let same =
             DisplacementLaw::Sine { amplitude: 0.5 * target.piston_stroke(), period: 1.2, phase: 0.0, ramp: 2.4 };
         for t in [0.0, 0.3, 1.7, 2.4, 5.05] {
@@ -184,10 +320,49 @@ mod tests {
 
     #[test]
     fn the_swept_box_covers_both_ends_of_the_stroke() {
-        let m = BodyMotion { direction: Vec3::new(-1.0, 0.0, 0.0), law: sine(0.0, 0.0) };
+        let m = BodyMotion { path: MotionPath::Along(Vec3::new(-1.0, 0.0, 0.0)), law: sine(0.0, 0.0) };
         let b = Aabb { min: Vec3::new(0.1, 0.0, 0.0), max: Vec3::new(0.2, 1.0, 1.0) };
         let s = m.swept(&b);
         assert!((s.min.x - 0.09).abs() < 1e-12 && (s.max.x - 0.21).abs() < 1e-12);
         assert_eq!((s.min.y, s.max.z), (0.0, 1.0));
+    }
+
+    #[test]
+    fn a_turn_about_the_y_axis_tips_a_point_above_the_hinge_towards_x_and_back() {
+        let hinge = Vec3::new(0.4, 0.0, 0.1);
+        let m = BodyMotion {
+            path: MotionPath::About { hinge, axis: Vec3::y() },
+            law: DisplacementLaw::Sine { amplitude: 0.1, period: 2.0, phase: 0.0, ramp: 0.0 },
+        };
+        let pose = m.at(0.5); // a quarter period: the full angle, 0.1 rad, at rest
+        let top = Vec3::new(0.4, 0.2, 1.1);
+        let p = pose.place(&top);
+        assert!((p - Vec3::new(0.4 + 0.1f64.sin(), 0.2, 0.1 + 0.1f64.cos())).norm() < 1e-15, "{p}");
+        assert!((pose.unplace(&p) - top).norm() < 1e-15);
+        assert!(pose.velocity_at(&p).norm() < 1e-15, "at the turning point the flap stands still");
+        assert!((m.push_direction() - Vec3::x()).norm() < 1e-15);
+        // At t = 0 the rate is 2π/T · 0.1 rad/s; a point 1 m above the hinge moves at that along x.
+        let v = m.at(0.0).velocity_at(&top);
+        assert!((v - Vec3::new(0.1 * PI, 0.0, 0.0)).norm() < 1e-12, "{v}");
+        assert_eq!(m.rest().place(&top), hinge + (top - hinge));
+    }
+
+    #[test]
+    fn the_swept_box_of_a_flap_holds_every_pose_of_its_corners() {
+        let m = BodyMotion {
+            path: MotionPath::About { hinge: Vec3::new(0.45, 0.0, 0.0), axis: Vec3::y() },
+            law: DisplacementLaw::Sine { amplitude: 0.3, period: 2.0, phase: 0.0, ramp: 0.0 },
+        };
+        let flap = Aabb { min: Vec3::new(0.25, 0.0, 0.0), max: Vec3::new(0.45, 0.0, 0.8) };
+        let swept = m.swept(&flap);
+        for k in 0..=1000 {
+            let pose = m.at(2.0 * k as Real / 1000.0);
+            for c in [flap.min, flap.max, Vec3::new(0.25, 0.0, 0.8), Vec3::new(0.45, 0.0, 0.0)] {
+                let p = pose.place(&c);
+                assert!(swept.contains_box(&Aabb { min: p, max: p }, 0.0), "{p} outside {swept:?}");
+            }
+        }
+        // The top of the face swings 0.8 sin 0.3 to either side; the box is not much larger.
+        assert!((swept.max.x - (0.45 + 0.8 * 0.3f64.sin())).abs() < 1e-3, "{swept:?}");
     }
 }

@@ -1,9 +1,10 @@
-//! A piston wave maker driven by the wave it is to make: linear (first-order) wavemaker theory.
-//! For a regular wave of height H and period T in still water of depth d, the paddle's stroke S
-//! (twice its amplitude) follows from Biesel's transfer function of a piston,
-//! H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) (Dean & Dalrymple, "Water wave mechanics for
-//! engineers and scientists", 1991, section 6.3), with k the wave number of the linear
-//! dispersion relation w^2 = g k tanh(kd). First-order generation is accurate for gentle waves
+//! A wave maker driven by the wave it is to make: linear (first-order) wavemaker theory. For a
+//! regular wave of height H and period T in still water of depth d, the paddle's stroke S (twice
+//! its amplitude at the still-water level) follows from Biesel's transfer functions (Dean &
+//! Dalrymple, "Water wave mechanics for engineers and scientists", 1991, section 6.3): a piston,
+//! H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd); a flap hinged on the bed,
+//! H / S = 4 (sinh kd / kd) (kd sinh kd - cosh kd + 1) / (sinh 2kd + 2kd); k the wave number of
+//! the linear dispersion relation w^2 = g k tanh(kd). First-order generation is accurate for gentle waves
 //! (H / L of a few per cent at most); steeper ones come with bound and free second harmonics.
 
 use std::f64::consts::PI;
@@ -75,6 +76,14 @@ impl TargetWave {
         self.height / self.piston_height_to_stroke()
     }
 
+    /// H / S of a flap hinged on the bed (Biesel), S its stroke at the still-water level: kd / 2
+    /// in shallow water (half the piston's: the flap barely moves the water near the bed), 2 in
+    /// deep water (where the piston's and the flap's motions near the surface agree).
+    pub fn flap_height_to_stroke(&self) -> Real {
+        let kd = self.wave_number() * self.depth;
+        4.0 * (kd.sinh() / kd) * (kd * kd.sinh() - kd.cosh() + 1.0) / ((2.0 * kd).sinh() + 2.0 * kd)
+    }
+
     /// Steepness H / L.
     pub fn steepness(&self) -> Real {
         self.height / self.wavelength()
@@ -97,26 +106,51 @@ impl TargetWave {
     }
 }
 
-/// A piston paddle making `target`: a sine of amplitude S / 2 at the wave's period, ramped up
-/// over `ramp` seconds. The stroke is solved once, here, not at every step the paddle moves.
+/// The kind of paddle a wave maker is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Paddle {
+    /// Translated: every depth moves alike.
+    Piston,
+    /// Turned about a hinge on the bed: the motion grows linearly from the bed to the surface.
+    Flap,
+}
+
+/// A paddle making `target`: a sine at the wave's period, ramped up over `ramp` seconds, of
+/// amplitude S / 2 [m] for a piston, or for a flap the angle θ0 [rad] at which its face crosses
+/// the still-water level S / 2 from the hinge line, d tan θ0 = S / 2. The stroke is solved once,
+/// here, not at every step the paddle moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PistonWave {
+pub struct WaveMaker {
     pub target: TargetWave,
     pub ramp: Real,
+    pub paddle: Paddle,
     amplitude: Real,
 }
 
-impl PistonWave {
-    pub fn new(target: TargetWave, ramp: Real) -> Self {
-        PistonWave { target, ramp, amplitude: 0.5 * target.piston_stroke() }
+impl WaveMaker {
+    pub fn piston(target: TargetWave, ramp: Real) -> Self {
+        WaveMaker { target, ramp, paddle: Paddle::Piston, amplitude: 0.5 * target.piston_stroke() }
     }
 
-    /// S / 2 [m].
+    pub fn flap(target: TargetWave, ramp: Real) -> Self {
+        let half_stroke = 0.5 * target.height / target.flap_height_to_stroke();
+        WaveMaker { target, ramp, paddle: Paddle::Flap, amplitude: (half_stroke / target.depth).atan() }
+    }
+
+    /// The sine's amplitude: S / 2 [m] for a piston, θ0 [rad] for a flap.
     pub fn amplitude(&self) -> Real {
         self.amplitude
     }
 
-    /// The displacement law it is: the sine of amplitude S / 2, phase 0, with its ramp.
+    /// The stroke S [m] at the still-water level.
+    pub fn stroke(&self) -> Real {
+        match self.paddle {
+            Paddle::Piston => 2.0 * self.amplitude,
+            Paddle::Flap => 2.0 * self.target.depth * self.amplitude.tan(),
+        }
+    }
+
+    /// The displacement law it is: the sine of its amplitude, phase 0, with its ramp.
     pub fn sine(&self) -> DisplacementLaw {
         DisplacementLaw::Sine { amplitude: self.amplitude, period: self.target.period, phase: 0.0, ramp: self.ramp }
     }
@@ -167,7 +201,31 @@ mod tests {
         let w = TargetWave { height: 0.03, period: 1.2, depth: 0.5, gravity: 9.81 };
         assert!((w.wavelength() - 2.0483).abs() < 1e-4, "{}", w.wavelength());
         assert!((w.piston_height_to_stroke() - 1.4167).abs() < 1e-4, "{}", w.piston_height_to_stroke());
-        let p = PistonWave::new(w, 2.4);
+        let p = WaveMaker::piston(w, 2.4);
         assert!((p.amplitude() - 0.5 * 0.03 / w.piston_height_to_stroke()).abs() < 1e-15);
+        assert!((p.stroke() - 0.03 / 1.4167).abs() < 1e-5);
+    }
+
+    #[test]
+    fn biesel_flap_ratio_is_half_kd_in_shallow_water_and_two_in_deep_water() {
+        let shallow = wave(60.0, 0.1);
+        let kd = shallow.wave_number() * 0.1;
+        assert!((shallow.flap_height_to_stroke() / (0.5 * kd) - 1.0).abs() < 1e-4);
+        // Deep: 2 (kd - 1) / kd to leading order, so 2 within 1/kd.
+        let deep = wave(0.5, 5.0);
+        let kd = deep.wave_number() * 5.0;
+        assert!((deep.flap_height_to_stroke() - 2.0 * (kd - 1.0) / kd).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_flap_for_a_flume_wave_of_1_2_s_in_half_a_metre() {
+        // kd = 1.5337 (above): sinh kd = 2.2099, cosh kd = 2.4256, sinh 2kd = 10.7205, so
+        // H / S = 4 (2.2099 / 1.5337)(1.5337 · 2.2099 − 2.4256 + 1)/(10.7205 + 3.0675) = 0.8208.
+        let w = TargetWave { height: 0.03, period: 1.2, depth: 0.5, gravity: 9.81 };
+        assert!((w.flap_height_to_stroke() - 0.8208).abs() < 1e-4, "{}", w.flap_height_to_stroke());
+        let flap = WaveMaker::flap(w, 2.4);
+        // The face crosses the still-water level S / 2 from the hinge's vertical.
+        assert!((0.5 * w.depth * flap.amplitude().tan() - 0.5 * 0.03 / w.flap_height_to_stroke()).abs() < 1e-15);
+        assert!((flap.stroke() * w.flap_height_to_stroke() - 0.03).abs() < 1e-15);
     }
 }

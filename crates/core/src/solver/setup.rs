@@ -7,7 +7,7 @@ use super::physics::Physics;
 use super::state::{BoundaryState, FluidState, WallSite};
 use crate::math::{narrow, Real, Solid, Stored, StoredVec3, SurfacePart, Vec3};
 use crate::particles::{BoundarySet, FluidSet};
-use crate::scene::{BodyId, BodyKind, Scene, ViscousTerm};
+use crate::scene::{BodyId, BodyKind, MotionPath, Scene, ViscousTerm};
 
 /// The hydrostatic pressure ρ0 |g| (H − z) at `p`, H the top of the tallest water volume whose
 /// footprint covers p (0 where no water stands above).
@@ -117,8 +117,18 @@ pub fn initial_boundary(
             _ => None,
         })
         .collect();
+    // Morris's viscous term takes a wall particle's depth behind the surface from its ghost
+    // offset (its no-slip extrapolation, `rates.rs`).
+    let ghost_offset = match traits.ghost_state || ph.viscous_term == ViscousTerm::Morris {
+        true => ghost_offsets(scene, b, traits.first_layer_depth, ph.spacing),
+        false => Vec::new(),
+    };
+    let turns = scene.bodies_turn();
     Ok(BoundaryState {
         rest: if scene.walls_move() { pos.clone() } else { Vec::new() },
+        particle_vel: if turns { vec![StoredVec3::zeros(); pos.len()] } else { Vec::new() },
+        rest_normal: if turns { normal.clone() } else { Vec::new() },
+        rest_ghost_offset: if turns { ghost_offset.clone() } else { Vec::new() },
         pos,
         body_vel: vec![StoredVec3::zeros(); scene.bodies.len()],
         site: b
@@ -126,7 +136,7 @@ pub fn initial_boundary(
             .iter()
             .zip(&normal)
             .zip(&b.body)
-            .map(|((p, n), body)| site_of(scene, *body, p, n, ph, &surfaces))
+            .map(|((p, n), body)| turned_site(scene, *body, site_of(scene, *body, p, n, ph, &surfaces)))
             .collect(),
         normal,
         body: b.body.iter().map(|id| id.0 as u32).collect(),
@@ -134,12 +144,7 @@ pub fn initial_boundary(
         pressure: vec![0.0; rho.len()],
         drho: vec![0.0; rho.len()],
         rho,
-        // Morris's viscous term takes a wall particle's depth behind the surface from its ghost
-        // offset (its no-slip extrapolation, `rates.rs`).
-        ghost_offset: match traits.ghost_state || ph.viscous_term == ViscousTerm::Morris {
-            true => ghost_offsets(scene, b, traits.first_layer_depth, ph.spacing),
-            false => Vec::new(),
-        },
+        ghost_offset,
         rest_density: scene.fluid.density,
         pair_velocity: Vec::new(),
     })
@@ -191,6 +196,21 @@ fn site_of(
         WallSite::Face if n.x.abs() > n.y.abs() => WallSite::Edge(1),
         WallSite::Face if n.y.abs() > 0.0 => WallSite::Edge(0),
         WallSite::Edge(2) => WallSite::Vertex,
+        other => other,
+    }
+}
+
+/// The site of a particle of a body that turns about a hinge: an edge along the hinge's axis
+/// stays such an edge (the turn keeps its direction), an edge along another axis becomes a
+/// vertex (its line no longer runs along a coordinate axis, which `WallSite::Edge` assumes; a
+/// vertex's distance, to the particle itself, holds in any orientation). Faces are read from
+/// the normal, which turns with the body.
+fn turned_site(scene: &Scene, body: BodyId, site: WallSite) -> WallSite {
+    let Some(MotionPath::About { axis, .. }) = scene.body(body).motion.as_ref().map(|m| m.path) else {
+        return site;
+    };
+    match site {
+        WallSite::Edge(along) if (axis[along as usize].abs() - 1.0).abs() > 1e-12 => WallSite::Vertex,
         other => other,
     }
 }

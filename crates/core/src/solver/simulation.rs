@@ -25,7 +25,7 @@ use super::{SolverError, StepView};
 use crate::math::{narrow, widen, Real, Stored, StoredVec3, Vec3};
 use crate::neighbors::CellGrid;
 use crate::particles::FilledParticles;
-use crate::scene::{BodyMotion, DampingZone, GateMotion, Integrator, Scene};
+use crate::scene::{BodyMotion, BodyPose, DampingZone, GateMotion, Integrator, Scene};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -43,10 +43,9 @@ pub(super) struct MovingGate {
 /// An obstacle and its prescribed motion.
 pub(super) struct MovingObstacle {
     body: u32,
-    motion: BodyMotion,
-    /// Displacement [m] and velocity [m/s] at the boundary particles' current positions.
-    pub(super) offset: Vec3,
-    pub(super) velocity: Vec3,
+    pub(super) motion: BodyMotion,
+    /// The pose the boundary particles now stand at.
+    pub(super) pose: BodyPose,
 }
 
 pub struct Simulation {
@@ -127,12 +126,7 @@ impl Simulation {
             .iter()
             .enumerate()
             .filter_map(|(i, b)| Some((i, b.motion.clone()?)))
-            .map(|(i, motion)| MovingObstacle {
-                body: i as u32,
-                motion,
-                offset: Vec3::zeros(),
-                velocity: Vec3::zeros(),
-            })
+            .map(|(i, motion)| MovingObstacle { body: i as u32, pose: motion.rest(), motion })
             .collect();
         let wall_friction = Physics::wall_artificial_viscosity(scene)
             .into_iter()
@@ -418,17 +412,12 @@ impl Simulation {
         let b = &mut self.boundary;
         let mut moved = false;
         for obstacle in &mut self.obstacles {
-            let (offset, velocity) = obstacle.motion.at(t);
-            if (offset, velocity) == (obstacle.offset, obstacle.velocity) {
+            let pose = obstacle.motion.at(t);
+            if pose == obstacle.pose {
                 continue;
             }
-            (obstacle.offset, obstacle.velocity, moved) = (offset, velocity, true);
-            b.body_vel[obstacle.body as usize] = narrow(&velocity);
-            for k in 0..b.pos.len() {
-                if b.body[k] == obstacle.body {
-                    b.pos[k] = narrow(&(widen(&b.rest[k]) + offset));
-                }
-            }
+            (obstacle.pose, moved) = (pose, true);
+            place_body(b, obstacle.body, &pose);
         }
         for gate in &mut self.gates {
             let (lift, speed) = lift_at(&gate.motion, t, gate.max_lift);
@@ -438,10 +427,14 @@ impl Simulation {
                 continue;
             }
             (gate.lift, gate.speed, moved) = (lift, speed, true);
-            b.body_vel[gate.body as usize] = StoredVec3::new(0.0, 0.0, speed as Stored);
+            let velocity = StoredVec3::new(0.0, 0.0, speed as Stored);
+            b.body_vel[gate.body as usize] = velocity;
             for k in 0..b.pos.len() {
                 if b.body[k] == gate.body {
                     b.pos[k].z = (b.rest[k].z as Real + lift) as Stored;
+                    if let Some(v) = b.particle_vel.get_mut(k) {
+                        *v = velocity;
+                    }
                 }
             }
         }
@@ -507,10 +500,9 @@ impl Simulation {
         self.fluid.remove(doomed);
     }
 
-    /// (body index, displacement from t = 0 [m]) of every obstacle that moves, where its
-    /// particles now stand.
-    pub fn obstacle_offsets(&self) -> Vec<(usize, Vec3)> {
-        self.obstacles.iter().map(|o| (o.body as usize, o.offset)).collect()
+    /// (body index, pose) of every obstacle that moves, where its particles now stand.
+    pub fn obstacle_poses(&self) -> Vec<(usize, BodyPose)> {
+        self.obstacles.iter().map(|o| (o.body as usize, o.pose)).collect()
     }
 
     /// The body index of every body that moves: the moving gates, then the moving obstacles.
@@ -526,6 +518,43 @@ impl Simulation {
     /// Total momentum of the fluid [kg m/s] at the end-of-step state.
     pub fn fluid_momentum(&self) -> Vec3 {
         self.fluid.vel.iter().fold(Vec3::zeros(), |s, v| s + widen(v)) * self.physics.mass
+    }
+}
+
+/// Put the particles of `body` where `pose` puts them, from their rest positions: shifted, each
+/// at rest + offset, all at the body's velocity; turned, each at hinge + R (rest − hinge) with its
+/// normal (and ghost offset) turned by R from its rest one and its own velocity ω × (x − hinge),
+/// every one computed in `Real` from the rest pose and rounded once to `Stored`.
+pub(super) fn place_body(b: &mut BoundaryState, body: u32, pose: &BodyPose) {
+    match pose {
+        BodyPose::Shifted { offset, velocity } => {
+            b.body_vel[body as usize] = narrow(velocity);
+            for k in 0..b.pos.len() {
+                if b.body[k] == body {
+                    b.pos[k] = narrow(&(widen(&b.rest[k]) + offset));
+                    if let Some(v) = b.particle_vel.get_mut(k) {
+                        *v = narrow(velocity);
+                    }
+                }
+            }
+        }
+        BodyPose::Turned(turn) => {
+            // No single velocity: the energy budget's power of this body is left out (see
+            // `HealthMonitor::judge`).
+            b.body_vel[body as usize] = StoredVec3::zeros();
+            let ghosts = !b.rest_ghost_offset.is_empty();
+            for k in 0..b.pos.len() {
+                if b.body[k] == body {
+                    let x = turn.place(&widen(&b.rest[k]));
+                    b.pos[k] = narrow(&x);
+                    b.particle_vel[k] = narrow(&turn.velocity_at(&x));
+                    b.normal[k] = narrow(&turn.turn(&widen(&b.rest_normal[k])));
+                    if ghosts {
+                        b.ghost_offset[k] = narrow(&turn.turn(&widen(&b.rest_ghost_offset[k])));
+                    }
+                }
+            }
+        }
     }
 }
 

@@ -5,9 +5,11 @@
 //! saved one did.
 
 use super::simulation::Simulation;
+use super::state::WallSite;
 use super::StepLimit;
 use crate::checkpoint::{Decoder, Encoder};
-use crate::math::{Stored, StoredVec3};
+use crate::math::{Stored, StoredVec3, Vec3};
+use crate::scene::{BodyMotion, BodyPose, MotionPath, Turn};
 
 impl Simulation {
     /// Append the state to `e`.
@@ -53,7 +55,19 @@ impl Simulation {
             e.stored_vec3s(&self.boundary.ghost_offset);
         }
         if !self.obstacles.is_empty() {
-            e.vec3s(&self.obstacles.iter().flat_map(|o| [o.offset, o.velocity]).collect::<Vec<_>>());
+            e.vec3s(&self.obstacles.iter().flat_map(|o| pose_slots(&o.pose)).collect::<Vec<_>>());
+        }
+        // Only where a body turns: its particles' own velocities and their rest normals and
+        // ghost offsets, which the turned ones are computed from.
+        if !self.boundary.particle_vel.is_empty() {
+            e.stored_vec3s(&self.boundary.particle_vel);
+            e.stored_vec3s(&self.boundary.rest_normal);
+            e.stored_vec3s(&self.boundary.rest_ghost_offset);
+        }
+        // Format 2: where walls move they are re-sorted, so their sites are in the order of
+        // the save, not the fresh fill's.
+        if !self.boundary.rest.is_empty() {
+            e.u32s(&self.boundary.site.iter().map(|s| site_code(*s)).collect::<Vec<_>>());
         }
     }
 
@@ -105,8 +119,9 @@ impl Simulation {
         b.drho = d.stored()?;
         b.rest = rest_from_slot(&rest, &b.pos, rest_len, obstacles_move)?;
         same("wall densities", b.rho.len(), rho_len)?;
-        // The wall sites are the scene's geometry, set at the start (`setup::site_of`) for these
-        // same particles: kept, not read again from the normals, which cannot tell a rim's edge
+        // The wall sites are the scene's geometry, set at the start (`setup::site_of`): kept
+        // where the walls never move (the same particles in the same order), read back at the
+        // end where they do; never read again from the normals, which cannot tell a rim's edge
         // or a cylinder's face.
         self.time = d.f64()?;
         self.steps = d.u64()?;
@@ -135,8 +150,25 @@ impl Simulation {
             let states = d.vec3s()?;
             same("moving obstacles' states", states.len(), 2 * self.obstacles.len())?;
             for (o, pair) in self.obstacles.iter_mut().zip(states.chunks_exact(2)) {
-                (o.offset, o.velocity) = (pair[0], pair[1]);
+                o.pose = pose_from_slots(&o.motion, pair);
             }
+        }
+        if !self.boundary.particle_vel.is_empty() {
+            let b = &mut self.boundary;
+            b.particle_vel = d.stored_vec3s()?;
+            same("wall velocities", b.particle_vel.len(), boundary_count)?;
+            b.rest_normal = d.stored_vec3s()?;
+            same("wall rest normals", b.rest_normal.len(), boundary_count)?;
+            let ghosts = b.ghost_offset.len();
+            b.rest_ghost_offset = d.stored_vec3s()?;
+            same("wall rest ghost offsets", b.rest_ghost_offset.len(), ghosts)?;
+        }
+        // A format-1 checkpoint has no sites: its walls keep the fresh fill's (as that format's
+        // resume did, exact unless a repulsive wall moved).
+        if !self.boundary.rest.is_empty() && d.format() >= 2 {
+            let codes = d.u32s()?;
+            same("wall sites", codes.len(), boundary_count)?;
+            self.boundary.site = codes.into_iter().map(site_from_code).collect::<Result<_, _>>()?;
         }
         // The grids index the arrays as they now stand (both already in cell order).
         self.sort_boundary();
@@ -148,6 +180,41 @@ impl Simulation {
 /// The rest positions as a checkpoint holds them: where only gates move (they move along z),
 /// the heights alone, as checkpoints have held them from the start; where an obstacle moves,
 /// x, y, z of every particle.
+/// A wall site as a number: a face 0, an edge along axis a 1 + a, a vertex 4.
+fn site_code(site: WallSite) -> u32 {
+    match site {
+        WallSite::Face => 0,
+        WallSite::Edge(axis) => 1 + axis as u32,
+        WallSite::Vertex => 4,
+    }
+}
+
+fn site_from_code(code: u32) -> Result<WallSite, String> {
+    match code {
+        0 => Ok(WallSite::Face),
+        1..=3 => Ok(WallSite::Edge((code - 1) as u8)),
+        4 => Ok(WallSite::Vertex),
+        other => Err(format!("unknown wall site {other}")),
+    }
+}
+
+/// A moving obstacle's pose as two vectors: a shifted one's offset and velocity (as checkpoints
+/// have held them since obstacles first moved), a turned one's (angle, rate, 0) and zeros.
+fn pose_slots(pose: &BodyPose) -> [Vec3; 2] {
+    match pose {
+        BodyPose::Shifted { offset, velocity } => [*offset, *velocity],
+        BodyPose::Turned(turn) => [Vec3::new(turn.angle, turn.rate, 0.0), Vec3::zeros()],
+    }
+}
+
+/// [`pose_slots`] read back for an obstacle moved by `motion`.
+fn pose_from_slots(motion: &BodyMotion, slots: &[Vec3]) -> BodyPose {
+    match motion.path {
+        MotionPath::Along(_) => BodyPose::Shifted { offset: slots[0], velocity: slots[1] },
+        MotionPath::About { hinge, axis } => BodyPose::Turned(Turn::new(hinge, axis, slots[0].x, slots[0].y)),
+    }
+}
+
 fn rest_slot(rest: &[StoredVec3], obstacles_move: bool) -> Vec<Stored> {
     match obstacles_move {
         true => rest.iter().flat_map(|p| [p.x, p.y, p.z]).collect(),

@@ -153,8 +153,17 @@ pub struct BoundaryState {
     /// with a motion): a moving body's particle stands at its rest position plus its body's
     /// displacement, computed from the rest pose every step, so no rounding accumulates.
     pub rest: Vec<StoredVec3>,
-    /// Velocity of each body (`BodyId.0`): walls are rigid, so a particle moves with its body.
+    /// Velocity of each body (`BodyId.0`): walls are rigid, so a particle moves with its body
+    /// (a turned body's particles each move at their own, `particle_vel`).
     pub body_vel: Vec<StoredVec3>,
+    /// Only when a body turns about a hinge (`Scene::bodies_turn`), else empty: every particle's
+    /// velocity, ω × (x − hinge) on a turned body, its body's elsewhere.
+    pub particle_vel: Vec<StoredVec3>,
+    /// Only when a body turns, else empty: every particle's normal at t = 0, which a turned
+    /// body's normals are turned from (one rotation from the rest pose, nothing accumulated).
+    pub rest_normal: Vec<StoredVec3>,
+    /// Only when a body turns and ghost offsets are kept: the offsets at t = 0, likewise.
+    pub rest_ghost_offset: Vec<StoredVec3>,
     /// Unit normal from the wall into the fluid.
     pub normal: Vec<StoredVec3>,
     /// Index of the body (`BodyId.0`).
@@ -201,12 +210,15 @@ impl BoundaryState {
             + bytes_of(&self.drho)
             + bytes_of(&self.ghost_offset)
             + bytes_of(&self.pair_velocity)
+            + bytes_of(&self.particle_vel)
+            + bytes_of(&self.rest_normal)
+            + bytes_of(&self.rest_ghost_offset)
     }
 
-    /// The velocity of particle k: its body's.
+    /// The velocity of particle k: its own where a body turns, else its body's.
     #[inline(always)]
     pub fn velocity(&self, k: usize) -> StoredVec3 {
-        self.body_vel[self.body[k] as usize]
+        self.particle_vel.get(k).copied().unwrap_or_else(|| self.body_vel[self.body[k] as usize])
     }
 
     /// The velocity of particle k in its pairs with fluid particles: `pair_velocity`'s where the
@@ -249,6 +261,9 @@ impl BoundaryState {
         permute(&mut self.drho, order);
         permute(&mut self.ghost_offset, order);
         permute(&mut self.pair_velocity, order);
+        permute(&mut self.particle_vel, order);
+        permute(&mut self.rest_normal, order);
+        permute(&mut self.rest_ghost_offset, order);
     }
 }
 

@@ -3,7 +3,7 @@
 
 use super::context::Cx;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
-use crate::scene::{BodyKind, BoundaryLayout, DisplacementLaw, ProbeKind, Scene};
+use crate::scene::{BodyKind, BoundaryLayout, DisplacementLaw, MotionPath, Paddle, ProbeKind, Scene};
 use sphwave_core::math::{Real, Solid};
 use sphwave_core::probes::{solids_over, still_water_level, stretch_at};
 
@@ -87,14 +87,27 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         .collect();
     // Said where a body moves, so the error tells why a box that fits at t = 0 is refused.
     let moving = |i: usize| scene.bodies[i].motion.is_some();
+    let turns = |i: usize| scene.bodies[i].motion.as_ref().is_some_and(|m| matches!(m.path, MotionPath::About { .. }));
     let stroke = |i: usize| if moving(i) { " over its motion" } else { "" };
     // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
     let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
     for (n, &(i, ref shape)) in solids.iter().enumerate() {
         let name = &scene.bodies[i].name;
-        if !whole.contains_box(&shape.bounds(), TOL) {
+        // A body turning about a hinge on a wall (a flap hinged on the floor) dips its foot
+        // into that wall: it may reach as far as the wall's own particles do.
+        let reach = if turns(i) { layout.layers as Real * dp } else { TOL };
+        if !whole.contains_box(&shape.bounds(), reach) {
             let message = format!("`{name}` reaches outside the tank{}", stroke(i));
-            cx.error(DiagnosticKind::OutsideTank, spans.bodies[i], message);
+            let d = Diagnostic::error(DiagnosticKind::OutsideTank, spans.bodies[i], message);
+            cx.diags.push(match turns(i) {
+                true => d.with_hint(format!(
+                    "a turning body may reach {:.1} mm into the tank's walls (its {} layers of particles); put the \
+                     hinge nearer the body, or turn it less",
+                    reach * 1e3,
+                    layout.layers
+                )),
+                false => d,
+            });
         }
         let thickness = thinnest_side(scene, &shape.bounds());
         if matches!(scene.bodies[i].kind, BodyKind::Obstacle { .. }) && fewer_spacings_than(thickness, 2.0, dp) {
@@ -330,6 +343,22 @@ fn check_wave_makers(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
         let t = w.target;
         let span = spans.bodies[i];
         let name = &body.name;
+        // Biesel's flap turns about a hinge on the bed, the depth below the still water.
+        if let (Paddle::Flap, Some(MotionPath::About { hinge, .. })) = (w.paddle, body.motion.as_ref().map(|m| m.path))
+        {
+            let bed = still_water_level(scene) - t.depth;
+            if (hinge.z - bed).abs() > 0.5 * dp {
+                cx.warn(
+                    DiagnosticKind::InvalidValue,
+                    span,
+                    format!(
+                        "flap wave maker `{name}` turns about a hinge at z = {:.4} m, but the theory's flap is hinged on \
+                         the bed, {:.4} m (the still water less the depth written): the wave made differs from the target",
+                        hinge.z, bed
+                    ),
+                );
+            }
+        }
         if (t.depth - still).abs() > 0.5 * dp {
             cx.warn(
                 DiagnosticKind::InvalidValue,

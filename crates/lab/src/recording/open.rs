@@ -161,7 +161,7 @@ pub fn resumed(dir: &Path) -> Result<RecordedRun, OpenError> {
             dir.display()
         )));
     }
-    let (header, payload) = file::read(&path).map_err(OpenError::Refused)?;
+    let (header, payload, format) = file::read_with_format(&path).map_err(OpenError::Refused)?;
     let ours = env!("CARGO_PKG_VERSION");
     if header.sphwave_version != ours {
         return Err(OpenError::Refused(format!(
@@ -202,7 +202,7 @@ pub fn resumed(dir: &Path) -> Result<RecordedRun, OpenError> {
         )));
     }
     let folder = RunFolder::existing(dir);
-    let mut d = Decoder::new(&payload);
+    let mut d = Decoder::of_format(&payload, format);
     let refuse = |e: String| OpenError::Refused(format!("{} cannot be resumed: {e}", path.display()));
     let RestoredParts { probes, vtk, health, health_log } =
         read_parts(&mut d, &scene, &layout, folder.root(), &mut sim).map_err(refuse)?;

@@ -176,7 +176,7 @@ fn lower_motion(cx: &mut Cx, v: &Value, held_height: Real) -> Option<GateMotion>
         }
         "table" => {
             let f = Fields::new(cx, block, "a gate motion table", word.span, &TABLE_KEYS);
-            let of = TableOf { value: "lift", non_negative: true };
+            let of = TableOf { value: "lift", non_negative: true, dim: Dim::LENGTH };
             lower_table_rows(cx, &f, word.span, &of).map(GateMotion::Table)
         }
         other => {

@@ -20,6 +20,8 @@ pub struct TableOf<'a> {
     pub value: &'a str,
     /// A gate's lift cannot be negative; a displacement can.
     pub non_negative: bool,
+    /// The values' dimension: a length, or none (an angle in radians).
+    pub dim: Dim,
 }
 
 /// The rows of the table block `f` (anchored at `at`): `rows` or `file` with `units`.
@@ -51,7 +53,7 @@ fn written_rows(cx: &mut Cx, v: &Value, of: &TableOf) -> Option<Vec<(Real, Real)
     };
     let mut out: Vec<(Real, Real)> = Vec::with_capacity(rows.len());
     for row in rows {
-        let xs = cx.vector(row, "rows", &[Dim::TIME, Dim::LENGTH])?;
+        let xs = cx.vector(row, "rows", &[Dim::TIME, of.dim])?;
         if let Some(why) = bad_row(&out, (xs[0], xs[1]), of) {
             return cx.fail(
                 Diagnostic::error(DiagnosticKind::InvalidValue, row.span, why)
@@ -93,7 +95,7 @@ fn file_rows(cx: &mut Cx, f: &Fields, file: &Value, of: &TableOf) -> Option<Vec<
                 .with_hint(format!("add `{example}")),
         );
     };
-    let (time_unit, value_unit) = column_units(cx, units_v)?;
+    let (time_unit, value_unit) = column_units(cx, units_v, of.dim)?;
     let bytes = cx.read_input(written, file.span)?;
     let rows = match read_table(&bytes, time_unit, value_unit) {
         Ok(rows) => rows,
@@ -113,8 +115,8 @@ fn file_rows(cx: &mut Cx, f: &Fields, file: &Value, of: &TableOf) -> Option<Vec<
     Some(rows)
 }
 
-/// `[s, mm]`: the SI factors of a time unit and a length unit.
-fn column_units(cx: &mut Cx, v: &Value) -> Option<(Real, Real)> {
+/// `[s, mm]` (`[s, deg]` for an angle): the SI factors of a time unit and a unit of `dim`.
+fn column_units(cx: &mut Cx, v: &Value, dim: Dim) -> Option<(Real, Real)> {
     let hint = "write `units = [s, m]`: the unit of the time column, then of the value column";
     let ValueKind::List(items) = &v.kind else {
         return cx.fail(wrong_type(v.span, "units", "a list of two units such as `[s, mm]`", describe(&v.kind)));
@@ -124,14 +126,18 @@ fn column_units(cx: &mut Cx, v: &Value) -> Option<(Real, Real)> {
         return cx.fail(Diagnostic::error(DiagnosticKind::WrongValueType, v.span, message).with_hint(hint));
     }
     let mut factors = [0.0; 2];
-    for (k, (item, dim)) in items.iter().zip([Dim::TIME, Dim::LENGTH]).enumerate() {
+    for (k, (item, dim)) in items.iter().zip([Dim::TIME, dim]).enumerate() {
         let ValueKind::Word { word, settings: None } = &item.kind else {
             return cx.fail(wrong_type(item.span, "units", "a unit such as `s` or `mm`", describe(&item.kind)));
         };
         match parse_unit(&word.text) {
             Ok((factor, d)) if d == dim => factors[k] = factor,
             _ => {
-                let what = if k == 0 { "a time" } else { "a length" };
+                let what = match (k, dim == Dim::NONE) {
+                    (0, _) => "a time",
+                    (_, true) => "an angle",
+                    _ => "a length",
+                };
                 let message = format!("`{}` is not a unit of {what}", word.text);
                 return cx.fail(Diagnostic::error(DiagnosticKind::InvalidValue, item.span, message).with_hint(hint));
             }

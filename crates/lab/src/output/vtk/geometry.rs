@@ -8,7 +8,7 @@ use vtkio::model::{Attribute, Attributes, ByteOrder, DataSet, PolyDataPiece, Ver
 
 use sphwave_core::math::{Aabb, Cylinder, Prism, Solid, Vec3};
 use sphwave_core::probes::SurfaceGauge;
-use sphwave_frontend::scene::{BodyKind, Gate, GateMotion, ProbeKind, Scene};
+use sphwave_frontend::scene::{BodyKind, BodyPose, Gate, GateMotion, ProbeKind, Scene};
 
 /// Polygons with their corners, and the body each belongs to.
 #[derive(Default)]
@@ -44,9 +44,9 @@ pub fn solid_surfaces(scene: &Scene) -> Vtk {
 }
 
 /// The plates of the gates that exist (an instant gate has none), each raised by its lift in
-/// `lifts` (body index, lift [m]), and the moving obstacles, each displaced by its offset in
-/// `offsets` (body index, displacement [m]); `None` when nothing in the scene moves.
-pub fn moving_surfaces(scene: &Scene, lifts: &[(usize, f64)], offsets: &[(usize, Vec3)]) -> Option<Vtk> {
+/// `lifts` (body index, lift [m]), and the moving obstacles, each where its pose in `poses`
+/// (body index, pose) puts it; `None` when nothing in the scene moves.
+pub fn moving_surfaces(scene: &Scene, lifts: &[(usize, f64)], poses: &[(usize, BodyPose)]) -> Option<Vtk> {
     let mut s = Surfaces::default();
     for (index, gate) in scene.gates().map(|(id, g)| (id.0, g)) {
         let lift = lifts.iter().find(|(b, _)| *b == index).map_or(0.0, |(_, l)| *l);
@@ -56,8 +56,16 @@ pub fn moving_surfaces(scene: &Scene, lifts: &[(usize, f64)], offsets: &[(usize,
         if scene.bodies[index].motion.is_none() {
             continue;
         }
-        let d = offsets.iter().find(|(b, _)| *b == index).map_or(Vec3::zeros(), |(_, d)| *d);
-        solid_faces(&mut s, &shape.translated(&d), index);
+        match poses.iter().find(|(b, _)| *b == index).map(|(_, pose)| pose) {
+            Some(BodyPose::Shifted { offset, .. }) => solid_faces(&mut s, &shape.translated(offset), index),
+            Some(turned) => {
+                // The rest shape's faces, their corners turned.
+                let first = s.points.len();
+                solid_faces(&mut s, shape, index);
+                s.points[first..].iter_mut().for_each(|x| *x = turned.place(x));
+            }
+            None => solid_faces(&mut s, shape, index),
+        }
     }
     (!s.polygons.is_empty()).then(|| surfaces_data(s))
 }

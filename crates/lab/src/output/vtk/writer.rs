@@ -137,7 +137,7 @@ impl Active {
         write_vtk_xml(&self.dir.join(&file), particle_frame(sim, &self.fields))?;
         self.collection.add(sim.time, file)?;
         if let Some((scene, plates)) = &mut self.moving {
-            if let Some(vtk) = moving_surfaces(scene, &sim.gate_lifts(), &sim.obstacle_offsets()) {
+            if let Some(vtk) = moving_surfaces(scene, &sim.gate_lifts(), &sim.obstacle_poses()) {
                 let file = format!("moving_{:05}.vtp", plates.len());
                 write_vtk_xml(&self.dir.join(&file), vtk)?;
                 plates.add(sim.time, file)?;

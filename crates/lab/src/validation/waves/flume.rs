@@ -37,7 +37,7 @@ impl Flume {
     pub fn of(scene: &Scene) -> Result<Flume, String> {
         let mut makers = scene.bodies.iter().filter_map(|b| match &b.motion {
             Some(m) => match &m.law {
-                DisplacementLaw::Wave(w) => Some((b, m.direction, *w)),
+                DisplacementLaw::Wave(w) => Some((b, m.push_direction(), *w)),
                 _ => None,
             },
             None => None,
