@@ -634,6 +634,57 @@ fn a_wrong_scheme_word_or_a_delta_without_diffusion_is_refused_where_written() {
     assert!(warning.5.iter().any(|h| h.contains("density_diffusion = fourtakas")), "{found:?}");
 }
 
+/// A turn about a hinge: `hinge` with its `axis` (3D), angles for the amplitude and the table's
+/// values, each wrong combination refused at its key with the way out, and a turn that dips the
+/// body deeper into a wall than the wall's particles reach refused with the reason.
+#[test]
+fn a_turning_obstacle_takes_a_hinge_its_axis_and_angles() {
+    use sphwave::scene::{DisplacementLaw, MotionPath};
+    let column = "  min = (0.90, 0.25, 0) m\n  max = (1.02, 0.37, 0.75) m\n";
+    let turned = |motion: &str| BASE.replacen(column, &format!("{column}  motion = {motion}\n"), 1);
+    let motion_of = |text: &str| {
+        let c = check_scenario("s", text.as_bytes(), &options(), &catalog());
+        let scene = c.scene.unwrap_or_else(|| panic!("{:?}", c.diagnostics));
+        scene.bodies.iter().find_map(|b| b.motion.clone()).expect("a motion")
+    };
+    let m = motion_of(&turned("sine { amplitude = 2 deg  period = 1 s  hinge = (1.02, 0.31, 0) m  axis = y }"));
+    let hinge = sphwave::math::Vec3::new(1.02, 0.31, 0.0);
+    assert_eq!(m.path, MotionPath::About { hinge, axis: sphwave::math::Vec3::y() });
+    let DisplacementLaw::Sine { amplitude, .. } = m.law else { panic!("{:?}", m.law) };
+    assert!((amplitude - 2f64.to_radians()).abs() < 1e-15);
+    let m = motion_of(&turned("table { rows = [(0 s, 0 deg), (1 s, 2 deg)]  hinge = (1.02, 0.31, 0) m  axis = y }"));
+    assert_eq!(m.law, DisplacementLaw::Table(vec![(0.0, 0.0), (1.0, 2f64.to_radians())]));
+
+    let refused = |motion: &str, kind: K, says: &str, hint: &str| {
+        let got = findings_with_hints(&turned(motion));
+        let found = got.iter().find(|f| f.0 == kind && f.4.contains(says));
+        let found = found.unwrap_or_else(|| panic!("`{motion}`: no {kind:?} saying `{says}` in {got:?}"));
+        assert!(found.5.iter().any(|h| h.contains(hint)), "`{motion}`: no hint `{hint}` in {found:?}");
+    };
+    refused("sine { amplitude = 2 deg  period = 1 s  hinge = (1.02, 0.31, 0) m }", K::MissingKey, "`axis` in 3D", "axis = y");
+    refused(
+        "sine { amplitude = 2 deg  period = 1 s  hinge = (1.02, 0.31, 0) m  axis = y  direction = x }",
+        K::InvalidValue,
+        "not both",
+        "`hinge` for a turn",
+    );
+    refused("sine { amplitude = 2 cm  period = 1 s  direction = x  axis = y }", K::InvalidValue, "`axis` belongs", "hinge");
+    refused(
+        "sine { amplitude = 2 cm  period = 1 s  hinge = (1.02, 0.31, 0) m  axis = y }",
+        K::UnitMismatch,
+        "amplitude",
+        "",
+    );
+    // 30° about the downstream foot: the upstream foot dips 6 cm into the floor, whose one
+    // layer of repulsive particles reaches 12 mm.
+    refused(
+        "sine { amplitude = 30 deg  period = 1 s  hinge = (1.02, 0.31, 0) m  axis = y }",
+        K::OutsideTank,
+        "over its motion",
+        "may reach 12.0 mm into the tank's walls",
+    );
+}
+
 #[test]
 fn a_moving_obstacle_is_checked_over_its_whole_motion() {
     let column = "  min = (0.90, 0.25, 0) m\n  max = (1.02, 0.37, 0.75) m\n";
