@@ -112,3 +112,49 @@ fn a_motion_file_that_is_missing_or_malformed_is_an_error_naming_it() {
     let (_, err) = check(&no_units);
     assert!(err.contains("needs its `units`") && err.contains("units = [s, m]"), "{err}");
 }
+
+/// A flap turned by a CSV of angles (`units = [s, deg]`) is the flap of the same rows written
+/// out, to the last bit of every angle; a length unit for a turn's values is refused, naming the
+/// key and what it wants.
+#[test]
+fn a_flap_turned_by_a_csv_of_angles_is_the_same_rows_written_out() {
+    let dir = scratch("motion-files-flap");
+    std::fs::write(dir.join("flap.csv"), "time [s],angle [deg]\n0,0\n0.5,2.5\n1.5,-2.5\n2,0\n").unwrap();
+    let base = include_str!("../scenarios/flap_flume_2d.wave");
+    let wave = "motion = wave { height = $height  period = $period  depth = 0.5 m  ramp = 2 s  hinge = (0.45, 0) m }";
+    assert!(base.contains(wave));
+    let with = |motion: &str| {
+        let path = dir.join("flap.wave");
+        std::fs::write(&path, base.replace(wave, &format!("motion = {motion}"))).unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_sphwave")).arg("check").arg(&path).output().unwrap();
+        (o.status.success(), String::from_utf8_lossy(&o.stdout).into_owned() + &String::from_utf8_lossy(&o.stderr))
+    };
+    let (ok, from_file) = with("table { file = \"flap.csv\"  units = [s, deg]  hinge = (0.45, 0) m }");
+    assert!(ok, "{from_file}");
+    let rows =
+        "table { rows = [(0 s, 0 deg), (0.5 s, 2.5 deg), (1.5 s, -2.5 deg), (2 s, 0 deg)]  hinge = (0.45, 0) m }";
+    let (ok, written) = with(rows);
+    assert!(ok, "{written}");
+    let moving = |s: &str| s.lines().find(|l| l.starts_with("moving")).map(str::to_owned);
+    assert_eq!(moving(&from_file), moving(&written));
+    assert!(moving(&written).is_some_and(|l| l.contains("a table of 4 rows (rad)") && l.contains("turning about")));
+    // The scenes' laws, value for value.
+    let law = |text: &str| {
+        let options = sphwave::scene::BuildOptions {
+            inputs: sphwave::scene::inputs::InputFiles::Beside(dir.clone()),
+            ..Default::default()
+        };
+        let c = sphwave::frontend::check_scenario(
+            "flap.wave",
+            text.as_bytes(),
+            &options,
+            &sphwave::plugin::HostCatalog::from_env(),
+        );
+        let scene = c.scene.unwrap_or_else(|| panic!("{:?}", c.diagnostics));
+        scene.bodies.iter().find_map(|b| b.motion.clone()).unwrap().law
+    };
+    let text = |motion: &str| base.replace(wave, &format!("motion = {motion}"));
+    assert_eq!(law(&text("table { file = \"flap.csv\"  units = [s, deg]  hinge = (0.45, 0) m }")), law(&text(rows)));
+    let (ok, err) = with("table { file = \"flap.csv\"  units = [s, mm]  hinge = (0.45, 0) m }");
+    assert!(!ok && err.contains("`mm` is not a unit of an angle"), "{err}");
+}

@@ -661,14 +661,24 @@ fn a_turning_obstacle_takes_a_hinge_its_axis_and_angles() {
         let found = found.unwrap_or_else(|| panic!("`{motion}`: no {kind:?} saying `{says}` in {got:?}"));
         assert!(found.5.iter().any(|h| h.contains(hint)), "`{motion}`: no hint `{hint}` in {found:?}");
     };
-    refused("sine { amplitude = 2 deg  period = 1 s  hinge = (1.02, 0.31, 0) m }", K::MissingKey, "`axis` in 3D", "axis = y");
+    refused(
+        "sine { amplitude = 2 deg  period = 1 s  hinge = (1.02, 0.31, 0) m }",
+        K::MissingKey,
+        "`axis` in 3D",
+        "axis = y",
+    );
     refused(
         "sine { amplitude = 2 deg  period = 1 s  hinge = (1.02, 0.31, 0) m  axis = y  direction = x }",
         K::InvalidValue,
         "not both",
         "`hinge` for a turn",
     );
-    refused("sine { amplitude = 2 cm  period = 1 s  direction = x  axis = y }", K::InvalidValue, "`axis` belongs", "hinge");
+    refused(
+        "sine { amplitude = 2 cm  period = 1 s  direction = x  axis = y }",
+        K::InvalidValue,
+        "`axis` belongs",
+        "hinge",
+    );
     refused(
         "sine { amplitude = 2 cm  period = 1 s  hinge = (1.02, 0.31, 0) m  axis = y }",
         K::UnitMismatch,
