@@ -42,5 +42,10 @@ report=docs/validation/flap-flume.md
     "$exe" waves "$out/$paddle-$dp" 2>&1 || true
     echo '```'
   done
+  echo
+  echo "![The flap flume at 10 mm, t = 6 s](flap-flume.frame.png)"
+  echo
+  echo "The flap flume at t = 6 s (\`python3 scripts/render_2d_frame.py $out/flap-$dp/vtk/particles_00060.vtu"
+  echo "docs/validation/flap-flume.frame.png ...\`): pressure; the flap's two faces drawn as its moving particles."
 } > "$report"
 echo "wrote $report"
