@@ -225,7 +225,7 @@ mod tests {
         assert!((w.flap_height_to_stroke() - 0.8208).abs() < 1e-4, "{}", w.flap_height_to_stroke());
         let flap = WaveMaker::flap(w, 2.4);
         // The face crosses the still-water level S / 2 from the hinge's vertical.
-        assert!((0.5 * w.depth * flap.amplitude().tan() - 0.5 * 0.03 / w.flap_height_to_stroke()).abs() < 1e-15);
+        assert!((w.depth * flap.amplitude().tan() - 0.5 * 0.03 / w.flap_height_to_stroke()).abs() < 1e-15);
         assert!((flap.stroke() * w.flap_height_to_stroke() - 0.03).abs() < 1e-15);
     }
 }
