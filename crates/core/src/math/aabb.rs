@@ -15,6 +15,15 @@ impl Aabb {
         Aabb { min: a.inf(&b), max: a.sup(&b) }
     }
 
+    /// The eight corners; corner i takes max along x where bit 1 of i is set, along y bit 2,
+    /// along z bit 4.
+    pub fn corners(&self) -> [Vec3; 8] {
+        std::array::from_fn(|i| {
+            let pick = |bit: usize, lo: Real, hi: Real| if i & bit == 0 { lo } else { hi };
+            Vec3::new(pick(1, self.min.x, self.max.x), pick(2, self.min.y, self.max.y), pick(4, self.min.z, self.max.z))
+        })
+    }
+
     /// Edge lengths along x, y and z.
     pub fn size(&self) -> Vec3 {
         self.max - self.min

@@ -267,14 +267,7 @@ fn bounds_of(vertices: &[Vec3]) -> Aabb {
 
 /// The closed surface of the box `b`: 8 corners, 12 triangles facing outwards.
 pub fn box_mesh(b: &Aabb) -> (Vec<Vec3>, Vec<[u32; 3]>) {
-    let corner = |i: u32| {
-        Vec3::new(
-            if i & 1 == 0 { b.min.x } else { b.max.x },
-            if i & 2 == 0 { b.min.y } else { b.max.y },
-            if i & 4 == 0 { b.min.z } else { b.max.z },
-        )
-    };
-    let vertices = (0..8).map(corner).collect();
+    let vertices = b.corners().to_vec();
     // Each face as two triangles, counter-clockwise seen from outside.
     let faces: [[u32; 4]; 6] = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
     let triangles = faces.iter().flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]]).collect();

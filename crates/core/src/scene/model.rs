@@ -583,7 +583,7 @@ impl Scene {
     /// Whether a body turns about a hinge: its particles then need their rest normals (and
     /// ghost offsets) and a velocity each, which differs along the body.
     pub fn bodies_turn(&self) -> bool {
-        self.bodies.iter().any(|b| b.motion.as_ref().is_some_and(|m| matches!(m.path, MotionPath::About { .. })))
+        self.bodies.iter().any(|b| b.motion.as_ref().is_some_and(BodyMotion::turns))
     }
 
     /// Whether any body's particles move during the run.

@@ -100,6 +100,11 @@ impl BodyMotion {
         }
     }
 
+    /// Whether the body turns about a hinge (rather than being translated).
+    pub fn turns(&self) -> bool {
+        matches!(self.path, MotionPath::About { .. })
+    }
+
     /// The pose at rest, as the scenario writes the body.
     pub fn rest(&self) -> BodyPose {
         match self.path {
@@ -130,16 +135,7 @@ impl BodyMotion {
             }
             MotionPath::About { hinge, axis } => {
                 const STEPS: usize = 64;
-                let corners: Vec<Vec3> = (0..8)
-                    .map(|i| {
-                        let pick = |bit: usize, a: Real, b: Real| if i & bit == 0 { a } else { b };
-                        Vec3::new(
-                            pick(1, shape.min.x, shape.max.x),
-                            pick(2, shape.min.y, shape.max.y),
-                            pick(4, shape.min.z, shape.max.z),
-                        )
-                    })
-                    .collect();
+                let corners = shape.corners();
                 let reach = corners.iter().map(|c| (c - hinge).norm()).fold(0.0, Real::max);
                 let bulge = reach * (1.0 - (0.5 * (hi - lo) / STEPS as Real).cos());
                 let mut out = Aabb { min: Vec3::repeat(Real::INFINITY), max: Vec3::repeat(Real::NEG_INFINITY) };

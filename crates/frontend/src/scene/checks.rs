@@ -3,7 +3,7 @@
 
 use super::context::Cx;
 use crate::scenario::{Diagnostic, DiagnosticKind, Span};
-use crate::scene::{BodyKind, BoundaryLayout, DisplacementLaw, MotionPath, Paddle, ProbeKind, Scene};
+use crate::scene::{BodyKind, BodyMotion, BoundaryLayout, DisplacementLaw, MotionPath, Paddle, ProbeKind, Scene};
 use sphwave_core::math::{Real, Solid};
 use sphwave_core::probes::{solids_over, still_water_level, stretch_at};
 
@@ -87,7 +87,7 @@ pub fn check_scene(cx: &mut Cx, scene: &Scene, layout: &BoundaryLayout, spans: &
         .collect();
     // Said where a body moves, so the error tells why a box that fits at t = 0 is refused.
     let moving = |i: usize| scene.bodies[i].motion.is_some();
-    let turns = |i: usize| scene.bodies[i].motion.as_ref().is_some_and(|m| matches!(m.path, MotionPath::About { .. }));
+    let turns = |i: usize| scene.bodies[i].motion.as_ref().is_some_and(BodyMotion::turns);
     let stroke = |i: usize| if moving(i) { " over its motion" } else { "" };
     // A solid may reach across a symmetry plane: it is then half of a solid of the whole.
     let whole = scene.symmetry.iter().fold(tank, |t, p| p.mirrored_union(&t));
@@ -337,7 +337,7 @@ fn check_wave_makers(cx: &mut Cx, scene: &Scene, spans: &EntitySpans) {
     let dp = scene.solver.spacing;
     let still = still_water_level(scene) - scene.tank.shape.min.z;
     for (i, body) in scene.bodies.iter().enumerate() {
-        let Some(crate::scene::BodyMotion { law: DisplacementLaw::Wave(w), .. }) = &body.motion else {
+        let Some(BodyMotion { law: DisplacementLaw::Wave(w), .. }) = &body.motion else {
             continue;
         };
         let t = w.target;
